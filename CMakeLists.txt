@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(brittle VERSION 0.1.0 LANGUAGES C CXX)
+
+# Every build option with its default and why (MFEM's config/defaults.cmake idea).
+option(BRITTLE_NATIVE "Compile for this machine's instruction set (-march=native). \
+Results do not depend on it: IEEE add/mul/div/sqrt are correctly rounded on every ISA \
+and FMA contraction is off, so only speed changes." ON)
+option(BRITTLE_TESTS "Build the GoogleTest suite" ON)
+option(BRITTLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# gnu++17: Boost.Multiprecision's float128 needs GCC's __float128 literals (Q suffix).
+set(CMAKE_CXX_EXTENSIONS ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Determinism guard: refuse flags that let the compiler reorder or fuse floating-point work.
+foreach(flags_var CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_DEBUG CMAKE_CXX_FLAGS_RELWITHDEBINFO)
+  if("${${flags_var}}" MATCHES "fast-math|-Ofast|fp-contract=fast|-ffp-contract=on")
+    message(FATAL_ERROR "${flags_var} contains '${CMAKE_MATCH_0}': brittle's results must not depend on "
+                        "the optimizer, so fast-math and FMA contraction are refused.")
+  endif()
+endforeach()
+
+set(BRITTLE_FP_FLAGS -ffp-contract=off -fno-fast-math -fno-math-errno)
+set(BRITTLE_WARNINGS -Wall -Wextra)
+set(BRITTLE_ARCH_FLAGS "")
+if(BRITTLE_NATIVE)
+  set(BRITTLE_ARCH_FLAGS -march=native)
+endif()
+set(BRITTLE_SANITIZE_FLAGS "")
+if(BRITTLE_SANITIZE)
+  set(BRITTLE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
+# One list, used for every target and recorded verbatim in every output's provenance.
+set(BRITTLE_COMPILE_FLAGS ${BRITTLE_FP_FLAGS} ${BRITTLE_WARNINGS} ${BRITTLE_ARCH_FLAGS} ${BRITTLE_SANITIZE_FLAGS})
+add_compile_options(${BRITTLE_COMPILE_FLAGS})
+if(BRITTLE_SANITIZE)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(Boost 1.74 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0 REQUIRED)
+
+add_subdirectory(engine)
+if(BRITTLE_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

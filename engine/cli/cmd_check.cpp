@@ -1,0 +1,58 @@
+#include "cli/commands.hpp"
+#include "scene/derived.hpp"
+#include "scene/scene.hpp"
+#include "scene/schema.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace brittle {
+
+void register_check(CLI::App& app) {
+  struct Args {
+    std::string scene;
+    std::vector<std::string> sets;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("check", "Validate a scene and print what follows from it");
+  cmd->add_option("scene", args->scene, "scene file (JSON)")->required();
+  cmd->add_option("--set", args->sets, "override a scene key: KEY=VALUE (repeatable)");
+  cmd->add_flag("--json", args->json, "print the resolved scene and derived quantities as JSON");
+  cmd->callback([args]() {
+    Overrides overrides;
+    for (const auto& s : args->sets) overrides.push_back(parse_override(s));
+    const LoadedScene loaded = load_scene_file(args->scene, overrides);
+    const Scene& s = loaded.scene;
+    const Derived d = derive(s);
+    if (args->json) {
+      std::printf("%s\n", nlohmann::json({{"scene", loaded.resolved}, {"derived", derived_json(d)}}).dump(2).c_str());
+      return;
+    }
+    std::printf("scene %s: valid\n", s.name.c_str());
+    std::printf("  grid            %d x %d, %s frame, dx = %.6g m, plate %.4g x %.4g m\n", s.grid.nx, s.grid.ny,
+                frame_name(s.grid.frame), d.dx, s.grid.length, d.plate_width);
+    std::printf("  horizon         delta = %.6g m (m = %g), %d offsets per complete family\n", d.delta,
+                s.grid.horizon_factor, d.stencil_size);
+    std::printf("  micromodulus    c = %.6e N/m^6 (9E / (pi delta^3))\n", d.micromodulus);
+    std::printf("  critical str.   s0 = %.6e (sqrt(4 pi G0 / (9 E delta)))\n", d.critical_stretch);
+    std::printf("  loading         sigma = %.4g Pa as body force %.6e N/m^3 on the top/bottom rows\n",
+                s.loading.traction, d.body_force);
+    std::printf("  time step       dt = %.4g s; stable bound (Silling-Askari) %.6g s (dt = %.3f of it)\n",
+                s.numerics.time_step, d.stable_time_step, s.numerics.time_step / d.stable_time_step);
+    std::printf("  time            end %.6g s = %lld steps\n", s.time.end, (long long)d.steps);
+    std::printf("  nodes / bonds   %lld nodes, %lld family entries (each bond at both ends), %lld pre-crack bonds removed\n",
+                (long long)d.nodes, (long long)d.bonds, (long long)d.precrack_bonds);
+    std::printf("  arithmetic      %s, %s order, %s accumulator, %s kernel, fracture %s\n",
+                scalar_name(s.numerics.scalar), order_name(s.numerics.order), accumulator_name(s.numerics.accumulator),
+                kernel_name(s.numerics.kernel), fracture_model_name(s.fracture.model));
+    std::printf("  memory          about %.1f MiB\n", double(d.memory_bytes) / (1024.0 * 1024.0));
+  });
+}
+
+void register_keys(CLI::App& app) {
+  auto* cmd = app.add_subcommand("keys", "Print every scene key (type, default, allowed values) as a Markdown table");
+  cmd->callback([]() { std::printf("%s", schema_markdown().c_str()); });
+}
+
+}  // namespace brittle

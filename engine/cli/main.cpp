@@ -1,0 +1,42 @@
+// The `brittle` command: run a scene, check a scene. Bad input exits 2 with one message.
+#include "cli/commands.hpp"
+#include "core/build_info.hpp"
+#include "core/errors.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace brittle;
+  CLI::App app{"brittle: deterministic bond-based peridynamics for the Ha & Bobaru crack-branching benchmark"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("brittle ") + build::version + " (commit " + build::commit +
+                                        ", dirty " + build::dirty + ", " + build::compiler + ", " + build::build_type + ")");
+  register_run(app);
+  register_check(app);
+  register_keys(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInputError;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "brittle: error: %s\n", e.what());
+    return kExitInputError;
+  } catch (const RunFailure& e) {
+    std::fprintf(stderr, "brittle: run failed: %s\n", e.what());
+    return kExitRunFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "brittle: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,24 @@
+#include "core/scalar.hpp"
+
+namespace brittle {
+
+const char* scalar_name(ScalarKind kind) {
+  switch (kind) {
+    case ScalarKind::Float: return "float";
+    case ScalarKind::Double: return "double";
+    case ScalarKind::LongDouble: return "long double";
+    case ScalarKind::Float128: return "float128";
+  }
+  return "?";
+}
+
+bool parse_scalar(const std::string& text, ScalarKind& kind) {
+  if (text == "float") kind = ScalarKind::Float;
+  else if (text == "double") kind = ScalarKind::Double;
+  else if (text == "long double") kind = ScalarKind::LongDouble;
+  else if (text == "float128") kind = ScalarKind::Float128;
+  else return false;
+  return true;
+}
+
+}  // namespace brittle

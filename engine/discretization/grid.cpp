@@ -1,0 +1,21 @@
+#include "discretization/grid.hpp"
+
+#include <algorithm>
+
+namespace brittle {
+
+GridShape grid_shape(const Scene& scene) {
+  GridShape g;
+  g.nx = scene.grid.nx;
+  g.ny = scene.grid.ny;
+  g.dx = scene.grid.length / scene.grid.nx;
+  return g;
+}
+
+int GridShape::nearest(const Point& p) const {
+  const int i = std::clamp(int(std::lround(p.x / dx + 0.5 * (nx - 1))), 0, nx - 1);
+  const int j = std::clamp(int(std::lround(p.y / dx + 0.5 * (ny - 1))), 0, ny - 1);
+  return index(i, j);
+}
+
+}  // namespace brittle

@@ -1,0 +1,62 @@
+#pragma once
+// The uniform grid and its coordinate frame. Node n = j * nx + i (rows along x).
+#include "core/scalar.hpp"
+#include "scene/scene.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace brittle {
+
+struct GridShape {
+  int nx = 0;
+  int ny = 0;
+  double dx = 0;  // double-precision spacing, for measures and pictures (not for the state)
+
+  std::int64_t nodes() const { return std::int64_t(nx) * ny; }
+  int index(int i, int j) const { return j * nx + i; }
+  int column(int n) const { return n % nx; }
+  int row(int n) const { return n / nx; }
+  // Mirror image about the crack line: (i, j) -> (i, ny - 1 - j).
+  int mirror(int n) const { return index(column(n), ny - 1 - row(n)); }
+  bool below_crack_line(int n) const { return row(n) < ny / 2; }
+  // Symmetric-frame coordinates in metres (origin at the plate centre), for every measure.
+  double sym_x(int i) const { return (i - 0.5 * (nx - 1)) * dx; }
+  double sym_y(int j) const { return (j - 0.5 * (ny - 1)) * dx; }
+  // Node nearest to a symmetric-frame point (the scene guarantees it is on the plate).
+  int nearest(const Point& p) const;
+};
+
+GridShape grid_shape(const Scene& scene);
+
+// Reference coordinates in the run's frame and scalar type. In the symmetric frame
+// x_i = (i - (nx-1)/2) dx, so mirror rows have exactly opposite y; in the biased frame
+// x_i = (i + 1/2) dx. Only the product with dx rounds: (i - (nx-1)/2) is exact in every type.
+template <class S> struct Grid {
+  GridShape shape;
+  Frame frame = Frame::Symmetric;
+  S dx{0};
+  std::vector<S> x, y;  // per node
+};
+
+template <class S> Grid<S> make_grid(const Scene& scene) {
+  Grid<S> g;
+  g.shape = grid_shape(scene);
+  g.frame = scene.grid.frame;
+  const int nx = g.shape.nx, ny = g.shape.ny;
+  g.dx = S(scene.grid.length) / S(nx);
+  const S x0 = g.frame == Frame::Symmetric ? S(nx - 1) / S(2) : S(-1) / S(2);
+  const S y0 = g.frame == Frame::Symmetric ? S(ny - 1) / S(2) : S(-1) / S(2);
+  g.x.resize(g.shape.nodes());
+  g.y.resize(g.shape.nodes());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int n = g.shape.index(i, j);
+      g.x[n] = (S(i) - x0) * g.dx;
+      g.y[n] = (S(j) - y0) * g.dx;
+    }
+  return g;
+}
+
+}  // namespace brittle

@@ -1,0 +1,31 @@
+#include "discretization/stencil.hpp"
+
+#include <cmath>
+
+namespace brittle {
+
+int stencil_radius(double horizon_factor) { return static_cast<int>(std::floor(horizon_factor)); }
+
+std::vector<Offset> search_order_stencil(double horizon_factor) {
+  const int r = stencil_radius(horizon_factor);
+  const double m2 = horizon_factor * horizon_factor;
+  std::vector<Offset> out;
+  for (int dj = -r; dj <= r; ++dj)
+    for (int di = -r; di <= r; ++di)
+      if ((di != 0 || dj != 0) && double(di * di + dj * dj) <= m2) out.push_back({di, dj});
+  return out;
+}
+
+std::vector<Offset> mirrored_stencil(const std::vector<Offset>& search) {
+  std::vector<Offset> out = search;
+  for (auto& o : out) o.dj = -o.dj;
+  return out;
+}
+
+int stencil_index(const std::vector<Offset>& search, int di, int dj) {
+  for (size_t k = 0; k < search.size(); ++k)
+    if (search[k].di == di && search[k].dj == dj) return int(k);
+  return -1;
+}
+
+}  // namespace brittle

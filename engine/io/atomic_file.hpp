@@ -1,0 +1,32 @@
+#pragma once
+// Outputs appear complete or not at all: each is written under a hidden temporary name in the
+// same directory and renamed into place by commit(). Uncommitted files are removed.
+#include <string>
+
+namespace brittle {
+
+class PendingFile {
+ public:
+  explicit PendingFile(std::string final_path);
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  const std::string& temp_path() const { return temp_; }
+  const std::string& final_path() const { return final_; }
+  void commit();  // rename(temp, final); throws on failure
+
+ private:
+  std::string final_;
+  std::string temp_;
+  bool committed_ = false;
+};
+
+// Writes `text` to `path` atomically.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+// Creates `dir` (and parents) if needed and checks that files can be created in it;
+// throws InputError naming `key` otherwise.
+void ensure_writable_directory(const std::string& dir, const std::string& key);
+
+}  // namespace brittle

@@ -1,0 +1,53 @@
+#pragma once
+// A thin RAII layer over the HDF5 C API: create a file, write typed datasets (in the run's own
+// scalar type, float128 included) and string or number attributes, read them back.
+#include "core/scalar.hpp"
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+// HDF5 type for each scalar: the native ones, and for float128 an IEEE binary128 type
+// (1 sign, 15 exponent, 112 mantissa bits, bias 16383) built field by field.
+template <class S> hid_t hdf5_type();
+template <> hid_t hdf5_type<float>();
+template <> hid_t hdf5_type<double>();
+template <> hid_t hdf5_type<long double>();
+template <> hid_t hdf5_type<float128>();
+template <> hid_t hdf5_type<std::int32_t>();
+template <> hid_t hdf5_type<std::int64_t>();
+template <> hid_t hdf5_type<std::uint8_t>();
+
+class H5File {
+ public:
+  enum class Mode { Create, ReadOnly };
+  H5File(const std::string& path, Mode mode);
+  ~H5File();
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  // Datasets: `path` like "/snapshots/000/damage"; intermediate groups are created.
+  template <class T> void write(const std::string& path, const std::vector<T>& data, const std::vector<hsize_t>& dims);
+  template <class T> std::vector<T> read(const std::string& path) const;
+  std::vector<hsize_t> shape(const std::string& path) const;
+  bool exists(const std::string& path) const;
+
+  // Attributes on an object (file root "/", group or dataset).
+  void attribute(const std::string& object, const std::string& name, const std::string& value);
+  void attribute(const std::string& object, const std::string& name, double value);
+  void attribute(const std::string& object, const std::string& name, std::int64_t value);
+  std::string string_attribute(const std::string& object, const std::string& name) const;
+  double double_attribute(const std::string& object, const std::string& name) const;
+
+  void flush();
+
+ private:
+  hid_t file_ = -1;
+  std::string path_;
+};
+
+}  // namespace brittle

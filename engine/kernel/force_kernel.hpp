@@ -1,0 +1,46 @@
+#pragma once
+// What the integrator needs from a bond loop. Two implementations give the same bits: the
+// reference gather kernel (reference_kernel.hpp) and the fast stencil kernel (fast_kernel.hpp).
+#include "core/scalar.hpp"
+#include "model/material.hpp"
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace brittle {
+
+// The law's constants in the run's scalar type (CabanaPD keeps the law apart from the loop).
+template <class S> struct LawConstants {
+  S c_volume{0};  // c V_j: every partner has the same volume dx^2
+  S volume{0};
+  S density{0};
+  S s0{0};
+  DamageDependentCriticalStretch<S> damage_dependent{};
+  FractureModel model = FractureModel::Constant;
+  bool break_before_force = false;
+  bool precrack_counts_as_damage = false;
+};
+
+template <class S> class ForceKernel {
+ public:
+  virtual ~ForceKernel() = default;
+  // a_i = (sum_j f_ij V + b_i) / rho at displacement u, summed by each node in its family
+  // order. With fracture, bonds whose stretch exceeds s_crit are broken here.
+  virtual void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) = 0;
+  // D_i = 1 - intact / bonds at t = 0 (pre-crack bonds in the denominator if so asked).
+  virtual void damage(std::vector<S>& out) const = 0;
+  // Family entries at t = 0 (each bond counted at both ends, like LAMMPS's partner entries).
+  virtual std::int64_t bond_entries() const = 0;
+  // Bonds broken so far, each counted once.
+  virtual std::int64_t broken_bonds() const = 0;
+  // Strain energy density W_i = 1/2 sum_j (c s^2 |xi| / 2) V over intact bonds (eq. 7).
+  virtual void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const = 0;
+  // Energy the broken bonds held when they broke, summed in node order.
+  virtual Wide<S> broken_bond_energy() const = 0;
+  // Canonical bond state: per node (in index order), one bit per search-order stencil slot,
+  // set if the bond exists and is intact; the same bytes for every kernel and family order.
+  virtual void append_bond_state(std::vector<std::uint8_t>& bytes) const = 0;
+};
+
+}  // namespace brittle

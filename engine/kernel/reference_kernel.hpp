@@ -1,0 +1,167 @@
+#pragma once
+// The reference bond loop: the straightforward gather over full bond lists, one entry per
+// bond end, everything stored per entry. It is the definition of the arithmetic; the fast
+// kernel must reproduce its bits, and tests compare the two.
+#include "discretization/family.hpp"
+#include "kernel/force_kernel.hpp"
+
+#include <omp.h>
+
+namespace brittle {
+
+// Fracture effects as tag types (CabanaPD's Fracture / NoFracture): an elastic scene
+// compiles to a loop with no stretch checks and no bond bookkeeping.
+struct NoFracture {};
+struct ConstantCritical {};
+struct DamageDependentCritical {};
+
+template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S> {
+ public:
+  ReferenceKernel(Family<S> family, const LawConstants<S>& law)
+      : family_(std::move(family)), law_(law) {
+    intact_.assign(family_.entries(), 1);
+    intact_count_ = family_.initial_bonds;
+    broken_energy_.assign(family_.initial_bonds.size(), S(0));
+    if (law_.model == FractureModel::DamageDependent) node_critical_.assign(family_.initial_bonds.size(), law_.s0);
+  }
+
+  void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
+    switch (law_.model) {
+      case FractureModel::None: loop<NoFracture>(ux, uy, by, ax, ay); break;
+      case FractureModel::Constant: loop<ConstantCritical>(ux, uy, by, ax, ay); break;
+      case FractureModel::DamageDependent:
+        update_node_critical_stretch();
+        loop<DamageDependentCritical>(ux, uy, by, ax, ay);
+        break;
+    }
+  }
+
+  void damage(std::vector<S>& out) const override {
+    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+    out.resize(n_nodes);
+    for (std::int64_t n = 0; n < n_nodes; ++n) out[n] = node_damage(int(n));
+  }
+
+  std::int64_t bond_entries() const override { return family_.entries(); }
+
+  std::int64_t broken_bonds() const override {
+    std::int64_t broken_ends = 0;
+    for (size_t n = 0; n < intact_count_.size(); ++n) broken_ends += family_.initial_bonds[n] - intact_count_[n];
+    return broken_ends / 2;
+  }
+
+  void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
+    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+    out.assign(n_nodes, Wide<S>(0));
+#pragma omp parallel for schedule(static)
+    for (std::int64_t n = 0; n < n_nodes; ++n) {
+      Wide<S> w(0);
+      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
+        if (!intact_[e]) continue;
+        const S s = stretch(e, n, ux, uy);
+        // bond micropotential c s^2 |xi| / 2 (eq. 4) times the partner volume
+        w += Wide<S>(law_.c_volume * s * s * family_.xi_length[e] / S(2));
+      }
+      out[n] = w / Wide<S>(2);
+    }
+  }
+
+  Wide<S> broken_bond_energy() const override {
+    Wide<S> total(0);
+    for (const S& e : broken_energy_) total += Wide<S>(e);
+    return total;
+  }
+
+  void append_bond_state(std::vector<std::uint8_t>& bytes) const override {
+    const size_t slots = family_.stencil.size();
+    const size_t per_node = (slots + 7) / 8;
+    for (size_t n = 0; n + 1 < family_.first.size(); ++n) {
+      std::vector<std::uint8_t> bits(per_node, 0);
+      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e)
+        if (intact_[e]) bits[family_.slot[e] / 8] |= std::uint8_t(1u << (family_.slot[e] % 8));
+      bytes.insert(bytes.end(), bits.begin(), bits.end());
+    }
+  }
+
+  const Family<S>& family() const { return family_; }
+
+ private:
+  S node_damage(int n) const {
+    const std::int32_t total = family_.initial_bonds[n] + (law_.precrack_counts_as_damage ? family_.precrack_bonds[n] : 0);
+    if (total == 0) return S(0);
+    return S(1) - S(intact_count_[n]) / S(total);
+  }
+
+  // Damage-dependent s_crit of each node from the damage at the end of the previous step,
+  // frozen for the whole force evaluation (LAMMPS's s0_new idea), so loop order cannot matter.
+  void update_node_critical_stretch() {
+    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t n = 0; n < n_nodes; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
+  }
+
+  // s = (|xi + eta| - |xi|) / |xi| with eta = u_j - u_i computed first, then xi + eta: the
+  // same operations on negated operands from the other end, so the same bits.
+  S stretch(std::int64_t e, std::int64_t n, const S* ux, const S* uy) const {
+    const std::int32_t m = family_.partner[e];
+    const S rx = family_.xi_x[e] + (ux[m] - ux[n]);
+    const S ry = family_.xi_y[e] + (uy[m] - uy[n]);
+    const S length = sqrt(rx * rx + ry * ry);
+    return (length - family_.xi_length[e]) / family_.xi_length[e];
+  }
+
+  template <class Effect>
+  void loop(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
+    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
+    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+    const S c_volume = law_.c_volume, density = law_.density, s0 = law_.s0;
+    const bool break_before_force = law_.break_before_force;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t n = 0; n < n_nodes; ++n) {
+      Acc fx, fy;
+      std::int32_t broke = 0;
+      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
+        if constexpr (fracture) {
+          if (!intact_[e]) continue;
+        }
+        const std::int32_t m = family_.partner[e];
+        const S ex = ux[m] - ux[n];
+        const S ey = uy[m] - uy[n];
+        const S rx = family_.xi_x[e] + ex;
+        const S ry = family_.xi_y[e] + ey;
+        const S length = sqrt(rx * rx + ry * ry);
+        const S s = (length - family_.xi_length[e]) / family_.xi_length[e];
+        if constexpr (fracture) {
+          S critical = s0;
+          if constexpr (std::is_same_v<Effect, DamageDependentCritical>) {
+            // min(s_crit(D_i), s_crit(D_j)): symmetric in the two ends.
+            critical = node_critical_[n] < node_critical_[m] ? node_critical_[n] : node_critical_[m];
+          }
+          if (s > critical) {
+            // Irreversible. This end's half of the bond energy c s^2 |xi| / 2 V_i V_j.
+            intact_[e] = 0;
+            ++broke;
+            broken_energy_[n] += c_volume * law_.volume * s * s * family_.xi_length[e] / S(4);
+            if (break_before_force) continue;
+            // Default: the bond still pulls in this evaluation and is gone from the next.
+          }
+        }
+        const S coefficient = c_volume * s / length;
+        fx.add(coefficient * rx);
+        fy.add(coefficient * ry);
+      }
+      ax[n] = fx.value() / density;
+      ay[n] = (fy.value() + by[n]) / density;
+      if constexpr (fracture) intact_count_[n] -= broke;
+    }
+  }
+
+  Family<S> family_;
+  LawConstants<S> law_;
+  std::vector<std::uint8_t> intact_;       // per entry
+  std::vector<std::int32_t> intact_count_; // per node
+  std::vector<S> broken_energy_;           // per node, this end's share
+  std::vector<S> node_critical_;           // per node, damage-dependent model only
+};
+
+}  // namespace brittle

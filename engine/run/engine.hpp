@@ -1,0 +1,51 @@
+#pragma once
+// One simulation: grid, law, bond loop and state, advanced one Velocity-Verlet step at a time.
+// A template over the scalar type and the force-sum accumulator, instantiated for every
+// combination in run/instantiate.cpp and nowhere else.
+#include "discretization/family.hpp"
+#include "discretization/grid.hpp"
+#include "integrator/velocity_verlet.hpp"
+#include "kernel/force_kernel.hpp"
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace brittle {
+
+template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx);
+
+template <class S, class Acc> class Engine {
+ public:
+  explicit Engine(const Scene& scene);
+
+  void step();  // advance by dt
+  std::int64_t steps_done() const { return step_; }
+  S time_step() const { return dt_; }
+
+  const Scene& scene() const { return scene_; }
+  const Grid<S>& grid() const { return grid_; }
+  const State<S>& state() const { return state_; }
+  State<S>& mutable_state() { return state_; }  // for tests that perturb the state
+  const std::vector<S>& body_force() const { return body_force_y_; }
+  const LawConstants<S>& law() const { return law_; }
+  ForceKernel<S>& kernel() { return *kernel_; }
+  const ForceKernel<S>& kernel() const { return *kernel_; }
+  std::int64_t bond_entries() const { return kernel_->bond_entries(); }
+
+  // Recomputes a = F(u) / rho for the current u (tests use it after setting u by hand).
+  void evaluate_accelerations();
+
+ private:
+  Scene scene_;
+  Grid<S> grid_;
+  LawConstants<S> law_;
+  std::unique_ptr<ForceKernel<S>> kernel_;
+  State<S> state_;
+  std::vector<S> body_force_y_;  // +sigma/dx on the top row, -sigma/dx on the bottom row
+  S dt_{0}, half_dt_{0};
+  std::int64_t step_ = 0;
+};
+
+}  // namespace brittle

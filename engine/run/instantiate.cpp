@@ -1,0 +1,50 @@
+// The one place where the engine is instantiated: every scalar type times every accumulator.
+#include "run/engine_impl.hpp"
+
+namespace brittle {
+
+template <class S, class Acc>
+std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law) {
+  if (scene.numerics.kernel == KernelKind::Fast)
+    throw InputError("numerics.kernel", "the fast kernel is not built yet; use reference");
+  return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law);
+}
+
+#define BRITTLE_INSTANTIATE(S)                   \
+  template class Engine<S, PlainSum<S>>;         \
+  template class Engine<S, KahanSum<S>>;         \
+  template LawConstants<S> law_constants<S>(const Scene&, const S&);
+BRITTLE_INSTANTIATE(float)
+BRITTLE_INSTANTIATE(double)
+BRITTLE_INSTANTIATE(long double)
+BRITTLE_INSTANTIATE(float128)
+#undef BRITTLE_INSTANTIATE
+
+}  // namespace brittle
+
+// ---- run-time choice -> compiled combination ----
+#include "run/runner_impl.hpp"
+
+namespace brittle {
+
+RunPaths run_paths(const std::string& out_dir, const std::string& name) {
+  const std::filesystem::path dir(out_dir);
+  return {(dir / (name + ".h5")).string(), (dir / (name + ".xmf")).string(), (dir / (name + ".summary.json")).string()};
+}
+
+template <class S> nlohmann::json run_with_accumulator(const LoadedScene& scene, const RunOptions& options) {
+  return scene.scene.numerics.accumulator == AccumulatorKind::Kahan ? run_typed<S, KahanSum<S>>(scene, options)
+                                                                    : run_typed<S, PlainSum<S>>(scene, options);
+}
+
+nlohmann::json run_scene(const LoadedScene& scene, const RunOptions& options) {
+  switch (scene.scene.numerics.scalar) {
+    case ScalarKind::Float: return run_with_accumulator<float>(scene, options);
+    case ScalarKind::Double: return run_with_accumulator<double>(scene, options);
+    case ScalarKind::LongDouble: return run_with_accumulator<long double>(scene, options);
+    case ScalarKind::Float128: return run_with_accumulator<float128>(scene, options);
+  }
+  throw InputError("numerics.scalar", "unknown scalar type");
+}
+
+}  // namespace brittle

@@ -1,0 +1,38 @@
+#pragma once
+// The time series a run records (mirror pair, energies, crack) and how they are written:
+// as datasets in NAME.h5 and as the summary's JSON sections.
+#include "io/hdf5_file.hpp"
+#include "observers/crack_tracker.hpp"
+#include "observers/energies.hpp"
+#include "observers/mirror_probe.hpp"
+#include "scene/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace brittle {
+
+struct CrackSample {
+  double time = 0;
+  CrackState state;
+};
+
+struct RunSeries {
+  std::vector<MirrorSample> mirror;
+  std::vector<EnergySample> energies;
+  std::vector<CrackSample> crack;
+};
+
+nlohmann::json mirror_json(const RunSeries& series, const GridShape& grid, int probe_a, int probe_b);
+// `persistence_radius`: a branch point counts from the first sample after which one lies
+// within this distance of it at every later sample.
+nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& options, double persistence_radius);
+nlohmann::json energies_json(const RunSeries& series);
+void write_series(H5File& file, const RunSeries& series);
+
+// Tip speed (m/s) from path lengths sampled at `times`: the increment per time, then a moving
+// average over a window of `smoothing` seconds centred on each sample.
+std::vector<double> tip_speed(const std::vector<double>& times, const std::vector<double>& path_length, double smoothing);
+
+}  // namespace brittle

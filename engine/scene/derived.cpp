@@ -1,0 +1,89 @@
+#include "scene/derived.hpp"
+
+#include "discretization/precrack.hpp"
+#include "discretization/stencil.hpp"
+#include "model/material.hpp"
+
+#include <cmath>
+
+namespace brittle {
+namespace {
+
+int scalar_bytes(ScalarKind kind) {
+  switch (kind) {
+    case ScalarKind::Float: return 4;
+    case ScalarKind::Double: return 8;
+    default: return 16;
+  }
+}
+
+}  // namespace
+
+double stable_time_step(const Scene& scene) {
+  const double dx = scene.grid.length / scene.grid.nx;
+  const double delta = scene.grid.horizon_factor * dx;
+  const double c = micromodulus<double>(scene.material.youngs_modulus, delta);
+  // Linearised PMB bond stiffness c / |xi| per unit volume of the partner, summed over a
+  // complete (interior) family: the stiffest node of the grid sets the bound.
+  double stiffness = 0;
+  for (const auto& o : search_order_stencil(scene.grid.horizon_factor))
+    stiffness += dx * dx * c / (dx * std::sqrt(double(o.di * o.di + o.dj * o.dj)));
+  return std::sqrt(2.0 * scene.material.density / stiffness);
+}
+
+std::int64_t step_of(double time, double time_step) { return std::llround(time / time_step); }
+
+Derived derive(const Scene& scene) {
+  Derived d;
+  const int nx = scene.grid.nx, ny = scene.grid.ny;
+  d.dx = scene.grid.length / nx;
+  d.delta = scene.grid.horizon_factor * d.dx;
+  d.plate_width = ny * d.dx;
+  d.volume = d.dx * d.dx;
+  d.micromodulus = micromodulus<double>(scene.material.youngs_modulus, d.delta);
+  d.critical_stretch = critical_stretch<double>(scene.material.fracture_energy, scene.material.youngs_modulus, d.delta);
+  d.body_force = scene.loading.traction / d.dx;
+  d.stable_time_step = stable_time_step(scene);
+  d.wave_speed = std::sqrt(scene.material.youngs_modulus / scene.material.density);
+  const auto stencil = search_order_stencil(scene.grid.horizon_factor);
+  d.stencil_size = int(stencil.size());
+  d.nodes = std::int64_t(nx) * ny;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      for (const auto& o : stencil) {
+        const int i2 = i + o.di, j2 = j + o.dj;
+        if (i2 < 0 || i2 >= nx || j2 < 0 || j2 >= ny) continue;
+        if (scene.precrack.enabled && bond_crosses_precrack(nx, ny, i, j, i2, j2)) {
+          ++d.precrack_bonds;
+          continue;
+        }
+        ++d.bonds;
+      }
+  d.precrack_bonds /= 2;  // seen from both ends
+  d.steps = step_of(scene.time.end, scene.numerics.time_step);
+  const std::int64_t s = scalar_bytes(scene.numerics.scalar);
+  // Per node: u, v, a (2 each), coordinates, body force, damage; per family entry the reference
+  // kernel keeps partner index, xi, |xi| and a state byte.
+  d.memory_bytes = d.nodes * (10 * s + 16) + d.bonds * (4 + 3 * s + 1);
+  return d;
+}
+
+nlohmann::json derived_json(const Derived& d) {
+  return {{"dx", d.dx},
+          {"delta", d.delta},
+          {"plate_width", d.plate_width},
+          {"node_volume", d.volume},
+          {"micromodulus", d.micromodulus},
+          {"critical_stretch", d.critical_stretch},
+          {"body_force", d.body_force},
+          {"stable_time_step", d.stable_time_step},
+          {"wave_speed", d.wave_speed},
+          {"stencil_size", d.stencil_size},
+          {"nodes", d.nodes},
+          {"bonds", d.bonds},
+          {"precrack_bonds", d.precrack_bonds},
+          {"steps", d.steps},
+          {"memory_bytes_estimate", d.memory_bytes}};
+}
+
+}  // namespace brittle

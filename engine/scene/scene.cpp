@@ -1,0 +1,313 @@
+#include "scene/scene.hpp"
+
+#include "core/errors.hpp"
+#include "discretization/stencil.hpp"
+#include "scene/derived.hpp"
+#include "scene/schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+
+std::string describe(const json& v) {
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return std::string(v.type_name()) + " " + s;
+}
+
+std::vector<std::string> known_paths() {
+  std::vector<std::string> out;
+  for (const auto& k : scene_schema()) out.push_back(k.path);
+  return out;
+}
+
+[[noreturn]] void unknown_key(const std::string& path) {
+  throw InputError(path, "unknown key; did you mean '" + nearest_key(path, known_paths()) + "'?");
+}
+
+bool is_section(const std::string& path) {
+  for (const auto& k : scene_schema())
+    if (k.path.rfind(path + ".", 0) == 0) return true;
+  return false;
+}
+
+// Every key in the document must be a schema key (leaf) or a section leading to one.
+void check_keys(const json& object, const std::string& prefix) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (find_key(path)) continue;
+    if (!is_section(path)) unknown_key(path);
+    if (!it.value().is_object())
+      throw InputError(path, "expected an object (a section of keys), got " + describe(it.value()));
+    check_keys(it.value(), path);
+  }
+}
+
+const json* lookup(const json& doc, const std::string& path) {
+  const json* node = &doc;
+  std::stringstream parts(path);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    if (!node->is_object()) return nullptr;
+    auto it = node->find(part);
+    if (it == node->end()) return nullptr;
+    node = &*it;
+  }
+  return node;
+}
+
+void check_number_range(const KeySpec& k, const std::string& where, double v) {
+  if (!std::isfinite(v)) throw InputError(where, "must be finite; allowed: " + k.allowed);
+  const bool low = k.has_min && (k.min_inclusive ? v < k.min : v <= k.min);
+  const bool high = k.has_max && (k.max_inclusive ? v > k.max : v >= k.max);
+  if (low || high) {
+    std::ostringstream msg;
+    msg << "got " << v << "; allowed: " << k.allowed;
+    throw InputError(where, msg.str());
+  }
+}
+
+// Type and range of one value against its schema row.
+void check_value(const KeySpec& k, const json& v) {
+  auto wrong = [&](const std::string& expected) {
+    throw InputError(k.path, "expected " + expected + ", got " + describe(v));
+  };
+  switch (k.kind) {
+    case ValueKind::Integer: {
+      if (!v.is_number()) wrong("an integer");
+      const double d = v.get<double>();
+      if (!std::isfinite(d) || d != std::floor(d)) wrong("an integer");
+      check_number_range(k, k.path, d);
+      break;
+    }
+    case ValueKind::Number:
+      if (!v.is_number()) wrong("a number");
+      check_number_range(k, k.path, v.get<double>());
+      break;
+    case ValueKind::Boolean:
+      if (!v.is_boolean()) wrong("true or false");
+      break;
+    case ValueKind::String:
+      if (!v.is_string()) wrong("a string");
+      break;
+    case ValueKind::Choice:
+      if (!v.is_string() || std::find(k.choices.begin(), k.choices.end(), v.get<std::string>()) == k.choices.end())
+        wrong(k.allowed);
+      break;
+    case ValueKind::NumberList:
+      if (!v.is_array()) wrong(k.allowed);
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string where = k.path + "[" + std::to_string(i) + "]";
+        if (!v[i].is_number()) throw InputError(where, "expected a number, got " + describe(v[i]));
+        check_number_range(k, where, v[i].get<double>());
+      }
+      break;
+    case ValueKind::ChoiceList:
+      if (!v.is_array()) wrong(k.allowed);
+      for (size_t i = 0; i < v.size(); ++i)
+        if (!v[i].is_string() ||
+            std::find(k.choices.begin(), k.choices.end(), v[i].get<std::string>()) == k.choices.end())
+          throw InputError(k.path + "[" + std::to_string(i) + "]", "expected one of the allowed fields, got " +
+                                                                       describe(v[i]) + "; allowed: " + k.allowed);
+      break;
+    case ValueKind::Point:
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) wrong(k.allowed);
+      for (int i = 0; i < 2; ++i)
+        if (!std::isfinite(v[i].get<double>())) wrong("finite coordinates");
+      break;
+  }
+}
+
+bool is_whole_steps(double time, double dt) {
+  const double steps = time / dt;
+  return std::abs(steps - std::round(steps)) <= 1e-6;
+}
+
+void check_time_grid(const std::string& where, double time, double dt) {
+  if (!is_whole_steps(time, dt)) {
+    std::ostringstream msg;
+    msg << "got " << time << " s, which is not a whole number of time steps (dt = " << dt << " s)";
+    throw InputError(where, msg.str());
+  }
+}
+
+void check_name(const std::string& name) {
+  if (name.empty()) throw InputError("name", "must not be empty");
+  if (name == "." || name == ".." || name.find("..") != std::string::npos)
+    throw InputError("name", "must not contain '..' (it names files in the output directory); got '" + name + "'");
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      throw InputError("name", "may use only letters, digits, '_', '-' and '.' (no path separators); got '" +
+                                   name + "'");
+}
+
+void check_on_plate(const std::string& key, const Point& p, const Scene& s) {
+  const double dx = s.grid.length / s.grid.nx;
+  const double half_x = 0.5 * s.grid.nx * dx, half_y = 0.5 * s.grid.ny * dx;
+  if (std::abs(p.x) > half_x || std::abs(p.y) > half_y) {
+    std::ostringstream msg;
+    msg << "point [" << p.x << ", " << p.y << "] is off the plate; allowed: |x| <= " << half_x
+        << " and |y| <= " << half_y << " m (symmetric frame, origin at the plate centre)";
+    throw InputError(key, msg.str());
+  }
+}
+
+// Checks that involve more than one key.
+void cross_validate(Scene& s, const json& doc) {
+  check_name(s.name);
+  if (s.grid.ny % 2 != 0)
+    throw InputError("grid.ny", "must be even so that no node lies on the crack line y = 0 (mirror pairs need "
+                                "it); got " + std::to_string(s.grid.ny));
+  const int r = stencil_radius(s.grid.horizon_factor);
+  const int min_nodes = 2 * r + 2;
+  if (s.grid.nx < min_nodes || s.grid.ny < min_nodes)
+    throw InputError(s.grid.nx < min_nodes ? "grid.nx" : "grid.ny",
+                     "must be at least 2 floor(m) + 2 = " + std::to_string(min_nodes) +
+                         " so that a complete family fits in the plate (m = grid.horizon_factor); got " +
+                         std::to_string(s.grid.nx < min_nodes ? s.grid.nx : s.grid.ny));
+
+  const double dt = s.numerics.time_step;
+  const double bound = stable_time_step(s);
+  if (dt > bound && !s.numerics.allow_unstable_time_step) {
+    std::ostringstream msg;
+    msg << "got " << dt << " s, above the Silling-Askari stability bound " << bound
+        << " s for this grid; allowed: (0, " << bound
+        << "], or set numerics.allow_unstable_time_step = true to run it anyway";
+    throw InputError("numerics.time_step", msg.str());
+  }
+
+  const bool end_given = lookup(doc, "time.end") != nullptr;
+  if (!end_given) {
+    if (s.outputs.snapshots.empty())
+      throw InputError("time.end", "required when outputs.snapshots is empty (nothing else says when to stop)");
+    s.time.end = *std::max_element(s.outputs.snapshots.begin(), s.outputs.snapshots.end());
+  }
+  check_time_grid("time.end", s.time.end, dt);
+  for (size_t i = 0; i < s.outputs.snapshots.size(); ++i) {
+    const std::string where = "outputs.snapshots[" + std::to_string(i) + "]";
+    const double t = s.outputs.snapshots[i];
+    if (t > s.time.end * (1 + 1e-12)) {
+      std::ostringstream msg;
+      msg << "got " << t << " s, after time.end = " << s.time.end << " s; allowed: (0, time.end]";
+      throw InputError(where, msg.str());
+    }
+    check_time_grid(where, t, dt);
+  }
+  std::sort(s.outputs.snapshots.begin(), s.outputs.snapshots.end());
+  s.outputs.snapshots.erase(std::unique(s.outputs.snapshots.begin(), s.outputs.snapshots.end()),
+                            s.outputs.snapshots.end());
+  check_time_grid("outputs.mirror_pair.every", s.outputs.mirror_pair.every, dt);
+  check_time_grid("outputs.crack.every", s.outputs.crack.every, dt);
+  if (s.outputs.energies.every > 0) check_time_grid("outputs.energies.every", s.outputs.energies.every, dt);
+  if (s.outputs.mirror_pair.enabled) {
+    check_on_plate("outputs.mirror_pair.a", s.outputs.mirror_pair.a, s);
+    check_on_plate("outputs.mirror_pair.b", s.outputs.mirror_pair.b, s);
+  }
+}
+
+void set_path(json& doc, const std::string& path, const json& value) {
+  json* node = &doc;
+  std::stringstream parts(path);
+  std::string part;
+  std::vector<std::string> pieces;
+  while (std::getline(parts, part, '.')) pieces.push_back(part);
+  for (size_t i = 0; i + 1 < pieces.size(); ++i) {
+    json& next = (*node)[pieces[i]];
+    if (next.is_null()) next = json::object();
+    if (!next.is_object()) throw InputError(path, "cannot set: '" + pieces[i] + "' is not a section in the scene");
+    node = &next;
+  }
+  (*node)[pieces.back()] = value;
+}
+
+}  // namespace
+
+bool Scene::wants_field(Field f) const {
+  return std::find(outputs.fields.begin(), outputs.fields.end(), f) != outputs.fields.end();
+}
+
+std::pair<std::string, std::string> parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", "expected KEY=VALUE (for example grid.nx=203), got '" + text + "'");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+LoadedScene load_scene_json(const json& document, const Overrides& overrides) {
+  if (!document.is_object()) throw InputError("scene", "expected a JSON object at the top level, got " + describe(document));
+  json doc = document;
+  for (const auto& [key, text] : overrides) {
+    if (!find_key(key)) unknown_key(key);
+    // VALUE is JSON if it parses as JSON (numbers, true/false, lists), otherwise a string,
+    // so `--set numerics.scalar=long double` and `--set grid.nx=203` both work unquoted.
+    json value = json::parse(text, nullptr, false);
+    if (value.is_discarded()) value = text;
+    set_path(doc, key, value);
+  }
+  check_keys(doc, "");
+
+  LoadedScene out;
+  out.resolved = json::object();
+  for (const auto& k : scene_schema()) {
+    const json* v = lookup(doc, k.path);
+    if (!v || v->is_null()) {
+      if (k.default_value.is_null()) {
+        if (k.path == "time.end") continue;  // optional: resolved by cross_validate
+        throw InputError(k.path, "required; allowed: " + k.allowed);
+      }
+      v = &k.default_value;
+    }
+    check_value(k, *v);
+    k.apply(out.scene, *v);
+    set_path(out.resolved, k.path, *v);
+  }
+  cross_validate(out.scene, doc);
+  set_path(out.resolved, "time.end", out.scene.time.end);
+  out.resolved["outputs"]["snapshots"] = out.scene.outputs.snapshots;
+  return out;
+}
+
+LoadedScene load_scene_file(const std::string& path, const Overrides& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("scene", "cannot read '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into a line and column a person can find.
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; column = 1; } else ++column;
+    }
+    throw InputError("scene", "malformed JSON in '" + path + "' at line " + std::to_string(line) + ", column " +
+                                  std::to_string(column) + ": " + e.what());
+  }
+  return load_scene_json(doc, overrides);
+}
+
+const char* frame_name(Frame f) { return f == Frame::Symmetric ? "symmetric" : "biased"; }
+const char* order_name(FamilyOrder o) { return o == FamilyOrder::Search ? "search" : "mirrored"; }
+const char* fracture_model_name(FractureModel m) {
+  return m == FractureModel::None ? "none" : m == FractureModel::Constant ? "constant" : "damage_dependent";
+}
+const char* kernel_name(KernelKind k) { return k == KernelKind::Reference ? "reference" : "fast"; }
+const char* field_name(Field f) {
+  switch (f) {
+    case Field::Damage: return "damage";
+    case Field::Displacement: return "displacement";
+    case Field::Velocity: return "velocity";
+    case Field::EnergyDensity: return "energy_density";
+  }
+  return "?";
+}
+
+}  // namespace brittle

@@ -1,0 +1,115 @@
+#pragma once
+// A scene: what to simulate, in SI units, after parsing and validation. Every value here has
+// passed the schema (scene/schema.cpp); nothing downstream re-checks user input.
+#include "core/scalar.hpp"
+#include "core/summation.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace brittle {
+
+enum class Frame { Symmetric, Biased };
+enum class FamilyOrder { Search, Mirrored };
+enum class FractureModel { None, Constant, DamageDependent };
+enum class KernelKind { Reference, Fast };
+enum class Field { Damage, Displacement, Velocity, EnergyDensity };
+
+struct Point {
+  double x = 0;
+  double y = 0;
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+
+  struct Material {
+    double density = 0;          // kg/m^3
+    double youngs_modulus = 0;   // Pa
+    double fracture_energy = 0;  // J/m^2
+  } material;
+
+  struct Grid {
+    int nx = 0;
+    int ny = 0;
+    double length = 0;           // plate length along x, m; dx = length / nx
+    Frame frame = Frame::Symmetric;
+    double horizon_factor = 0;   // m: delta = m * dx
+  } grid;
+
+  struct Precrack {
+    bool enabled = true;
+    bool counts_as_damage = false;  // count the never-created pre-crack bonds in D's denominator
+  } precrack;
+
+  struct Loading {
+    double traction = 0;         // Pa, on the top (+y) and bottom (-y) node rows
+  } loading;
+
+  struct Fracture {
+    FractureModel model = FractureModel::Constant;
+    bool break_before_force = false;
+    double alpha = 0, beta = 0, gamma = 1;  // eq. 11 of the paper
+  } fracture;
+
+  struct Numerics {
+    ScalarKind scalar = ScalarKind::Double;
+    FamilyOrder order = FamilyOrder::Search;
+    AccumulatorKind accumulator = AccumulatorKind::Plain;
+    KernelKind kernel = KernelKind::Fast;
+    double time_step = 0;                   // s
+    bool allow_unstable_time_step = false;  // explicit override of the stability check
+  } numerics;
+
+  struct Time {
+    double end = 0;  // s; the scene's time.end, or the last time an output needs
+  } time;
+
+  struct Outputs {
+    std::vector<double> snapshots;  // s
+    std::vector<Field> fields;      // written at every snapshot
+    struct MirrorPair {
+      bool enabled = true;
+      Point a, b;                   // m, symmetric frame
+      double every = 0;             // s
+    } mirror_pair;
+    struct Energies {
+      double every = 0;             // s; 0 = not computed
+    } energies;
+    struct Crack {
+      double damage_threshold = 0;  // nodes with D >= this form the crack
+      double every = 0;             // s; tip sampling interval
+      double smoothing = 0;         // s; window of the tip-speed moving average
+      double min_branch_length = 0; // m; shorter side branches are attempts, not lasting branches
+    } crack;
+  } outputs;
+
+  bool has_fracture() const { return fracture.model != FractureModel::None; }
+  bool wants_field(Field f) const;
+};
+
+// Parsed scene plus the fully resolved JSON (every key, defaults filled in) it came from.
+struct LoadedScene {
+  Scene scene;
+  nlohmann::json resolved;
+};
+
+// `KEY=VALUE` overrides from the command line, applied before validation.
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+LoadedScene load_scene_file(const std::string& path, const Overrides& overrides);
+LoadedScene load_scene_json(const nlohmann::json& document, const Overrides& overrides);
+// Parses "KEY=VALUE" (the form --set takes); throws InputError if it has no '='.
+std::pair<std::string, std::string> parse_override(const std::string& text);
+
+const char* frame_name(Frame f);
+const char* order_name(FamilyOrder o);
+const char* fracture_model_name(FractureModel m);
+const char* kernel_name(KernelKind k);
+const char* field_name(Field f);
+
+}  // namespace brittle

@@ -1,0 +1,292 @@
+#include "scene/schema.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+
+// Small builders so the table below reads as one row per key.
+KeySpec number(std::string path, json def, double lo, bool lo_incl, double hi, bool hi_incl,
+               std::string doc, std::function<void(Scene&, double)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::Number;
+  k.default_value = std::move(def);
+  k.min = lo; k.min_inclusive = lo_incl; k.has_min = true;
+  k.max = hi; k.max_inclusive = hi_incl; k.has_max = std::isfinite(hi);
+  std::ostringstream allowed;
+  allowed << "a number " << (lo_incl ? ">= " : "> ") << lo;
+  if (k.has_max) allowed << " and " << (hi_incl ? "<= " : "< ") << hi;
+  k.allowed = allowed.str();
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<double>()); };
+  return k;
+}
+
+KeySpec integer(std::string path, json def, long lo, long hi, std::string doc,
+                std::function<void(Scene&, int)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::Integer;
+  k.default_value = std::move(def);
+  k.min = double(lo); k.has_min = true;
+  k.max = double(hi); k.has_max = true;
+  k.allowed = "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<int>()); };
+  return k;
+}
+
+KeySpec boolean(std::string path, bool def, std::string doc, std::function<void(Scene&, bool)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::Boolean;
+  k.default_value = def;
+  k.allowed = "true or false";
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<bool>()); };
+  return k;
+}
+
+KeySpec text(std::string path, json def, std::string doc, std::function<void(Scene&, const std::string&)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::String;
+  k.default_value = std::move(def);
+  k.allowed = "a string";
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<std::string>()); };
+  return k;
+}
+
+std::string join_choices(const std::vector<std::string>& choices) {
+  std::string out;
+  for (size_t i = 0; i < choices.size(); ++i) out += (i ? "|" : "") + choices[i];
+  return out;
+}
+
+KeySpec choice(std::string path, std::string def, std::vector<std::string> choices, std::string doc,
+               std::function<void(Scene&, const std::string&)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::Choice;
+  k.default_value = std::move(def);
+  k.allowed = "one of " + join_choices(choices);
+  k.choices = std::move(choices);
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<std::string>()); };
+  return k;
+}
+
+KeySpec number_list(std::string path, json def, std::string doc,
+                    std::function<void(Scene&, const std::vector<double>&)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::NumberList;
+  k.default_value = std::move(def);
+  k.min = 0; k.min_inclusive = false; k.has_min = true;
+  k.allowed = "a list of numbers > 0";
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, v.get<std::vector<double>>()); };
+  return k;
+}
+
+KeySpec point(std::string path, json def, std::string doc, std::function<void(Scene&, Point)> set) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::Point;
+  k.default_value = std::move(def);
+  k.allowed = "a point [x, y] in metres (symmetric frame: origin at the plate centre)";
+  k.doc = std::move(doc);
+  k.apply = [set](Scene& s, const json& v) { set(s, Point{v.at(0).get<double>(), v.at(1).get<double>()}); };
+  return k;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<KeySpec> build_schema() {
+  std::vector<KeySpec> t;
+  t.push_back(text("name", nullptr, "run name: output files are NAME.h5, NAME.summary.json, NAME.xmf",
+                   [](Scene& s, const std::string& v) { s.name = v; }));
+  t.push_back(text("description", "", "free text, copied into the outputs",
+                   [](Scene& s, const std::string& v) { s.description = v; }));
+
+  t.push_back(number("material.density", 2235.0, 0, false, kInf, false, "mass density rho, kg/m^3 (Duran 50: 2235)",
+                     [](Scene& s, double v) { s.material.density = v; }));
+  t.push_back(number("material.youngs_modulus", 65e9, 0, false, kInf, false, "Young's modulus E, Pa (Duran 50: 65 GPa)",
+                     [](Scene& s, double v) { s.material.youngs_modulus = v; }));
+  t.push_back(number("material.fracture_energy", 204.0, 0, false, kInf, false, "fracture energy G0, J/m^2 (Duran 50: 204)",
+                     [](Scene& s, double v) { s.material.fracture_energy = v; }));
+
+  t.push_back(integer("grid.nx", 404, 4, 100000, "nodes along x (coarse 203, medium 404, fine 803)",
+                      [](Scene& s, int v) { s.grid.nx = v; }));
+  t.push_back(integer("grid.ny", 162, 4, 100000, "nodes along y, even (coarse 82, medium 162, fine 322)",
+                      [](Scene& s, int v) { s.grid.ny = v; }));
+  t.push_back(number("grid.length", 0.1, 0, false, kInf, false, "plate length L along x, m; dx = L / nx",
+                     [](Scene& s, double v) { s.grid.length = v; }));
+  t.push_back(choice("grid.frame", "symmetric", {"symmetric", "biased"},
+                     "symmetric: origin at the plate centre; biased: origin at the lower-left corner",
+                     [](Scene& s, const std::string& v) { s.grid.frame = v == "biased" ? Frame::Biased : Frame::Symmetric; }));
+  t.push_back(number("grid.horizon_factor", 4.01, 1.0, true, 8.0, true, "m: horizon delta = m dx",
+                     [](Scene& s, double v) { s.grid.horizon_factor = v; }));
+
+  t.push_back(boolean("precrack.enabled", true, "cut every bond crossing y = 0 at x <= 0 (left edge to plate centre)",
+                      [](Scene& s, bool v) { s.precrack.enabled = v; }));
+  t.push_back(boolean("precrack.counts_as_damage", false,
+                      "count the never-created pre-crack bonds as broken in the damage index",
+                      [](Scene& s, bool v) { s.precrack.counts_as_damage = v; }));
+
+  t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
+                     "sudden constant traction sigma on the top and bottom rows, Pa (body force +-sigma/dx)",
+                     [](Scene& s, double v) { s.loading.traction = v; }));
+
+  t.push_back(choice("fracture.model", "constant", {"none", "constant", "damage_dependent"},
+                     "none: elastic only; constant: s_crit = s0; damage_dependent: eq. 11",
+                     [](Scene& s, const std::string& v) {
+                       s.fracture.model = v == "none" ? FractureModel::None
+                                          : v == "constant" ? FractureModel::Constant
+                                                            : FractureModel::DamageDependent;
+                     }));
+  t.push_back(boolean("fracture.break_before_force", false,
+                      "false: a bond over s_crit still pulls in that force evaluation; true: it is dropped at once",
+                      [](Scene& s, bool v) { s.fracture.break_before_force = v; }));
+  t.push_back(number("fracture.alpha", 0.2, 0, true, 1, false, "eq. 11 alpha (damage above which s_crit grows)",
+                     [](Scene& s, double v) { s.fracture.alpha = v; }));
+  t.push_back(number("fracture.beta", 0.2, 0, true, kInf, false, "eq. 11 beta",
+                     [](Scene& s, double v) { s.fracture.beta = v; }));
+  t.push_back(number("fracture.gamma", 1.4, 1, true, kInf, false, "eq. 11 gamma (cap of s_crit / s0)",
+                     [](Scene& s, double v) { s.fracture.gamma = v; }));
+
+  t.push_back(choice("numerics.scalar", "double", {"float", "double", "long double", "float128"},
+                     "arithmetic of the whole run",
+                     [](Scene& s, const std::string& v) { parse_scalar(v, s.numerics.scalar); }));
+  t.push_back(choice("numerics.order", "search", {"search", "mirrored"},
+                     "family order: search (paper Fig. 3) or mirrored below the crack line",
+                     [](Scene& s, const std::string& v) {
+                       s.numerics.order = v == "mirrored" ? FamilyOrder::Mirrored : FamilyOrder::Search;
+                     }));
+  t.push_back(choice("numerics.accumulator", "plain", {"plain", "kahan"},
+                     "force sums: plain += or compensated (Neumaier)",
+                     [](Scene& s, const std::string& v) { parse_accumulator(v, s.numerics.accumulator); }));
+  t.push_back(choice("numerics.kernel", "reference", {"fast", "reference"},
+                     "bond loop: fast (stencil kernel) or reference (straightforward gather); same bits",
+                     [](Scene& s, const std::string& v) {
+                       s.numerics.kernel = v == "reference" ? KernelKind::Reference : KernelKind::Fast;
+                     }));
+  t.push_back(number("numerics.time_step", 25e-9, 0, false, kInf, false, "time step dt, s (paper: 25 ns)",
+                     [](Scene& s, double v) { s.numerics.time_step = v; }));
+  t.push_back(boolean("numerics.allow_unstable_time_step", false,
+                      "accept a time step above the Silling-Askari stability bound",
+                      [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
+
+  t.push_back(number("time.end", nullptr, 0, false, kInf, false,
+                     "end time, s; if absent, the last snapshot time",
+                     [](Scene& s, double v) { s.time.end = v; }));
+
+  t.push_back(number_list("outputs.snapshots", json::array(), "times of field snapshots, s",
+                          [](Scene& s, const std::vector<double>& v) { s.outputs.snapshots = v; }));
+  {
+    KeySpec k;
+    k.path = "outputs.fields";
+    k.kind = ValueKind::ChoiceList;
+    k.default_value = json::array({"damage", "displacement"});
+    k.choices = {"damage", "displacement", "velocity", "energy_density"};
+    k.allowed = "a list of " + join_choices(k.choices);
+    k.doc = "fields written at every snapshot (energy_density: eq. 7's W_i, costs one bond pass)";
+    k.apply = [](Scene& s, const json& v) {
+      s.outputs.fields.clear();
+      for (const auto& f : v) {
+        const auto name = f.get<std::string>();
+        s.outputs.fields.push_back(name == "damage"         ? Field::Damage
+                                   : name == "displacement" ? Field::Displacement
+                                   : name == "velocity"     ? Field::Velocity
+                                                            : Field::EnergyDensity);
+      }
+    };
+    t.push_back(k);
+  }
+  t.push_back(boolean("outputs.mirror_pair.enabled", true, "record the mirror-pair probe (Table 1)",
+                      [](Scene& s, bool v) { s.outputs.mirror_pair.enabled = v; }));
+  t.push_back(point("outputs.mirror_pair.a", json::array({0.03, 0.01}), "probe node a: nearest node to this point",
+                    [](Scene& s, Point p) { s.outputs.mirror_pair.a = p; }));
+  t.push_back(point("outputs.mirror_pair.b", json::array({0.03, -0.01}), "probe node b: nearest node to this point",
+                    [](Scene& s, Point p) { s.outputs.mirror_pair.b = p; }));
+  t.push_back(number("outputs.mirror_pair.every", 0.5e-6, 0, false, kInf, false,
+                     "probe sampling interval, s (5, 10, 30, 40 us are always sampled)",
+                     [](Scene& s, double v) { s.outputs.mirror_pair.every = v; }));
+  t.push_back(number("outputs.energies.every", 0.0, 0, true, kInf, false,
+                     "energy sampling interval, s; 0 = energies not computed",
+                     [](Scene& s, double v) { s.outputs.energies.every = v; }));
+  t.push_back(number("outputs.crack.damage_threshold", 0.35, 0, false, 1, true, "nodes with D >= this form the crack",
+                     [](Scene& s, double v) { s.outputs.crack.damage_threshold = v; }));
+  t.push_back(number("outputs.crack.every", 0.5e-6, 0, false, kInf, false, "crack-tip sampling interval, s",
+                     [](Scene& s, double v) { s.outputs.crack.every = v; }));
+  t.push_back(number("outputs.crack.smoothing", 1e-6, 0, true, kInf, false, "tip-speed moving-average window, s",
+                     [](Scene& s, double v) { s.outputs.crack.smoothing = v; }));
+  t.push_back(number("outputs.crack.min_branch_length", 0.004, 0, false, kInf, false,
+                     "a side branch shorter than this (m) is an arrested attempt, not a lasting branch",
+                     [](Scene& s, double v) { s.outputs.crack.min_branch_length = v; }));
+  return t;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string last_segment(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& scene_schema() {
+  static const std::vector<KeySpec> schema = build_schema();
+  return schema;
+}
+
+const KeySpec* find_key(const std::string& path) {
+  for (const auto& k : scene_schema())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string nearest_key(const std::string& path, const std::vector<std::string>& known) {
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const auto& candidate : known) {
+    // A misspelt leaf under the right section ("grid.nz") and a leaf in the wrong section
+    // ("nx") should both find their key: take the better of the two distances.
+    const size_t d = std::min(edit_distance(path, candidate),
+                              edit_distance(last_segment(path), last_segment(candidate)) + 1);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+std::string schema_markdown() {
+  std::ostringstream out;
+  out << "| key | default | allowed | meaning |\n|---|---|---|---|\n";
+  for (const auto& k : scene_schema()) {
+    out << "| `" << k.path << "` | " << (k.default_value.is_null() ? "required" : "`" + k.default_value.dump() + "`")
+        << " | " << k.allowed << " | " << k.doc << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace brittle
