@@ -1,0 +1,13 @@
+# One GoogleTest binary; every TEST is its own ctest entry (gtest_discover_tests), so
+# `ctest -j` spreads them over the cores. Sources mirror engine/: tests/<dir>/test_<file>.cpp.
+include(GoogleTest)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+list(FILTER TEST_SOURCES EXCLUDE REGEX "/fuzz/")
+add_executable(brittle_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+target_include_directories(brittle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brittle_tests PRIVATE brittle_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(brittle_tests PRIVATE
+  BRITTLE_BIN="$<TARGET_FILE:brittle>"
+  BRITTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(brittle_tests brittle)
+gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the tests: small scenes, the brittle binary, temporary directories.
+#include "scene/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace brittle::test {
+
+// The benchmark's material and loading (BENCHMARK.md) on a small grid; override what a test needs.
+nlohmann::json small_scene(int nx = 41, int ny = 16, const std::string& name = "small");
+LoadedScene load(const nlohmann::json& scene, const Overrides& overrides = {});
+
+// A fresh empty directory under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+struct CommandResult {
+  int status = 0;         // exit status
+  std::string output;     // stdout and stderr together
+};
+// Runs `brittle ARGS` with a shell; ARGS is passed as written.
+CommandResult run_brittle(const std::string& args);
+
+std::string write_json(const TempDir& dir, const std::string& name, const nlohmann::json& value);
+
+// Files in a directory (recursively), names only, sorted.
+std::vector<std::string> list_files(const std::string& dir);
+
+}  // namespace brittle::test
