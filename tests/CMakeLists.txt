@@ -10,4 +10,7 @@ target_compile_definitions(brittle_tests PRIVATE
   BRITTLE_BIN="$<TARGET_FILE:brittle>"
   BRITTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(brittle_tests brittle)
-gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# ctest -j runs tests side by side: one OpenMP thread each unless a test asks for more
+# (the determinism tests set two), and threads that wait sleep instead of spinning.
+gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")

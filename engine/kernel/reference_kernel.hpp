@@ -3,6 +3,7 @@
 // bond end, everything stored per entry. It is the definition of the arithmetic; the fast
 // kernel must reproduce its bits, and tests compare the two.
 #include "discretization/family.hpp"
+#include "core/parallel.hpp"
 #include "kernel/force_kernel.hpp"
 
 #include <omp.h>
@@ -53,7 +54,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     out.assign(n_nodes, Wide<S>(0));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
@@ -96,7 +97,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   // frozen for the whole force evaluation (LAMMPS's s0_new idea), so loop order cannot matter.
   void update_node_critical_stretch() {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
     for (std::int64_t n = 0; n < n_nodes; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
   }
 
@@ -116,7 +117,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     const S c_volume = law_.c_volume, density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.break_before_force;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Acc fx, fy;
       std::int32_t broke = 0;

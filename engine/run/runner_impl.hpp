@@ -7,6 +7,7 @@
 #include "io/progress.hpp"
 #include "io/provenance.hpp"
 #include "io/sha256.hpp"
+#include "io/state_hash.hpp"
 #include "io/xdmf.hpp"
 #include "observers/crack_tracker.hpp"
 #include "observers/energies.hpp"
@@ -24,16 +25,6 @@
 #include <set>
 
 namespace brittle {
-
-// Bytes of the final state: u, v (value bytes only, no padding) and the canonical bond bits.
-template <class S> std::string state_sha256(const State<S>& st, const ForceKernel<S>& kernel) {
-  std::vector<std::uint8_t> bytes;
-  bytes.reserve(size_t(st.nodes()) * 4 * sizeof(S));
-  for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
-    for (const S& v : *field) append_value_bytes(bytes, v);
-  kernel.append_bond_state(bytes);
-  return sha256_hex(bytes);
-}
 
 template <class S> bool state_is_finite(const State<S>& st) {
   for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
@@ -117,15 +108,15 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   for (double t : out.snapshots) snapshot_steps.insert(step_of(t, dt));
   std::set<std::int64_t> mirror_steps;
   if (out.mirror_pair.enabled) {
-    const std::int64_t every = step_of(out.mirror_pair.every, dt);
+    const std::int64_t every = steps_between(out.mirror_pair.every, dt);
     for (std::int64_t s = every; s <= total_steps; s += every) mirror_steps.insert(s);
     for (double t : {5e-6, 10e-6, 30e-6, 40e-6}) {  // Table 1's times, whatever the interval
       const std::int64_t s = step_of(t, dt);
       if (s <= total_steps && std::abs(s * dt - t) < 1e-6 * dt) mirror_steps.insert(s);
     }
   }
-  const std::int64_t crack_every = scene.has_fracture() ? step_of(out.crack.every, dt) : 0;
-  const std::int64_t energy_every = out.energies.every > 0 ? step_of(out.energies.every, dt) : 0;
+  const std::int64_t crack_every = scene.has_fracture() ? steps_between(out.crack.every, dt) : 0;
+  const std::int64_t energy_every = out.energies.every > 0 ? steps_between(out.energies.every, dt) : 0;
   const int probe_a = g.nearest(out.mirror_pair.a), probe_b = g.nearest(out.mirror_pair.b);
   CrackOptions crack_options{out.crack.damage_threshold, out.crack.min_branch_length, derived.delta};
 

@@ -4,6 +4,7 @@
 #include "discretization/stencil.hpp"
 #include "model/material.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace brittle {
@@ -32,6 +33,10 @@ double stable_time_step(const Scene& scene) {
 }
 
 std::int64_t step_of(double time, double time_step) { return std::llround(time / time_step); }
+
+std::int64_t steps_between(double interval, double time_step) {
+  return std::max<std::int64_t>(1, std::int64_t(std::floor(interval / time_step * (1 + 1e-9))));
+}
 
 Derived derive(const Scene& scene) {
   Derived d;

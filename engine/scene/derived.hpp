@@ -33,6 +33,8 @@ double stable_time_step(const Scene& scene);
 
 // Time (s) -> step index; the schema guarantees it is a whole number of steps.
 std::int64_t step_of(double time, double time_step);
+// A sampling interval (s) -> steps between samples: at least one step, never longer than asked.
+std::int64_t steps_between(double interval, double time_step);
 
 nlohmann::json derived_json(const Derived& d);
 

@@ -202,9 +202,6 @@ void cross_validate(Scene& s, const json& doc) {
   std::sort(s.outputs.snapshots.begin(), s.outputs.snapshots.end());
   s.outputs.snapshots.erase(std::unique(s.outputs.snapshots.begin(), s.outputs.snapshots.end()),
                             s.outputs.snapshots.end());
-  check_time_grid("outputs.mirror_pair.every", s.outputs.mirror_pair.every, dt);
-  check_time_grid("outputs.crack.every", s.outputs.crack.every, dt);
-  if (s.outputs.energies.every > 0) check_time_grid("outputs.energies.every", s.outputs.energies.every, dt);
   if (s.outputs.mirror_pair.enabled) {
     check_on_plate("outputs.mirror_pair.a", s.outputs.mirror_pair.a, s);
     check_on_plate("outputs.mirror_pair.b", s.outputs.mirror_pair.b, s);

@@ -264,9 +264,13 @@ const KeySpec* find_key(const std::string& path) {
 }
 
 std::string nearest_key(const std::string& path, const std::vector<std::string>& known) {
+  // Sections ("material", "outputs.crack") are candidates too, for a misspelt section name.
+  std::vector<std::string> candidates = known;
+  for (const auto& k : known)
+    for (auto dot = k.find('.'); dot != std::string::npos; dot = k.find('.', dot + 1)) candidates.push_back(k.substr(0, dot));
   std::string best;
   size_t best_distance = std::numeric_limits<size_t>::max();
-  for (const auto& candidate : known) {
+  for (const auto& candidate : candidates) {
     // A misspelt leaf under the right section ("grid.nz") and a leaf in the wrong section
     // ("nx") should both find their key: take the better of the two distances.
     const size_t d = std::min(edit_distance(path, candidate),

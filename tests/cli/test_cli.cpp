@@ -1,0 +1,126 @@
+// The `brittle` command: help, version, check, and one clear error (exit status 2, no output
+// files) for every class of bad input.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+using namespace brittle;
+using nlohmann::json;
+
+struct BadInput {
+  const char* what;
+  json scene;              // written to scene.json (null: use `raw` instead)
+  std::string raw;         // scene text when `scene` is null
+  std::string extra_args;  // appended to `run scene.json --out DIR`
+  std::string message;     // must appear in the error
+};
+
+std::vector<BadInput> bad_inputs() {
+  auto with = [](const char* path, json value) {
+    json s = test::small_scene(41, 16, "bad");
+    json::json_pointer p(path);
+    s[p] = value;
+    return s;
+  };
+  json no_name = test::small_scene();
+  no_name.erase("name");
+  return {
+      {"malformed JSON", nullptr, "{\"name\": \"x\",\n \"grid\": {\"nx\": 40,,}}", "", "malformed JSON"},
+      {"unknown key", with("/grid/nz", 3), "", "", "did you mean 'grid.nx'"},
+      {"wrong type", with("/grid/nx", "forty"), "", "", "grid.nx: expected an integer"},
+      {"non-finite value", test::small_scene(41, 16, "bad"), "", "--set material.density=1e999", "material.density: expected a number"},
+      {"zero value", with("/material/youngs_modulus", 0), "", "", "material.youngs_modulus: got 0; allowed: a number > 0"},
+      {"negative value", with("/material/density", -2235), "", "", "material.density: got -2235; allowed: a number > 0"},
+      {"odd ny", test::small_scene(41, 17, "bad"), "", "", "grid.ny: must be even"},
+      {"probe off the plate", with("/outputs/mirror_pair/b", {0.03, -0.3}), "", "", "outputs.mirror_pair.b: point"},
+      {"snapshot after the end", with("/outputs/snapshots", {1e-3}), "", "", "after time.end"},
+      {"unstable time step", with("/numerics/time_step", 1e-6), "", "--set time.end=1e-5", "stability bound"},
+      {"missing required key", no_name, "", "", "name: required"},
+      {"name with a path separator", with("/name", "../escape"), "", "", "name: must not contain '..'"},
+      {"override without '='", test::small_scene(41, 16, "bad"), "", "--set grid.nx", "expected KEY=VALUE"},
+      {"unknown override key", test::small_scene(41, 16, "bad"), "", "--set grid.frmae=biased", "did you mean 'grid.frame'"},
+      {"unwritable output directory", test::small_scene(41, 16, "bad"), "", "--out /proc/brittle-cannot-write-here",
+       "cannot create output directory"},
+  };
+}
+
+TEST(Cli, EveryBadInputExitsTwoWithItsMessageAndWritesNothing) {
+  for (const auto& bad : bad_inputs()) {
+    test::TempDir dir;
+    const std::string scene_path = dir.file("scene.json");
+    if (bad.scene.is_null()) std::ofstream(scene_path) << bad.raw;
+    else std::ofstream(scene_path) << bad.scene.dump(2);
+    const std::string out = dir.file("out");
+    for (const char* command : {"run", "check"}) {
+      std::string args = std::string(command) + " " + scene_path + " " + bad.extra_args;
+      if (std::string(command) == "run" && bad.extra_args.find("--out") == std::string::npos) args += " --out " + out;
+      const auto r = test::run_brittle(args);
+      if (std::string(command) == "check" && bad.extra_args.find("--out") != std::string::npos) continue;  // run-only
+      EXPECT_EQ(r.status, 2) << bad.what << " (" << command << "): " << r.output;
+      EXPECT_NE(r.output.find(bad.message), std::string::npos) << bad.what << " (" << command << "): " << r.output;
+      EXPECT_EQ(r.output.find("\n", r.output.find("error")), r.output.size() - 1) << "one line: " << r.output;
+      EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"}) << bad.what;
+    }
+  }
+}
+
+TEST(Cli, MissingSceneFile) {
+  const auto r = test::run_brittle("check /nonexistent/scene.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("cannot read"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ExistingOutputsNeedForce) {
+  test::TempDir dir;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "twice"));
+  ASSERT_EQ(test::run_brittle("run " + scene + " --quiet --out " + dir.file("out")).status, 0);
+  const auto before = test::list_files(dir.path());
+  const auto r = test::run_brittle("run " + scene + " --quiet --out " + dir.file("out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(test::list_files(dir.path()), before);
+  EXPECT_EQ(test::run_brittle("run " + scene + " --quiet --force --out " + dir.file("out")).status, 0);
+}
+
+TEST(Cli, HelpAndVersion) {
+  const auto help = test::run_brittle("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* word : {"run", "check", "keys"}) EXPECT_NE(help.output.find(word), std::string::npos) << help.output;
+  const auto run_help = test::run_brittle("run --help");
+  EXPECT_EQ(run_help.status, 0);
+  for (const char* word : {"--out", "--threads", "--set", "--quiet"}) EXPECT_NE(run_help.output.find(word), std::string::npos);
+  const auto version = test::run_brittle("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.output.find("commit"), std::string::npos) << version.output;
+  EXPECT_NE(version.output.find("dirty"), std::string::npos) << version.output;
+}
+
+TEST(Cli, CheckPrintsDerivedQuantities) {
+  const auto r = test::run_brittle("check " + std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/fig4a.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const char* word : {"dx = 0.000247525", "delta = 0.000992574", "s0 = 2.101167e-03", "stable bound", "3080216",
+                           "1840 steps", "MiB"})
+    EXPECT_NE(r.output.find(word), std::string::npos) << word << "\n" << r.output;
+}
+
+TEST(Cli, EveryStudySceneIsValid) {
+  for (const char* name : {"table1", "fig4a", "fig4b", "fig4c", "fig7a", "fig7b", "fig7c", "fig9a", "fig9b", "fig9c", "fig9d",
+                           "fig10", "fig11"}) {
+    const auto r = test::run_brittle("check " + std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/" + name + ".json");
+    EXPECT_EQ(r.status, 0) << name << ": " << r.output;
+  }
+}
+
+TEST(Cli, RunShowsAOneLineResult) {
+  test::TempDir dir;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "line"));
+  const auto r = test::run_brittle("run " + scene + " --out " + dir.file("out") + " --set time.end=5e-7");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("ns per bond update"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,48 @@
+// The four arithmetics are what their names say on this platform.
+#include "core/scalar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using brittle::float128;
+
+TEST(Scalar, MantissaBits) {
+  EXPECT_EQ(std::numeric_limits<float>::digits, 24);   // IEEE binary32
+  EXPECT_EQ(std::numeric_limits<double>::digits, 53);  // IEEE binary64
+  EXPECT_EQ(std::numeric_limits<float128>::digits, 113);  // IEEE binary128 (libquadmath)
+  EXPECT_EQ(brittle::ScalarTraits<float128>::mantissa_bits, std::numeric_limits<float128>::digits);
+}
+
+TEST(Scalar, LongDoubleIsX87Extended) {
+#if defined(__x86_64__) || defined(__i386__)
+  // x86: the 80-bit extended format, 64-bit mantissa with explicit integer bit.
+  EXPECT_EQ(std::numeric_limits<long double>::digits, 64);
+  EXPECT_EQ(brittle::ScalarTraits<long double>::mantissa_bits, 64);
+#else
+  GTEST_SKIP() << "long double is not the x87 extended format on this platform; its mantissa has "
+               << std::numeric_limits<long double>::digits << " bits";
+#endif
+}
+
+TEST(Scalar, LongDoubleArithmeticUsesAllBits) {
+  // 1 + 2^-63 is representable with a 64-bit mantissa and not with 53.
+  volatile long double one = 1.0L;
+  const long double x = one + std::numeric_limits<long double>::epsilon();
+  EXPECT_GT(x, one);
+  EXPECT_EQ(std::numeric_limits<long double>::epsilon(), 0x1p-63L);
+}
+
+TEST(Scalar, ValueBytesExcludeLongDoublePadding) {
+  // Two long doubles with the same value but different padding bytes hash the same.
+  long double a = 1.5L, b;
+  unsigned char raw[sizeof(long double)];
+  std::memcpy(raw, &a, sizeof raw);
+  for (size_t i = brittle::ScalarTraits<long double>::significant_bytes; i < sizeof raw; ++i) raw[i] = 0xAB;
+  std::memcpy(&b, raw, sizeof raw);
+  std::vector<std::uint8_t> ba, bb;
+  brittle::append_value_bytes(ba, a);
+  brittle::append_value_bytes(bb, b);
+  EXPECT_EQ(ba, bb);
+  EXPECT_EQ(ba.size(), 10u);
+}

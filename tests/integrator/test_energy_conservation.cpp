@@ -1,0 +1,79 @@
+// No fracture, 10^4 Velocity-Verlet steps: total energy (kinetic + elastic - work of the loads)
+// is conserved to a bound derived for each scalar type.
+//
+// The bound. For a linear system M a = -K y (y = u - u_static) velocity Verlet conserves exactly
+// the modified energy  E~ = E - (h^2/8) sum_i m_i |a_i|^2  (the shadow energy of the harmonic
+// map; check: v^2/2 + w^2 x^2/2 - F x - h^2 a^2/8 is invariant under one step). Hence
+//   (1) |E(t) - E(0)| <= (h^2/8) max_t sum_i m_i |a_i|^2          (truncation, every type), and
+//   (2) E~ drifts only by round-off and by the PMB law's geometric nonlinearity.
+// Round-off: each step rounds every u and v update (relative error <= eps = machine epsilon),
+// changing the energy by at most ~ eps (2 KE + |b.u|) per step; summed over N steps with
+// independent signs this grows like eps sqrt(N) E_scale, and we allow 10x that. The
+// nonlinearity: the PMB force deviates from its linearisation by O(s) relative, s ~ sigma / E
+// here, so E~'s residual is ~ s times the truncation term; we allow 10 sigma / E of it.
+// Measured (30 x 12 grid, before the grid was reduced for speed): |E - E0| / W = 2.2e-7 in double, long double and float128 (pure
+// truncation), 1.5e-6 in float (round-off on top); |E~ - E~0| / W = 3.7e-10 in the three wide
+// types (the nonlinearity), 1.3e-6 in float.
+#include "core/summation.hpp"
+#include "observers/energies.hpp"
+#include "run/engine.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace brittle;
+
+template <class S> class EnergyConservation : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double, long double, float128>;
+TYPED_TEST_SUITE(EnergyConservation, Scalars);
+
+template <class S> double acceleration_term(const Engine<S, PlainSum<S>>& engine) {
+  // (h^2/8) sum_i m_i |a_i|^2 with m_i = rho V
+  using W = Wide<S>;
+  const auto& st = engine.state();
+  W sum(0);
+  for (std::int64_t n = 0; n < st.nodes(); ++n) sum += W(st.ax[n]) * W(st.ax[n]) + W(st.ay[n]) * W(st.ay[n]);
+  const W h(engine.time_step());
+  return to_double(W(h * h / W(8) * W(engine.law().density) * W(engine.law().volume) * sum));
+}
+
+TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
+  using S = TypeParam;
+  const int steps = 10000, every = 100;
+  // 14 x 10: the smallest grid that holds a complete family (2 floor(m) + 2 = 10 nodes across),
+  // so float128 (software arithmetic, ~100x slower than double) runs 10^4 steps in seconds.
+  const auto loaded = test::load(test::small_scene(14, 10), {{"fracture.model", "none"}, {"time.end", "2.5e-4"}});
+  Engine<S, PlainSum<S>> engine(loaded.scene);
+  auto energy = [&]() {
+    return sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
+  };
+  const double e0 = energy().balance, m0 = e0 - acceleration_term(engine);
+  double worst_plain = 0, worst_modified = 0, max_truncation = acceleration_term(engine), scale = 0;
+  for (int k = 1; k <= steps; ++k) {
+    engine.step();
+    if (k % every) continue;
+    const EnergySample e = energy();
+    const double a_term = acceleration_term(engine);
+    worst_plain = std::max(worst_plain, std::abs(e.balance - e0));
+    worst_modified = std::max(worst_modified, std::abs(e.balance - a_term - m0));
+    max_truncation = std::max(max_truncation, a_term);
+    scale = std::max({scale, std::abs(e.external_work), e.kinetic + e.elastic});
+  }
+  const double eps = double(std::numeric_limits<S>::epsilon());
+  const double roundoff = 10 * eps * std::sqrt(double(steps)) * scale;
+  const double nonlinear = 10 * (12e6 / 65e9) * max_truncation;  // sigma / E of small_scene
+  ::testing::Test::RecordProperty("plain_error_relative", std::to_string(worst_plain / scale));
+  ::testing::Test::RecordProperty("modified_error_relative", std::to_string(worst_modified / scale));
+  std::printf("%s: |E - E0| / scale = %.3e (bound %.3e), |E~ - E~0| / scale = %.3e (bound %.3e)\n",
+              ScalarTraits<S>::name, worst_plain / scale, (max_truncation + roundoff) / scale, worst_modified / scale,
+              (nonlinear + roundoff) / scale);
+  EXPECT_GT(scale, 0);
+  EXPECT_LE(worst_plain, max_truncation + roundoff);
+  EXPECT_LE(worst_modified, nonlinear + roundoff);
+}
+
+}  // namespace

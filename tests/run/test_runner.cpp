@@ -1,0 +1,104 @@
+// `brittle run` end to end through run_scene: what it writes, and when it stops.
+#include "core/errors.hpp"
+#include "io/hdf5_file.hpp"
+#include "run/runner.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace {
+
+using namespace brittle;
+using nlohmann::json;
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+TEST(Runner, WritesTheThreeOutputsAndNothingElse) {
+  test::TempDir dir;
+  auto scene = test::small_scene(41, 16, "tiny");
+  scene["time"]["end"] = 1.1e-5;
+  scene["outputs"]["snapshots"] = {5e-6, 1.1e-5};
+  const auto summary = run_scene(test::load(scene), {dir.path(), 1, true, false});
+  EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"tiny.h5", "tiny.summary.json", "tiny.xmf"}));
+  EXPECT_EQ(read_json(dir.file("tiny.summary.json")), summary);
+}
+
+TEST(Runner, SummaryHasTheDocumentedFields) {
+  test::TempDir dir;
+  auto scene = test::small_scene(41, 16, "fields");
+  scene["time"]["end"] = 4.2e-5;  // reaches 5, 10, 30 and 40 us
+  const auto s = run_scene(test::load(scene), {dir.path(), 1, true, false});
+  for (const char* key : {"name", "scene_sha256", "scalar", "order", "accumulator", "frame", "nx", "ny", "steps", "bonds",
+                          "threads", "wall_seconds", "ns_per_bond_update", "state_sha256", "mirror_pair", "crack", "derived",
+                          "provenance"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["steps"], 1680);  // 42 us / 25 ns
+  EXPECT_EQ(s["state_sha256"].get<std::string>().size(), 64u);
+  EXPECT_TRUE(s["crack"]["tips"].is_array());
+  for (const char* key : {"commit", "dirty", "compiler", "flags", "cpu", "cores"}) EXPECT_TRUE(s["provenance"].contains(key)) << key;
+  for (const char* key : {"dx", "delta", "micromodulus", "critical_stretch", "stable_time_step", "nodes", "bonds"})
+    EXPECT_TRUE(s["derived"].contains(key)) << key;
+  // Mirror pair: at least every 0.5 us, and at Table 1's times.
+  const auto times = s["mirror_pair"]["times"].get<std::vector<double>>();
+  ASSERT_FALSE(times.empty());
+  EXPECT_LE(times.front(), 0.5e-6 + 1e-12);
+  for (size_t k = 1; k < times.size(); ++k) EXPECT_LE(times[k] - times[k - 1], 0.5e-6 + 1e-12);
+  for (double t : {5e-6, 10e-6, 30e-6, 40e-6})
+    EXPECT_TRUE(std::any_of(times.begin(), times.end(), [&](double x) { return std::abs(x - t) < 1e-12; })) << t;
+  EXPECT_EQ(s["mirror_pair"]["divergence"].size(), times.size());
+}
+
+TEST(Runner, StopsAtTheLastRequestedOutput) {
+  test::TempDir dir;
+  auto scene = test::small_scene(41, 16, "stops");
+  scene["time"].erase("end");
+  scene["outputs"]["snapshots"] = {2.5e-7, 1e-6};
+  const auto s = run_scene(test::load(scene), {dir.path(), 1, true, false});
+  EXPECT_EQ(s["steps"], 40);  // 1 us / 25 ns: nothing after the last snapshot
+}
+
+TEST(Runner, ElasticSceneDoesNoFractureWork) {
+  test::TempDir dir;
+  auto scene = test::small_scene(41, 16, "elastic");
+  scene["fracture"]["model"] = "none";
+  scene["loading"]["traction"] = 2e8;  // far above what breaks bonds with fracture on
+  scene["time"]["end"] = 2.5e-6;
+  const auto s = run_scene(test::load(scene), {dir.path(), 1, true, false});
+  EXPECT_EQ(s["broken_bonds"], 0);
+  EXPECT_FALSE(s.contains("crack"));
+}
+
+TEST(Runner, RefusesToOverwriteWithoutForce) {
+  test::TempDir dir;
+  const auto scene = test::load(test::small_scene(41, 16, "twice"));
+  run_scene(scene, {dir.path(), 1, true, false});
+  EXPECT_THROW(run_scene(scene, {dir.path(), 1, true, false}), InputError);
+  EXPECT_NO_THROW(run_scene(scene, {dir.path(), 1, true, true}));
+}
+
+TEST(Runner, SnapshotsHoldTheRunsOwnScalarType) {
+  test::TempDir dir;
+  auto scene = test::small_scene(41, 16, "quad");
+  scene["numerics"]["scalar"] = "float128";
+  scene["outputs"]["snapshots"] = {2.5e-7};
+  run_scene(test::load(scene), {dir.path(), 1, true, false});
+  H5File file(dir.file("quad.h5"), H5File::Mode::ReadOnly);
+  const auto quad = file.read<float128>("/snapshots/0/displacement");
+  const auto view = file.read<double>("/snapshots/0/displacement_f64");
+  ASSERT_EQ(quad.size(), view.size());
+  bool wider = false;  // some value must carry more bits than its double copy
+  for (size_t k = 0; k < quad.size(); ++k) {
+    EXPECT_EQ(static_cast<double>(quad[k]), view[k]);
+    wider |= quad[k] != float128(view[k]);
+  }
+  EXPECT_TRUE(wider);
+  EXPECT_EQ(file.string_attribute("/", "scalar"), "float128");
+}
+
+}  // namespace

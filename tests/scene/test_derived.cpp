@@ -1,0 +1,45 @@
+// What follows from a scene: spacing, horizon, the stable time step, node and bond counts.
+#include "scene/derived.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace brittle;
+
+TEST(Derived, StableTimeStepIsSillingAskari) {
+  // dt_crit = sqrt(2 rho / sum_p V c / |xi_p|) with V = dx^2, |xi_p| = |offset| dx:
+  // = sqrt(2 rho / (c dx sum_p 1/|offset_p|)). For m = 4.01 the 48 offsets give
+  // sum 1/|offset| = 20.90230569748789 (summed independently in Python).
+  const auto s = test::load(test::small_scene(404, 162)).scene;
+  const double dx = 0.1 / 404, delta = 4.01 * dx;
+  const double c = 9 * 65e9 / (M_PI * delta * delta * delta);
+  const double expected = std::sqrt(2 * 2235.0 / (c * dx * 20.90230569748789));
+  EXPECT_NEAR(stable_time_step(s) / expected, 1.0, 1e-14);
+  // The paper's 25 ns is stable on every grid it uses, the finest (803 x 322) included.
+  EXPECT_LT(25e-9, stable_time_step(test::load(test::small_scene(803, 322)).scene));
+}
+
+TEST(Derived, BondCountsMatchTheLammpsDeck) {
+  // ../shared/peers/lammps/README.md: family entries (each bond at both ends) with the exact
+  // pre-crack: 203x82: 768,236; 404x162: 3,080,216; 803x322: 12,289,196.
+  EXPECT_EQ(derive(test::load(test::small_scene(203, 82)).scene).bonds, 768236);
+  EXPECT_EQ(derive(test::load(test::small_scene(404, 162)).scene).bonds, 3080216);
+  EXPECT_EQ(derive(test::load(test::small_scene(803, 322)).scene).bonds, 12289196);
+}
+
+TEST(Derived, SpacingHorizonAndSteps) {
+  const auto s = test::load(test::small_scene(404, 162), {{"time.end", "4.6e-5"}}).scene;
+  const Derived d = derive(s);
+  EXPECT_DOUBLE_EQ(d.dx, 0.1 / 404);
+  EXPECT_DOUBLE_EQ(d.delta, 4.01 * 0.1 / 404);
+  EXPECT_EQ(d.stencil_size, 48);       // offsets with di^2 + dj^2 <= 4.01^2
+  EXPECT_EQ(d.steps, 1840);            // 46 us / 25 ns (BENCHMARK.md: t = step dt)
+  EXPECT_EQ(d.nodes, 404 * 162);
+  EXPECT_DOUBLE_EQ(d.body_force, 12e6 / (0.1 / 404));  // b = sigma / dx
+}
+
+}  // namespace
