@@ -30,3 +30,30 @@ reproduce: build
 
 clean:
 	rm -rf $(BUILD)
+
+# ---- hard-case tooling (issue 5) ----
+.PHONY: test-sanitize fuzz
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
+
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRITTLE_SANITIZE=ON
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+# libFuzzer on every target for FUZZ_SECONDS each, starting from the kept corpus; new inputs
+# go to $(FUZZ_BUILD)/corpus-*, crashers to $(FUZZ_BUILD)/artifacts (add them to tests/fuzz/corpus).
+fuzz:
+	@scripts/install-deps.sh core fuzz
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRITTLE_FUZZ=ON -DBRITTLE_NATIVE=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+	mkdir -p $(FUZZ_BUILD)/artifacts
+	for t in $$(ls tests/fuzz/corpus); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus-$$t; \
+	  $(FUZZ_BUILD)/tests/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=4096 \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/ $(FUZZ_BUILD)/corpus-$$t tests/fuzz/corpus/$$t || exit 1; \
+	done

@@ -2,8 +2,8 @@
 # `ctest -j` spreads them over the cores. Sources mirror engine/: tests/<dir>/test_<file>.cpp.
 include(GoogleTest)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
-list(FILTER TEST_SOURCES EXCLUDE REGEX "/fuzz/")
-add_executable(brittle_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+add_executable(brittle_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
 target_include_directories(brittle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brittle_tests PRIVATE brittle_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(brittle_tests PRIVATE
@@ -14,3 +14,16 @@ add_dependencies(brittle_tests brittle)
 # (the determinism tests set two), and threads that wait sleep instead of spinning.
 gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+
+# libFuzzer drivers (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DBRITTLE_FUZZ=ON; `make fuzz`.
+if(BRITTLE_FUZZ)
+  add_custom_target(fuzz_targets)
+  foreach(target scene)
+    add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(fuzz_${target} PRIVATE BRITTLE_FUZZ_TARGET="${target}")
+    target_link_libraries(fuzz_${target} PRIVATE brittle_engine)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_targets fuzz_${target})
+  endforeach()
+endif()

@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "brittle: error: %s\n", e.what());
     return kExitInputError;
+  } catch (const RunInterrupted& e) {
+    std::fprintf(stderr, "\nbrittle: %s\n", e.what());
+    return kExitInterrupted;
   } catch (const RunFailure& e) {
     std::fprintf(stderr, "brittle: run failed: %s\n", e.what());
     return kExitRunFailure;

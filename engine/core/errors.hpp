@@ -7,6 +7,7 @@ namespace brittle {
 
 constexpr int kExitInputError = 2;
 constexpr int kExitRunFailure = 3;
+constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT
 
 // Bad input: a scene, study, override, option or file. `key` names what is wrong.
 class InputError : public std::runtime_error {
@@ -21,6 +22,12 @@ class InputError : public std::runtime_error {
 
 // A run that cannot go on (for example non-finite state from an unstable time step).
 class RunFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// SIGINT or SIGTERM: the run stopped cleanly after writing a checkpoint.
+class RunInterrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -147,7 +147,7 @@ void H5File::attribute(const std::string& object, const std::string& name, std::
   check(status, "attribute " + name);
 }
 
-std::string H5File::string_attribute(const std::string& object, const std::string& name) const {
+std::string H5File::string_attribute(const std::string& object, const std::string& name, std::size_t max_bytes) const {
   hid_t obj = open_object(file_, object);
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
@@ -156,6 +156,16 @@ std::string H5File::string_attribute(const std::string& object, const std::strin
   }
   hid_t type = H5Aget_type(attr);
   const size_t size = H5Tget_size(type);
+  hid_t space = H5Aget_space(attr);
+  const hssize_t points = H5Sget_simple_extent_npoints(space);  // one string, not an array of them
+  H5Sclose(space);
+  if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) > 0 || size == 0 || size > max_bytes || points != 1) {
+    H5Tclose(type);
+    H5Aclose(attr);
+    H5Oclose(obj);
+    throw RunFailure("HDF5: attribute " + name + " on " + object + " is not a string of at most " +
+                     std::to_string(max_bytes) + " bytes");
+  }
   std::string out(size, '\0');
   hid_t mem = H5Tcopy(H5T_C_S1);
   H5Tset_size(mem, size);
@@ -172,7 +182,13 @@ double H5File::double_attribute(const std::string& object, const std::string& na
   hid_t obj = open_object(file_, object);
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   double value = 0;
-  const herr_t status = attr < 0 ? -1 : H5Aread(attr, H5T_NATIVE_DOUBLE, &value);
+  hssize_t points = 0;
+  if (attr >= 0) {
+    hid_t space = H5Aget_space(attr);
+    points = H5Sget_simple_extent_npoints(space);
+    H5Sclose(space);
+  }
+  const herr_t status = attr < 0 || points != 1 ? -1 : H5Aread(attr, H5T_NATIVE_DOUBLE, &value);
   if (attr >= 0) H5Aclose(attr);
   H5Oclose(obj);
   check(status, "attribute " + name + " on " + object);

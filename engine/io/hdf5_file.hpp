@@ -40,7 +40,8 @@ class H5File {
   void attribute(const std::string& object, const std::string& name, const std::string& value);
   void attribute(const std::string& object, const std::string& name, double value);
   void attribute(const std::string& object, const std::string& name, std::int64_t value);
-  std::string string_attribute(const std::string& object, const std::string& name) const;
+  // Refuses (RunFailure) attributes longer than max_bytes, so a crafted file cannot make it allocate.
+  std::string string_attribute(const std::string& object, const std::string& name, std::size_t max_bytes = 1u << 20) const;
   double double_attribute(const std::string& object, const std::string& name) const;
 
   void flush();

@@ -41,6 +41,12 @@ template <class S> class ForceKernel {
   // Canonical bond state: per node (in index order), one bit per search-order stencil slot,
   // set if the bond exists and is intact; the same bytes for every kernel and family order.
   virtual void append_bond_state(std::vector<std::uint8_t>& bytes) const = 0;
+
+  // For checkpoints: this end's share of the energy of each node's broken bonds, and the
+  // restore of a saved state (canonical bits as written by append_bond_state). Throws
+  // std::invalid_argument if the bits name a bond the grid does not have.
+  virtual std::vector<S> broken_energy_per_node() const = 0;
+  virtual void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) = 0;
 };
 
 }  // namespace brittle

@@ -8,6 +8,10 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace brittle {
 
 // Fracture effects as tag types (CabanaPD's Fracture / NoFracture): an elastic scene
@@ -82,6 +86,32 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         if (intact_[e]) bits[family_.slot[e] / 8] |= std::uint8_t(1u << (family_.slot[e] % 8));
       bytes.insert(bytes.end(), bits.begin(), bits.end());
     }
+  }
+
+  std::vector<S> broken_energy_per_node() const override { return broken_energy_; }
+
+  void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) override {
+    const size_t per_node = (family_.stencil.size() + 7) / 8;
+    const size_t n_nodes = intact_count_.size();
+    if (bits.size() != n_nodes * per_node || broken_energy.size() != n_nodes)
+      throw std::invalid_argument("bond state has the wrong size for this grid");
+    std::vector<char> exists(family_.stencil.size());
+    for (size_t n = 0; n < n_nodes; ++n) {
+      auto bit = [&](unsigned slot) { return (bits[n * per_node + slot / 8] >> (slot % 8)) & 1u; };
+      std::fill(exists.begin(), exists.end(), 0);
+      std::int32_t intact = 0;
+      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
+        exists[family_.slot[e]] = 1;
+        intact_[e] = std::uint8_t(bit(family_.slot[e]));
+        intact += intact_[e];
+      }
+      for (unsigned slot = 0; slot < exists.size(); ++slot)
+        if (bit(slot) && !exists[slot])
+          throw std::invalid_argument("bond state marks a bond intact that the grid does not have (node " +
+                                      std::to_string(n) + ")");
+      intact_count_[n] = intact;
+    }
+    broken_energy_ = broken_energy;
   }
 
   const Family<S>& family() const { return family_; }

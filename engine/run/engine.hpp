@@ -37,6 +37,10 @@ template <class S, class Acc> class Engine {
   // Recomputes a = F(u) / rho for the current u (tests use it after setting u by hand).
   void evaluate_accelerations();
 
+  // Continue from a checkpoint: the state (u, v and the accelerations a(u) of that step) and
+  // the step count; the bond state goes to kernel().restore_bond_state.
+  void restore(State<S> state, std::int64_t step);
+
  private:
   Scene scene_;
   Grid<S> grid_;

@@ -46,6 +46,12 @@ template <class S, class Acc> void Engine<S, Acc>::evaluate_accelerations() {
   kernel_->accelerations(state_.ux.data(), state_.uy.data(), body_force_y_.data(), state_.ax.data(), state_.ay.data());
 }
 
+template <class S, class Acc> void Engine<S, Acc>::restore(State<S> state, std::int64_t step) {
+  if (state.nodes() != state_.nodes()) throw std::invalid_argument("state has the wrong number of nodes");
+  state_ = std::move(state);
+  step_ = step;
+}
+
 template <class S, class Acc> void Engine<S, Acc>::step() {
   kick_drift(state_, half_dt_, dt_);
   evaluate_accelerations();

@@ -37,6 +37,25 @@ template <class S> nlohmann::json run_with_accumulator(const LoadedScene& scene,
                                                                     : run_typed<S, PlainSum<S>>(scene, options);
 }
 
+LoadedScene scene_of_checkpoint(const std::string& dir_and_name) {
+  const auto paths = checkpoint_paths(dir_and_name);
+  std::string reasons;
+  for (const auto& path : {paths.latest, paths.previous}) {
+    if (!std::filesystem::exists(path)) {
+      reasons += "\n  " + path + ": missing";
+      continue;
+    }
+    try {
+      return load_scene_json(checkpoint_scene(path), {});
+    } catch (const CheckpointError& e) {
+      reasons += "\n  " + path + ": " + e.what();
+    } catch (const InputError& e) {
+      reasons += "\n  " + path + ": its scene is not valid: " + e.what();
+    }
+  }
+  throw InputError("--resume", "no usable checkpoint for " + dir_and_name + ":" + reasons);
+}
+
 nlohmann::json run_scene(const LoadedScene& scene, const RunOptions& options) {
   switch (scene.scene.numerics.scalar) {
     case ScalarKind::Float: return run_with_accumulator<float>(scene, options);

@@ -31,6 +31,10 @@ nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& 
 nlohmann::json energies_json(const RunSeries& series);
 void write_series(H5File& file, const RunSeries& series);
 
+// Lossless JSON form of everything recorded (doubles round-trip exactly), for checkpoints.
+nlohmann::json series_to_json(const RunSeries& series);
+RunSeries series_from_json(const nlohmann::json& j);  // throws nlohmann::json::exception if malformed
+
 // Tip speed (m/s) from path lengths sampled at `times`: the increment per time, then a moving
 // average over a window of `smoothing` seconds centred on each sample.
 std::vector<double> tip_speed(const std::vector<double>& times, const std::vector<double>& path_length, double smoothing);

@@ -13,6 +13,8 @@ struct RunOptions {
   int threads = 0;     // 0: OpenMP's default (OMP_NUM_THREADS or all cores)
   bool quiet = false;  // no progress line
   bool force = false;  // overwrite existing outputs
+  std::int64_t checkpoint_every = 0;  // steps between checkpoints (0: none, except on SIGINT/SIGTERM)
+  bool resume = false;  // continue from DIR/NAME.checkpoint.h5 (DIR = out_dir, NAME = the scene's)
 };
 
 // Runs the scene and writes DIR/NAME.h5, DIR/NAME.xmf and DIR/NAME.summary.json (each
@@ -24,5 +26,9 @@ struct RunPaths {
   std::string h5, xmf, summary;
 };
 RunPaths run_paths(const std::string& out_dir, const std::string& name);
+
+// `brittle run --resume DIR/NAME`: the scene stored in that run's checkpoint (latest, or the
+// one before it), ready to pass to run_scene with options.resume = true and out_dir = DIR.
+LoadedScene scene_of_checkpoint(const std::string& dir_and_name);
 
 }  // namespace brittle

@@ -16,7 +16,7 @@ namespace {
 using json = nlohmann::json;
 
 std::string describe(const json& v) {
-  std::string s = v.dump();
+  std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return std::string(v.type_name()) + " " + s;
 }
@@ -164,6 +164,10 @@ void cross_validate(Scene& s, const json& doc) {
   if (s.grid.ny % 2 != 0)
     throw InputError("grid.ny", "must be even so that no node lies on the crack line y = 0 (mirror pairs need "
                                 "it); got " + std::to_string(s.grid.ny));
+  constexpr std::int64_t kMaxNodes = 25'000'000;  // ~35 GB of bond lists: more than this machine class has
+  if (std::int64_t(s.grid.nx) * s.grid.ny > kMaxNodes)
+    throw InputError("grid.nx", "grid.nx * grid.ny = " + std::to_string(std::int64_t(s.grid.nx) * s.grid.ny) +
+                                    " nodes; allowed: at most " + std::to_string(kMaxNodes));
   const int r = stencil_radius(s.grid.horizon_factor);
   const int min_nodes = 2 * r + 2;
   if (s.grid.nx < min_nodes || s.grid.ny < min_nodes)
@@ -244,7 +248,14 @@ LoadedScene load_scene_json(const json& document, const Overrides& overrides) {
     // VALUE is JSON if it parses as JSON (numbers, true/false, lists), otherwise a string,
     // so `--set numerics.scalar=long double` and `--set grid.nx=203` both work unquoted.
     json value = json::parse(text, nullptr, false);
-    if (value.is_discarded()) value = text;
+    if (value.is_discarded()) {
+      value = text;
+      try {
+        (void)value.dump();  // JSON strings are UTF-8; a scene file cannot hold anything else either
+      } catch (const json::type_error&) {
+        throw InputError(key, "the value is not valid UTF-8");
+      }
+    }
     set_path(doc, key, value);
   }
   check_keys(doc, "");

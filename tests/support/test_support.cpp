@@ -1,6 +1,10 @@
 #include "support/test_support.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+
+#include <sstream>
 
 #include <algorithm>
 #include <cstdio>
@@ -50,6 +54,37 @@ std::string write_json(const TempDir& dir, const std::string& name, const nlohma
   const std::string path = dir.file(name);
   std::ofstream(path) << value.dump(2);
   return path;
+}
+
+int spawn_brittle(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> all{BRITTLE_BIN};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, BRITTLE_BIN, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? int(pid) : -1;
+}
+
+int wait_child(int pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::vector<std::string> list_files(const std::string& dir) {

@@ -33,6 +33,12 @@ CommandResult run_brittle(const std::string& args);
 
 std::string write_json(const TempDir& dir, const std::string& name, const nlohmann::json& value);
 
+// A `brittle` child process (arguments as separate strings, no shell), stdout/stderr to `log`.
+int spawn_brittle(const std::vector<std::string>& args, const std::string& log);
+// Waits for the child; returns its exit status, or 128 + signal if a signal ended it.
+int wait_child(int pid);
+std::string read_file(const std::string& path);
+
 // Files in a directory (recursively), names only, sorted.
 std::vector<std::string> list_files(const std::string& dir);
 

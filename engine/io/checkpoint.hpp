@@ -1,0 +1,60 @@
+#pragma once
+// Checkpoints: everything a run needs to continue and end with the same bits as a run that was
+// never stopped — the state (u, v, a), the bond state, the step, and what has been recorded so
+// far — in one HDF5 file, written atomically. A SHA-256 over the whole payload detects a
+// truncated or corrupt file; every dataset's shape is checked against the scene before it is
+// read, so a crafted file cannot make the reader allocate or index out of bounds.
+#include "core/errors.hpp"
+#include "integrator/velocity_verlet.hpp"
+#include "run/recording.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+// A checkpoint that cannot be used (missing, truncated, corrupt, or not this run's).
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class S> struct Checkpoint {
+  std::int64_t step = 0;
+  double loop_seconds = 0;              // stepping time spent before this checkpoint
+  State<S> state;
+  std::vector<std::uint8_t> bond_bits;  // canonical, as ForceKernel::append_bond_state writes it
+  std::vector<S> broken_energy;         // per node
+  Recording<S> recording;
+};
+
+// DIR/NAME -> DIR/NAME.checkpoint.h5 and the one before it, DIR/NAME.checkpoint.previous.h5.
+struct CheckpointPaths {
+  std::string latest, previous;
+};
+CheckpointPaths checkpoint_paths(const std::string& dir_and_name);
+
+// What every checkpoint of a run must agree on: the resolved scene and the build.
+struct CheckpointIdentity {
+  nlohmann::json scene;  // resolved
+  std::string scalar;
+  std::string build;     // commit, dirty flag and flags of the binary that wrote it
+};
+std::string current_build_identity();
+
+// Writes to a temporary file, keeps the old latest as previous, then renames into place.
+template <class S>
+void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id, const Checkpoint<S>& cp);
+
+// Reads and validates one file against what the scene implies (grid, bond-state bytes, steps).
+template <class S>
+Checkpoint<S> read_checkpoint(const std::string& path, const CheckpointIdentity& expected, int nx, int ny,
+                              std::int64_t bond_bytes, std::int64_t total_steps);
+
+// The resolved scene stored in a checkpoint file (to rebuild the run before reading the rest).
+nlohmann::json checkpoint_scene(const std::string& path);
+
+}  // namespace brittle

@@ -1,0 +1,106 @@
+#pragma once
+// What a run has recorded so far: the time series and the field snapshots, kept in memory in
+// the run's scalar type until the outputs are written (so a checkpoint can carry them too).
+#include "io/hdf5_file.hpp"
+#include "observers/crack_tracker.hpp"
+#include "observers/energies.hpp"
+#include "observers/mirror_probe.hpp"
+#include "run/engine.hpp"
+#include "run/run_series.hpp"
+#include "run/schedule.hpp"
+
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+template <class S> struct SnapshotField {
+  std::string name;            // damage, displacement, velocity, energy_density
+  std::vector<S> data;
+  std::vector<hsize_t> dims;   // (ny, nx) or (ny, nx, 2)
+};
+
+template <class S> struct SnapshotRecord {
+  double time = 0;
+  std::int64_t step = 0;
+  std::vector<SnapshotField<S>> fields;
+};
+
+template <class S> struct Recording {
+  RunSeries series;
+  std::vector<SnapshotRecord<S>> snapshots;
+};
+
+template <class S> std::vector<double> as_double(const std::vector<S>& v) {
+  std::vector<double> out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out[i] = to_double(v[i]);
+  return out;
+}
+
+template <class S> std::vector<S> interleave(const std::vector<S>& x, const std::vector<S>& y) {
+  std::vector<S> out(2 * x.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    out[2 * i] = x[i];
+    out[2 * i + 1] = y[i];
+  }
+  return out;
+}
+
+// Records whatever the schedule asks for at `step` (called after the step is taken).
+template <class S, class Acc> class Recorder {
+ public:
+  Recorder(const Scene& scene, const Derived& derived, const Engine<S, Acc>& engine)
+      : scene_(scene), engine_(engine), schedule_(make_schedule(scene, derived)),
+        probe_a_(engine.grid().shape.nearest(scene.outputs.mirror_pair.a)),
+        probe_b_(engine.grid().shape.nearest(scene.outputs.mirror_pair.b)),
+        crack_options_{scene.outputs.crack.damage_threshold, scene.outputs.crack.min_branch_length, derived.delta} {}
+
+  const RunSchedule& schedule() const { return schedule_; }
+  int probe_a() const { return probe_a_; }
+  int probe_b() const { return probe_b_; }
+
+  void record(std::int64_t step, Recording<S>& rec) {
+    const double t = double(step) * scene_.numerics.time_step;
+    const GridShape& g = engine_.grid().shape;
+    const auto& st = engine_.state();
+    if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st));
+    if (schedule_.energies(step))
+      rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel()));
+    if (schedule_.crack(step)) {
+      engine_.kernel().damage(damage_);
+      rec.series.crack.push_back({t, find_crack(g, as_double(damage_), crack_options_)});
+    }
+    if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step));
+  }
+
+ private:
+  SnapshotRecord<S> snapshot(double t, std::int64_t step) {
+    const GridShape& g = engine_.grid().shape;
+    const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)}, vectors{hsize_t(g.ny), hsize_t(g.nx), 2};
+    const auto& st = engine_.state();
+    SnapshotRecord<S> snap{t, step, {}};
+    if (scene_.wants_field(Field::Damage)) {
+      engine_.kernel().damage(damage_);
+      snap.fields.push_back({"damage", damage_, plane});
+    }
+    if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux, st.uy), vectors});
+    if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx, st.vy), vectors});
+    if (scene_.wants_field(Field::EnergyDensity)) {
+      std::vector<Wide<S>> density;
+      engine_.kernel().energy_density(st.ux.data(), st.uy.data(), density);
+      std::vector<S> narrow(density.size());
+      for (size_t n = 0; n < density.size(); ++n) narrow[n] = S(density[n]);
+      snap.fields.push_back({"energy_density", narrow, plane});
+    }
+    return snap;
+  }
+
+  const Scene& scene_;
+  const Engine<S, Acc>& engine_;
+  RunSchedule schedule_;
+  int probe_a_, probe_b_;
+  CrackOptions crack_options_;
+  std::vector<S> damage_;
+};
+
+}  // namespace brittle

@@ -1,0 +1,114 @@
+#pragma once
+// The end of a run: NAME.h5 (scene, provenance, grid, snapshots, series), NAME.xmf and, last,
+// NAME.summary.json — each written under a temporary name and renamed when complete.
+#include "io/atomic_file.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/provenance.hpp"
+#include "io/sha256.hpp"
+#include "io/state_hash.hpp"
+#include "io/xdmf.hpp"
+#include "run/recording.hpp"
+#include "run/runner.hpp"
+#include "scene/derived.hpp"
+
+#include <filesystem>
+
+namespace brittle {
+
+struct RunTiming {
+  double loop_seconds = 0;  // stepping only (all sessions of a resumed run)
+  double wall_seconds = 0;  // this invocation, set up to outputs
+  int threads = 0;
+};
+
+template <class S, class Acc>
+nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, const Engine<S, Acc>& engine,
+                            const Recorder<S, Acc>& recorder, const Recording<S>& rec, const RunTiming& timing) {
+  const Scene& scene = loaded.scene;
+  const GridShape& g = engine.grid().shape;
+  const std::int64_t steps = engine.steps_done(), bonds = engine.bond_entries();
+  nlohmann::json s;
+  s["name"] = scene.name;
+  s["description"] = scene.description;
+  s["scene_sha256"] = sha256_hex(loaded.resolved.dump());
+  s["scalar"] = ScalarTraits<S>::name;
+  s["order"] = order_name(scene.numerics.order);
+  s["accumulator"] = Acc::name;
+  s["frame"] = frame_name(scene.grid.frame);
+  s["kernel"] = kernel_name(scene.numerics.kernel);
+  s["fracture_model"] = fracture_model_name(scene.fracture.model);
+  s["break_before_force"] = scene.fracture.break_before_force;
+  s["nx"] = g.nx;
+  s["ny"] = g.ny;
+  s["steps"] = steps;
+  s["end_time"] = double(steps) * scene.numerics.time_step;
+  s["bonds"] = bonds;
+  s["broken_bonds"] = engine.kernel().broken_bonds();
+  s["threads"] = timing.threads;
+  s["loop_seconds"] = timing.loop_seconds;
+  s["wall_seconds"] = timing.wall_seconds;
+  s["ns_per_bond_update"] = steps > 0 && bonds > 0 ? timing.loop_seconds * 1e9 / (double(steps) * double(bonds)) : 0.0;
+  s["state_sha256"] = state_sha256(engine.state(), engine.kernel());
+  s["derived"] = derived_json(derived);
+  s["scene"] = loaded.resolved;
+  s["provenance"] = build_provenance();
+  s["mirror_pair"] = mirror_json(rec.series, g, recorder.probe_a(), recorder.probe_b());
+  if (scene.has_fracture()) s["crack"] = crack_json(rec.series, scene.outputs.crack, 2 * derived.delta);
+  if (recorder.schedule().energy_every) s["energies"] = energies_json(rec.series);
+  return s;
+}
+
+template <class S, class Acc>
+void write_h5(const std::string& path, const nlohmann::json& summary, const Engine<S, Acc>& engine,
+              const Recording<S>& rec, std::vector<XdmfSnapshot>& xdmf) {
+  H5File file(path, H5File::Mode::Create);
+  const GridShape& g = engine.grid().shape;
+  file.attribute("/", "name", summary["name"].template get<std::string>());
+  file.attribute("/", "scene", summary["scene"].dump());
+  file.attribute("/", "derived", summary["derived"].dump());
+  file.attribute("/", "provenance", summary["provenance"].dump());
+  for (auto it = summary["provenance"].begin(); it != summary["provenance"].end(); ++it)
+    file.attribute("/", it.key(), it->is_string() ? it->template get<std::string>() : it->dump());
+  for (const char* key : {"scalar", "accumulator", "order", "frame", "kernel", "state_sha256"})
+    file.attribute("/", key, summary[key].template get<std::string>());
+  file.attribute("/", "threads", std::int64_t(summary["threads"].template get<int>()));
+  const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)};
+  file.write("/grid/x", as_double(engine.grid().x), plane);
+  file.write("/grid/y", as_double(engine.grid().y), plane);
+  file.write("/grid/x_native", engine.grid().x, plane);
+  file.write("/grid/y_native", engine.grid().y, plane);
+  constexpr bool wide = sizeof(S) > sizeof(double);  // viewers cannot read long double or binary128
+  for (size_t k = 0; k < rec.snapshots.size(); ++k) {
+    const auto& snap = rec.snapshots[k];
+    const std::string group = "/snapshots/" + std::to_string(k);
+    file.write<std::int64_t>(group + "/step", {snap.step}, {1});
+    file.write<double>(group + "/time", {snap.time}, {1});
+    XdmfSnapshot view{snap.time, {}};
+    for (const auto& f : snap.fields) {
+      file.write(group + "/" + f.name, f.data, f.dims);
+      if constexpr (wide) file.write(group + "/" + f.name + "_f64", as_double(f.data), f.dims);
+      view.fields.push_back({f.name, group + "/" + f.name + (wide ? "_f64" : ""), f.dims.size() == 3 ? 2 : 1,
+                             int(std::min(sizeof(S), sizeof(double)))});
+    }
+    xdmf.push_back(view);
+  }
+  write_series(file, rec.series);
+  file.flush();
+}
+
+template <class S, class Acc>
+nlohmann::json write_run_outputs(const RunPaths& paths, const LoadedScene& loaded, const Derived& derived,
+                                 const Engine<S, Acc>& engine, const Recorder<S, Acc>& recorder, const Recording<S>& rec,
+                                 const RunTiming& timing) {
+  const nlohmann::json summary = summary_json(loaded, derived, engine, recorder, rec, timing);
+  std::vector<XdmfSnapshot> xdmf;
+  PendingFile h5(paths.h5);
+  write_h5(h5.temp_path(), summary, engine, rec, xdmf);
+  h5.commit();
+  const GridShape& g = engine.grid().shape;
+  write_file_atomically(paths.xmf, xdmf_document(std::filesystem::path(paths.h5).filename().string(), g.nx, g.ny, xdmf));
+  write_file_atomically(paths.summary, summary.dump(2) + "\n");  // last: its presence marks a complete run
+  return summary;
+}
+
+}  // namespace brittle
