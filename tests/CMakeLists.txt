@@ -18,7 +18,7 @@ gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60
 # libFuzzer drivers (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DBRITTLE_FUZZ=ON; `make fuzz`.
 if(BRITTLE_FUZZ)
   add_custom_target(fuzz_targets)
-  foreach(target scene)
+  foreach(target scene checkpoint)
     add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
     target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(fuzz_${target} PRIVATE BRITTLE_FUZZ_TARGET="${target}")

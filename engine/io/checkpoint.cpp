@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace brittle {
 namespace {
@@ -15,38 +17,42 @@ namespace {
 constexpr const char* kFormat = "brittle-checkpoint-1";
 constexpr std::size_t kMaxTextBytes = 256u << 20;  // attributes larger than this are not ours
 
-template <class T> void append_raw(std::vector<std::uint8_t>& out, const T& value) {
-  unsigned char raw[sizeof(T)];
-  std::memcpy(raw, &value, sizeof(T));
-  out.insert(out.end(), raw, raw + sizeof(T));
+// The file's own SHA-256 lives in its HDF5 user block (the first kUserBlock bytes, which
+// HDF5 skips): "brittle-checkpoint-sha256 <64 hex digits>\n", then zeros. It covers every byte
+// after the block and is checked before HDF5 parses anything, so a truncated or corrupt file
+// never reaches the HDF5 library (which is not hardened against malformed files).
+constexpr hsize_t kUserBlock = 512;
+constexpr const char* kHashTag = "brittle-checkpoint-sha256 ";
+
+std::string hash_after_userblock(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("cannot read " + path);
+  in.seekg(std::streamoff(kUserBlock));
+  std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return sha256_hex(rest);
 }
 
-template <class S> void append_values(std::vector<std::uint8_t>& out, const std::vector<S>& values) {
-  append_raw(out, std::uint64_t(values.size()));
-  for (const S& v : values) append_value_bytes(out, v);
+void seal(const std::string& path) {
+  const std::string digest = hash_after_userblock(path);
+  std::string block = std::string(kHashTag) + digest + "\n";
+  block.resize(kUserBlock, '\0');
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(0);
+  f.write(block.data(), std::streamsize(block.size()));
+  f.flush();
+  if (!f) throw RunFailure("cannot seal checkpoint " + path + " (disk full?)");
 }
 
-// SHA-256 of everything a resumed run depends on, in a fixed order.
-template <class S> std::string payload_sha256(const Checkpoint<S>& cp, const std::string& series_text) {
-  std::vector<std::uint8_t> b;
-  append_raw(b, cp.step);
-  append_raw(b, cp.loop_seconds);
-  for (const auto* field : {&cp.state.ux, &cp.state.uy, &cp.state.vx, &cp.state.vy, &cp.state.ax, &cp.state.ay})
-    append_values(b, *field);
-  append_raw(b, std::uint64_t(cp.bond_bits.size()));
-  b.insert(b.end(), cp.bond_bits.begin(), cp.bond_bits.end());
-  append_values(b, cp.broken_energy);
-  b.insert(b.end(), series_text.begin(), series_text.end());
-  for (const auto& snap : cp.recording.snapshots) {
-    append_raw(b, snap.time);
-    append_raw(b, snap.step);
-    for (const auto& f : snap.fields) {
-      b.insert(b.end(), f.name.begin(), f.name.end());
-      for (auto d : f.dims) append_raw(b, std::uint64_t(d));
-      append_values(b, f.data);
-    }
-  }
-  return sha256_hex(b);
+void verify_seal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("cannot read " + path);
+  std::string block(kUserBlock, '\0');
+  in.read(block.data(), std::streamsize(kUserBlock));
+  const std::string tag(kHashTag);
+  if (in.gcount() != std::streamsize(kUserBlock) || block.compare(0, tag.size(), tag) != 0)
+    throw CheckpointError("not a brittle checkpoint, or cut short");
+  if (block.substr(tag.size(), 64) != hash_after_userblock(path))
+    throw CheckpointError("checksum mismatch: the file is corrupt or truncated");
 }
 
 std::vector<hsize_t> expected_dims(const std::string& field, int nx, int ny) {
@@ -76,8 +82,11 @@ std::string current_build_identity() {
   return std::string(build::commit) + " dirty=" + build::dirty + " " + build::compiler + " " + build::flags;
 }
 
+void reseal_checkpoint_for_fuzzing(const std::string& path) { seal(path); }
+
 nlohmann::json checkpoint_scene(const std::string& path) {
   try {
+    verify_seal(path);
     H5File f(path, H5File::Mode::ReadOnly);
     if (read_text(f, "format") != kFormat) throw CheckpointError(path + " is not a brittle checkpoint");
     const auto scene = nlohmann::json::parse(read_text(f, "scene"), nullptr, false);
@@ -93,13 +102,12 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
   const std::string series_text = series_to_json(cp.recording.series).dump();
   PendingFile out(paths.latest);
   {
-    H5File f(out.temp_path(), H5File::Mode::Create);
+    H5File f(out.temp_path(), H5File::Mode::Create, kUserBlock);
     f.attribute("/", "format", std::string(kFormat));
     f.attribute("/", "scene", id.scene.dump());
     f.attribute("/", "scalar", id.scalar);
     f.attribute("/", "build", id.build);
     f.attribute("/", "series", series_text);
-    f.attribute("/", "payload_sha256", payload_sha256(cp, series_text));
     f.write<std::int64_t>("/meta/step", {cp.step}, {1});
     f.write<double>("/meta/loop_seconds", {cp.loop_seconds}, {1});
     const hsize_t n = hsize_t(cp.state.nodes());
@@ -126,6 +134,7 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
     }
     f.flush();
   }
+  seal(out.temp_path());
   std::error_code ec;
   if (std::filesystem::exists(paths.latest)) std::filesystem::rename(paths.latest, paths.previous, ec);
   out.commit();
@@ -136,16 +145,15 @@ Checkpoint<S> read_checkpoint(const std::string& path, const CheckpointIdentity&
                               std::int64_t bond_bytes, std::int64_t total_steps) {
   const std::int64_t nodes = std::int64_t(nx) * ny;
   try {
+    verify_seal(path);
     H5File f(path, H5File::Mode::ReadOnly);
     if (read_text(f, "format") != kFormat) throw CheckpointError("not a brittle checkpoint");
     if (read_text(f, "scalar") != expected.scalar)
       throw CheckpointError("written by a " + read_text(f, "scalar") + " run, not " + expected.scalar);
     const auto scene = nlohmann::json::parse(read_text(f, "scene"), nullptr, false);
     if (scene != expected.scene) throw CheckpointError("written for a different scene");
-    if (read_text(f, "build") != expected.build)
-      throw CheckpointError("written by a different build (" + read_text(f, "build") +
-                            "); resume with that build, or rerun from the start");
     Checkpoint<S> cp;
+    cp.build = read_text(f, "build");
     cp.step = read_exact<std::int64_t>(f, "/meta/step", {1})[0];
     cp.loop_seconds = read_exact<double>(f, "/meta/loop_seconds", {1})[0];
     if (cp.step < 0 || cp.step > total_steps) throw CheckpointError("step " + std::to_string(cp.step) + " is outside the run");
@@ -185,8 +193,6 @@ Checkpoint<S> read_checkpoint(const std::string& path, const CheckpointIdentity&
       }
       cp.recording.snapshots.push_back(std::move(snap));
     }
-    if (read_text(f, "payload_sha256") != payload_sha256(cp, series_text))
-      throw CheckpointError("checksum mismatch: the file is corrupt or truncated");
     return cp;
   } catch (const RunFailure& e) {  // HDF5 could not open or read it
     throw CheckpointError(e.what());

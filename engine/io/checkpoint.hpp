@@ -1,9 +1,10 @@
 #pragma once
 // Checkpoints: everything a run needs to continue and end with the same bits as a run that was
 // never stopped — the state (u, v, a), the bond state, the step, and what has been recorded so
-// far — in one HDF5 file, written atomically. A SHA-256 over the whole payload detects a
-// truncated or corrupt file; every dataset's shape is checked against the scene before it is
-// read, so a crafted file cannot make the reader allocate or index out of bounds.
+// far — in one HDF5 file, written atomically. The file's SHA-256, kept in its HDF5 user block,
+// detects a truncated or corrupt file before HDF5 parses it; every dataset's shape is checked
+// against the scene before it is read, so a crafted file cannot make the reader allocate or
+// index out of bounds.
 #include "core/errors.hpp"
 #include "integrator/velocity_verlet.hpp"
 #include "run/recording.hpp"
@@ -23,6 +24,7 @@ class CheckpointError : public std::runtime_error {
 };
 
 template <class S> struct Checkpoint {
+  std::string build;                    // identity of the binary that wrote it
   std::int64_t step = 0;
   double loop_seconds = 0;              // stepping time spent before this checkpoint
   State<S> state;
@@ -37,11 +39,12 @@ struct CheckpointPaths {
 };
 CheckpointPaths checkpoint_paths(const std::string& dir_and_name);
 
-// What every checkpoint of a run must agree on: the resolved scene and the build.
+// What every checkpoint of a run must agree on: the resolved scene and the scalar type
+// (checked by read_checkpoint) and the build (checked by the caller: Checkpoint::build).
 struct CheckpointIdentity {
   nlohmann::json scene;  // resolved
   std::string scalar;
-  std::string build;     // commit, dirty flag and flags of the binary that wrote it
+  std::string build;     // commit, dirty flag and flags of the binary that writes it
 };
 std::string current_build_identity();
 
@@ -53,6 +56,10 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
 template <class S>
 Checkpoint<S> read_checkpoint(const std::string& path, const CheckpointIdentity& expected, int nx, int ny,
                               std::int64_t bond_bytes, std::int64_t total_steps);
+
+// Rewrites the checksum of a file so it matches its bytes: only for the fuzz target, which
+// must get mutated files past the checksum to exercise what lies behind it.
+void reseal_checkpoint_for_fuzzing(const std::string& path);
 
 // The resolved scene stored in a checkpoint file (to rebuild the run before reading the rest).
 nlohmann::json checkpoint_scene(const std::string& path);

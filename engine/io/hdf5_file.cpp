@@ -39,10 +39,16 @@ template <> hid_t hdf5_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <> hid_t hdf5_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <> hid_t hdf5_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
-H5File::H5File(const std::string& path, Mode mode) : path_(path) {
+H5File::H5File(const std::string& path, Mode mode, hsize_t userblock) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as exceptions, not stderr noise
-  file_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-                               : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (mode == Mode::Create) {
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    if (userblock) H5Pset_userblock(fcpl, userblock);
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    H5Pclose(fcpl);
+  } else {
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
   if (file_ < 0) throw RunFailure("HDF5: cannot " + std::string(mode == Mode::Create ? "create " : "open ") + path);
 }
 

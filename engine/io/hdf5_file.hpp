@@ -25,7 +25,9 @@ template <> hid_t hdf5_type<std::uint8_t>();
 class H5File {
  public:
   enum class Mode { Create, ReadOnly };
-  H5File(const std::string& path, Mode mode);
+  // `userblock`: bytes reserved at the start of a created file (a power of two >= 512, or 0),
+  // which HDF5 skips; the caller may fill them after closing the file.
+  H5File(const std::string& path, Mode mode, hsize_t userblock = 0);
   ~H5File();
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;

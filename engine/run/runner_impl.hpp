@@ -41,7 +41,11 @@ Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const Chec
       continue;
     }
     try {
-      return read_checkpoint<S>(path, id, g.nx, g.ny, bond_bytes, total_steps);
+      Checkpoint<S> cp = read_checkpoint<S>(path, id, g.nx, g.ny, bond_bytes, total_steps);
+      if (cp.build != id.build)
+        throw CheckpointError("written by a different build (" + cp.build +
+                              "); resume with that build, or rerun from the start");
+      return cp;
     } catch (const CheckpointError& e) {
       std::fprintf(stderr, "brittle: warning: checkpoint %s is unusable: %s\n", path.c_str(), e.what());
       reasons += "\n  " + path + ": " + e.what();

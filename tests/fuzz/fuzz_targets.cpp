@@ -1,11 +1,16 @@
 #include "fuzz/fuzz_targets.hpp"
 
 #include "core/errors.hpp"
+#include "io/checkpoint.hpp"
 #include "scene/derived.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 namespace brittle::fuzz {
@@ -42,8 +47,42 @@ int scene_target(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
+const char* const kCheckpointScene = R"({"name": "fuzzcp", "grid": {"nx": 14, "ny": 10},
+  "loading": {"traction": 4e7}, "time": {"end": 2.5e-7},
+  "outputs": {"snapshots": [1e-7, 2.5e-7], "fields": ["damage", "displacement"], "energies": {"every": 5e-8}}})";
+
+int checkpoint_target(const std::uint8_t* data, std::size_t size) {
+  static const LoadedScene scene = load_scene_json(nlohmann::json::parse(kCheckpointScene), {});
+  static const Derived derived = derive(scene.scene);
+  static const CheckpointIdentity id{scene.resolved, "double", "fuzz"};
+  static const std::string path = [] {
+    char name[] = "/tmp/brittle-fuzz-checkpoint-XXXXXX";
+    const int fd = mkstemp(name);
+    if (fd >= 0) close(fd);
+    return std::string(name);
+  }();
+  const std::int64_t bond_bytes = derived.nodes * ((derived.stencil_size + 7) / 8);
+  for (int sealed = 0; sealed < 2; ++sealed) {
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    }
+    if (sealed) {
+      if (size <= 512) return 0;
+      reseal_checkpoint_for_fuzzing(path);
+    }
+    try {
+      const auto cp = read_checkpoint<double>(path, id, scene.scene.grid.nx, scene.scene.grid.ny, bond_bytes, derived.steps);
+      (void)cp;
+    } catch (const CheckpointError&) {
+    }
+  }
+  return 0;
+}
+
 Target target_by_name(const std::string& name) {
   if (name == "scene") return scene_target;
+  if (name == "checkpoint") return checkpoint_target;
   return nullptr;
 }
 

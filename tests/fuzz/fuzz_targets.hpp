@@ -12,6 +12,12 @@ namespace brittle::fuzz {
 // A scene document, optionally followed by "\n--set KEY=VALUE" lines (overrides).
 int scene_target(const std::uint8_t* data, std::size_t size);
 
+// A checkpoint file of the scene kCheckpointScene (double). The bytes are tried twice: as
+// they are (the checksum check must refuse almost all of them), and re-sealed with a correct
+// checksum, so the HDF5 parsing and shape validation behind the checksum are fuzzed too.
+int checkpoint_target(const std::uint8_t* data, std::size_t size);
+extern const char* const kCheckpointScene;
+
 // Names of the targets, for the replay test and the libFuzzer drivers.
 using Target = int (*)(const std::uint8_t*, std::size_t);
 Target target_by_name(const std::string& name);

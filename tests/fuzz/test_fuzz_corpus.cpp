@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,3 +31,49 @@ TEST(FuzzCorpus, EveryKeptInputIsHandled) {
 }
 
 }  // namespace
+
+// A real checkpoint of the checkpoint target's scene reads back, and the target handles it.
+// With BRITTLE_WRITE_FUZZ_SEEDS=DIR the test also leaves its files there as fuzz seeds.
+#include "core/summation.hpp"
+#include "io/checkpoint.hpp"
+#include "run/engine.hpp"
+#include "scene/derived.hpp"
+
+#include <cstdlib>
+
+TEST(FuzzCorpus, CheckpointTargetReadsARealCheckpoint) {
+  using namespace brittle;
+  const auto scene = load_scene_json(nlohmann::json::parse(fuzz::kCheckpointScene), {});
+  const Derived derived = derive(scene.scene);
+  Engine<double, PlainSum<double>> engine(scene.scene);
+  Recorder<double, PlainSum<double>> recorder(scene.scene, derived, engine);
+  Recording<double> rec;
+  const fs::path dir = fs::temp_directory_path() / ("brittle-seed-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const CheckpointIdentity id{scene.resolved, "double", "fuzz"};
+  recorder.record(0, rec);
+  for (int k = 1; k <= 6; ++k) {
+    engine.step();
+    recorder.record(k, rec);
+    if (k % 3) continue;
+    Checkpoint<double> cp;
+    cp.step = k;
+    cp.state = engine.state();
+    engine.kernel().append_bond_state(cp.bond_bits);
+    cp.broken_energy = engine.kernel().broken_energy_per_node();
+    cp.recording = rec;
+    write_checkpoint(checkpoint_paths((dir / ("step" + std::to_string(k))).string()), id, cp);
+  }
+  const std::int64_t bond_bytes = derived.nodes * ((derived.stencil_size + 7) / 8);
+  for (const auto& file : fs::directory_iterator(dir)) {
+    const auto cp = read_checkpoint<double>(file.path().string(), id, 14, 10, bond_bytes, derived.steps);
+    EXPECT_TRUE(cp.step == 3 || cp.step == 6);
+    EXPECT_EQ(cp.build, "fuzz");
+    std::ifstream in(file.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NO_THROW(fuzz::checkpoint_target(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+    if (const char* seeds = std::getenv("BRITTLE_WRITE_FUZZ_SEEDS"))
+      fs::copy_file(file.path(), fs::path(seeds) / file.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  fs::remove_all(dir);
+}
