@@ -5,11 +5,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 int main(int argc, char** argv) {
   using namespace brittle;
+  // A file-size limit (ulimit -f) should fail the write with EFBIG, which we report, rather
+  // than kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"brittle: deterministic bond-based peridynamics for the Ha & Bobaru crack-branching benchmark"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("brittle ") + build::version + " (commit " + build::commit +

@@ -2,6 +2,8 @@
 
 #include "core/errors.hpp"
 
+#include <signal.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,6 +30,20 @@ void PendingFile::commit() {
   committed_ = true;
 }
 
+void remove_stale_partials(const std::string& dir, const std::string& name) {
+  std::error_code ec;
+  const std::string prefix = "." + name + ".", marker = ".partial-";
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    const auto at = file.rfind(marker);
+    if (file.rfind(prefix, 0) != 0 || at == std::string::npos) continue;
+    const std::string digits = file.substr(at + marker.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(digits);
+    if (::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(entry.path(), ec);
+  }
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   PendingFile file(path);
   {
@@ -47,6 +63,15 @@ void ensure_writable_directory(const std::string& dir, const std::string& key) {
   if (!fs::is_directory(dir)) throw InputError(key, "'" + dir + "' is not a directory");
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     throw InputError(key, "output directory '" + dir + "' is not writable: " + std::strerror(errno));
+}
+
+void ensure_free_space(const std::string& dir, std::uint64_t bytes, const std::string& key) {
+  struct statvfs fs_info {};
+  if (::statvfs(dir.c_str(), &fs_info) != 0) return;  // cannot tell: the writes will report it
+  const std::uint64_t available = std::uint64_t(fs_info.f_bavail) * fs_info.f_frsize;
+  if (available < bytes)
+    throw InputError(key, "output directory '" + dir + "' has " + std::to_string(available / 1024) +
+                              " KiB free; this run's outputs need about " + std::to_string(bytes / 1024) + " KiB");
 }
 
 }  // namespace brittle

@@ -132,7 +132,7 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
       }
       f.attribute(group, "fields", names.empty() ? std::string(",") : names);
     }
-    f.flush();
+    f.save(out.temp_path());
   }
   seal(out.temp_path());
   std::error_code ec;

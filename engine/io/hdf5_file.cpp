@@ -2,6 +2,12 @@
 
 #include "core/errors.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 namespace brittle {
 namespace {
 
@@ -39,12 +45,15 @@ template <> hid_t hdf5_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <> hid_t hdf5_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <> hid_t hdf5_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
-H5File::H5File(const std::string& path, Mode mode, hsize_t userblock) : path_(path) {
+H5File::H5File(const std::string& path, Mode mode, hsize_t userblock) : path_(path), userblock_(userblock) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as exceptions, not stderr noise
   if (mode == Mode::Create) {
     hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
     if (userblock) H5Pset_userblock(fcpl, userblock);
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_core(fapl, 1 << 20, 0);  // grow by 1 MiB; never touch the disk
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
+    H5Pclose(fapl);
     H5Pclose(fcpl);
   } else {
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -57,6 +66,35 @@ H5File::~H5File() {
 }
 
 void H5File::flush() { check(H5Fflush(file_, H5F_SCOPE_LOCAL), "flush " + path_); }
+
+void H5File::save(const std::string& path) {
+  flush();
+  const ssize_t size = H5Fget_file_image(file_, nullptr, 0);
+  if (size < 0) throw RunFailure("HDF5: cannot take the image of " + path_);
+  // The image starts at the superblock; the user block in front of it is ours to write (zeros).
+  std::vector<unsigned char> image(userblock_ + static_cast<size_t>(size), 0);
+  if (H5Fget_file_image(file_, image.data() + userblock_, size_t(size)) != size)
+    throw RunFailure("HDF5: cannot copy " + path_);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw RunFailure("cannot create " + path + ": " + std::strerror(errno));
+  size_t done = 0;
+  while (done < image.size()) {
+    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "short write";
+      ::close(fd);
+      ::unlink(path.c_str());
+      throw RunFailure("cannot write " + path + ": " + reason);
+    }
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(path.c_str());
+    throw RunFailure("cannot write " + path + ": " + reason);
+  }
+}
 
 template <class T>
 void H5File::write(const std::string& path, const std::vector<T>& data, const std::vector<hsize_t>& dims) {

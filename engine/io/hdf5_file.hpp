@@ -22,11 +22,14 @@ template <> hid_t hdf5_type<std::int32_t>();
 template <> hid_t hdf5_type<std::int64_t>();
 template <> hid_t hdf5_type<std::uint8_t>();
 
+// Created files live in memory (HDF5's core driver, no backing store) until save() writes
+// their bytes with checked POSIX writes: a full disk is then an error we report, never a
+// half-written file that the HDF5 library trips over when it shuts down.
 class H5File {
  public:
   enum class Mode { Create, ReadOnly };
   // `userblock`: bytes reserved at the start of a created file (a power of two >= 512, or 0),
-  // which HDF5 skips; the caller may fill them after closing the file.
+  // which HDF5 skips; the caller may fill them after saving.
   H5File(const std::string& path, Mode mode, hsize_t userblock = 0);
   ~H5File();
   H5File(const H5File&) = delete;
@@ -47,10 +50,13 @@ class H5File {
   double double_attribute(const std::string& object, const std::string& name) const;
 
   void flush();
+  // Created files: writes the file's bytes to `path` (fsync'd); throws RunFailure on any error.
+  void save(const std::string& path);
 
  private:
   hid_t file_ = -1;
   std::string path_;
+  hsize_t userblock_ = 0;
 };
 
 }  // namespace brittle

@@ -93,7 +93,7 @@ void write_h5(const std::string& path, const nlohmann::json& summary, const Engi
     xdmf.push_back(view);
   }
   write_series(file, rec.series);
-  file.flush();
+  file.save(path);
 }
 
 template <class S, class Acc>

@@ -54,6 +54,26 @@ Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const Chec
   throw InputError("--resume", "no usable checkpoint for " + dir_and_name + ":" + reasons);
 }
 
+// About how many bytes NAME.h5 will take: the grid, every snapshot field in the run's type
+// (plus double copies for wider types), and the series.
+template <class S> std::uint64_t output_bytes_estimate(const Scene& scene, const Derived& d) {
+  std::uint64_t per_node = 0;
+  for (Field f : scene.outputs.fields) per_node += (f == Field::Displacement || f == Field::Velocity) ? 2 : 1;
+  const std::uint64_t value = sizeof(S) > sizeof(double) ? sizeof(S) + sizeof(double) : sizeof(S);
+  const std::uint64_t snapshots = scene.outputs.snapshots.size() * per_node * value * std::uint64_t(d.nodes);
+  const std::uint64_t grid = std::uint64_t(d.nodes) * (2 * sizeof(double) + 2 * sizeof(S));
+  return snapshots + grid + (1u << 20);
+}
+
+// Write failures (a full disk, a file-size limit) are problems of the output directory.
+template <class F> auto writing_outputs(const std::string& dir, F&& write) {
+  try {
+    return write();
+  } catch (const RunFailure& e) {
+    throw InputError("--out", "cannot write the outputs in '" + dir + "' (is it full?): " + e.what());
+  }
+}
+
 template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -63,6 +83,8 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   const std::string dir_and_name = (std::filesystem::path(options.out_dir) / scene.name).string();
 
   ensure_writable_directory(options.out_dir, "--out");
+  ensure_free_space(options.out_dir, output_bytes_estimate<S>(scene, derived), "--out");
+  remove_stale_partials(options.out_dir, scene.name);
   if (!options.force)
     for (const auto& p : {paths.h5, paths.xmf, paths.summary})
       if (std::filesystem::exists(p)) throw InputError("--out", "'" + p + "' exists; pass --force to overwrite it");
@@ -96,7 +118,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     engine.kernel().append_bond_state(cp.bond_bits);
     cp.broken_energy = engine.kernel().broken_energy_per_node();
     cp.recording = rec;
-    write_checkpoint(checkpoint_paths(dir_and_name), id, cp);
+    writing_outputs(options.out_dir, [&] { write_checkpoint(checkpoint_paths(dir_and_name), id, cp); });
   };
 
   const double dt = scene.numerics.time_step;
@@ -136,7 +158,8 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   timing.loop_seconds = loop_seconds();
   timing.threads = omp_get_max_threads();
   timing.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  const nlohmann::json summary = write_run_outputs(paths, loaded, derived, engine, recorder, rec, timing);
+  const nlohmann::json summary = writing_outputs(
+      options.out_dir, [&] { return write_run_outputs(paths, loaded, derived, engine, recorder, rec, timing); });
   if (options.checkpoint_every > 0 || options.resume) {
     // The run is complete: its checkpoints have done their job.
     const auto cps = checkpoint_paths(dir_and_name);

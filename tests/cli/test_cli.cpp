@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+
+#include <sys/wait.h>
 
 namespace {
 
@@ -121,6 +124,46 @@ TEST(Cli, RunShowsAOneLineResult) {
   const auto r = test::run_brittle("run " + scene + " --out " + dir.file("out") + " --set time.end=5e-7");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ns per bond update"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// Runs a shell command line; returns exit status and output.
+test::CommandResult shell(const std::string& command) {
+  test::CommandResult r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, AFullOutputDirectoryExitsTwoAndLeavesNothing) {
+  // A file-size limit makes every write past 8 KiB fail with EFBIG, as a full disk fails with ENOSPC.
+  test::TempDir dir;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "full"));
+  const auto r = shell("sh -c 'ulimit -f 8; exec " + std::string(BRITTLE_BIN) + " run " + scene + " --quiet --out " +
+                       dir.file("out") + " --set outputs.snapshots=[2.5e-7]'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out: cannot write the outputs"), std::string::npos) << r.output;
+  EXPECT_EQ(test::list_files(dir.file("out")), std::vector<std::string>{});
+}
+
+TEST(Cli, TooLittleFreeSpaceIsRefusedBeforeRunning) {
+  test::TempDir dir;
+  const std::string mount = dir.file("tiny");
+  std::filesystem::create_directories(mount);
+  if (shell("mount -t tmpfs -o size=64k tmpfs " + mount).status != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root in a mount namespace that allows it)";
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(101, 40, "big"));
+  const auto r = test::run_brittle("run " + scene + " --quiet --out " + mount + " --set outputs.snapshots=[2.5e-7]");
+  shell("umount " + mount);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("KiB free"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ TEST(Hdf5File, Float128RoundTripsExactly) {
   {
     H5File f(dir.file("q.h5"), H5File::Mode::Create);
     f.write("/a/b", values, {values.size()});
+    f.save(dir.file("q.h5"));
   }
   H5File f(dir.file("q.h5"), H5File::Mode::ReadOnly);
   const auto back = f.read<float128>("/a/b");
