@@ -281,12 +281,7 @@ LoadedScene load_scene_json(const json& document, const Overrides& overrides) {
   return out;
 }
 
-LoadedScene load_scene_file(const std::string& path, const Overrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("scene", "cannot read '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+LoadedScene load_scene_text(const std::string& text, const std::string& origin, const Overrides& overrides) {
   json doc;
   try {
     doc = json::parse(text);
@@ -294,12 +289,27 @@ LoadedScene load_scene_file(const std::string& path, const Overrides& overrides)
     // Turn the byte offset into a line and column a person can find.
     size_t line = 1, column = 1;
     for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; column = 1; } else ++column;
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
     }
-    throw InputError("scene", "malformed JSON in '" + path + "' at line " + std::to_string(line) + ", column " +
+    throw InputError("scene", "malformed JSON in '" + origin + "' at line " + std::to_string(line) + ", column " +
                                   std::to_string(column) + ": " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e999)
+    throw InputError("scene", "invalid JSON in '" + origin + "': " + e.what());
   }
   return load_scene_json(doc, overrides);
+}
+
+LoadedScene load_scene_file(const std::string& path, const Overrides& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("scene", "cannot read '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_scene_text(buffer.str(), path, overrides);
 }
 
 const char* frame_name(Frame f) { return f == Frame::Symmetric ? "symmetric" : "biased"; }

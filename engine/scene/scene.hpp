@@ -103,6 +103,8 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 
 LoadedScene load_scene_file(const std::string& path, const Overrides& overrides);
 LoadedScene load_scene_json(const nlohmann::json& document, const Overrides& overrides);
+// `origin` names the text in messages (a file name).
+LoadedScene load_scene_text(const std::string& text, const std::string& origin, const Overrides& overrides);
 // Parses "KEY=VALUE" (the form --set takes); throws InputError if it has no '='.
 std::pair<std::string, std::string> parse_override(const std::string& text);
 

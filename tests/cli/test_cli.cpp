@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 #include <sys/wait.h>
 
@@ -35,7 +37,8 @@ std::vector<BadInput> bad_inputs() {
       {"malformed JSON", nullptr, "{\"name\": \"x\",\n \"grid\": {\"nx\": 40,,}}", "", "malformed JSON"},
       {"unknown key", with("/grid/nz", 3), "", "", "did you mean 'grid.nx'"},
       {"wrong type", with("/grid/nx", "forty"), "", "", "grid.nx: expected an integer"},
-      {"non-finite value", test::small_scene(41, 16, "bad"), "", "--set material.density=1e999", "material.density: expected a number"},
+      {"non-finite number in a file", nullptr, "{\"name\": \"x\", \"material\": {\"density\": 1e999}}", "", "invalid JSON"},
+      {"non-finite override", test::small_scene(41, 16, "bad"), "", "--set material.density=nan", "material.density: expected a number"},
       {"zero value", with("/material/youngs_modulus", 0), "", "", "material.youngs_modulus: got 0; allowed: a number > 0"},
       {"negative value", with("/material/density", -2235), "", "", "material.density: got -2235; allowed: a number > 0"},
       {"odd ny", test::small_scene(41, 17, "bad"), "", "", "grid.ny: must be even"},
@@ -69,6 +72,28 @@ TEST(Cli, EveryBadInputExitsTwoWithItsMessageAndWritesNothing) {
       EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"}) << bad.what;
     }
   }
+}
+
+// The README's "Errors" table lists each class of bad input once, by the name its test uses.
+TEST(Cli, ReadmeErrorTableNamesTestedCases) {
+  const std::string readme = test::read_file(std::string(BRITTLE_SOURCE_DIR) + "/README.md");
+  const auto start = readme.find("## Errors");
+  ASSERT_NE(start, std::string::npos);
+  std::set<std::string> tested;
+  for (const auto& bad : bad_inputs()) tested.insert(bad.what);
+  // Classes tested by their own tests below and in run/test_checkpoint.cpp.
+  for (const char* name : {"missing scene file", "existing output without --force", "full output directory",
+                           "too little free space", "unusable checkpoint"})
+    tested.insert(name);
+  std::set<std::string> listed;
+  std::istringstream lines(readme.substr(start));
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("| ", 0) != 0 || line.rfind("| bad input", 0) == 0) continue;
+    if (line.rfind("## ", 0) == 0 && !listed.empty()) break;
+    listed.insert(line.substr(2, line.find(" |") - 2));
+  }
+  EXPECT_EQ(listed, tested);
 }
 
 TEST(Cli, MissingSceneFile) {

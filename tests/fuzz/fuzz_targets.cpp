@@ -35,10 +35,8 @@ int scene_target(const std::uint8_t* data, std::size_t size) {
       at = next;
     }
   }
-  const auto doc = nlohmann::json::parse(document, nullptr, false);
-  if (doc.is_discarded()) return 0;
   try {
-    const LoadedScene loaded = load_scene_json(doc, overrides);
+    const LoadedScene loaded = load_scene_text(document, "fuzz input", overrides);
     // Accepted: what follows from it must be computable (bounded: the schema caps the grid).
     if (loaded.scene.grid.nx * std::int64_t(loaded.scene.grid.ny) <= 200000) derive(loaded.scene);
     (void)loaded.resolved.dump();
