@@ -77,3 +77,24 @@ TEST(FuzzCorpus, CheckpointTargetReadsARealCheckpoint) {
   }
   fs::remove_all(dir);
 }
+
+// Files that crash HDF5 1.10.8 when parsed (tests/fuzz/hdf5-crashers/README.md) are refused
+// by the checksum before HDF5 reads them.
+TEST(FuzzCorpus, HdfCrashersNeverReachHdf5) {
+  using namespace brittle;
+  const auto scene = load_scene_json(nlohmann::json::parse(fuzz::kCheckpointScene), {});
+  const Derived derived = derive(scene.scene);
+  const CheckpointIdentity id{scene.resolved, "double", "fuzz"};
+  int files = 0;
+  for (const auto& file : fs::directory_iterator(fs::path(BRITTLE_SOURCE_DIR) / "tests" / "fuzz" / "hdf5-crashers")) {
+    if (file.path().extension() == ".md") continue;
+    try {
+      read_checkpoint<double>(file.path().string(), id, 14, 10, derived.nodes * ((derived.stencil_size + 7) / 8), derived.steps);
+      ADD_FAILURE() << file.path() << " was accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 1);
+}
