@@ -19,4 +19,21 @@ if(GIT_FOUND AND EXISTS "${SOURCE_DIR}/.git")
     set(BRITTLE_DIRTY "true")
   endif()
 endif()
+
+# Engine identity: what decides the bits of a run's outputs. SHA-256 over the contents of
+# every engine source that `brittle run` compiles (engine/ minus the command line, the study
+# runner and the renderers, which only read finished runs), plus compiler, flags, build type
+# and the versions of the libraries compiled in. Unlike the commit it does not change when a
+# commit touches only reports, studies, tests or docs, and unlike a hash of the binary it is
+# known before the engine is compiled (the engine links this file) and does not depend on
+# the build directory's path. `brittle study` reruns a run whose summary records another one.
+file(GLOB_RECURSE engine_files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/engine/*")
+list(FILTER engine_files EXCLUDE REGEX "^engine/(cli|study|render)/")
+list(SORT engine_files)
+set(identity "compiler ${COMPILER}\nflags ${FLAGS}\nbuild type ${BUILD_TYPE}\nlibraries ${LIBRARIES}\n")
+foreach(f IN LISTS engine_files)
+  file(SHA256 "${SOURCE_DIR}/${f}" file_hash)
+  string(APPEND identity "${file_hash}  ${f}\n")
+endforeach()
+string(SHA256 BRITTLE_ENGINE_ID "${identity}")
 configure_file("${SOURCE_DIR}/engine/core/build_info.cpp.in" "${OUTPUT}" @ONLY)

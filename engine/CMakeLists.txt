@@ -10,6 +10,7 @@ add_custom_target(brittle_build_info_gen
           -DPROJECT_VERSION=${PROJECT_VERSION}
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
           "-DFLAGS=${BRITTLE_FLAGS_STRING}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DLIBRARIES=HDF5 ${HDF5_VERSION}, Boost ${Boost_VERSION}, Eigen ${Eigen3_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, libpng ${PNG_VERSION_STRING}"
           -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${BUILD_INFO_CPP}
   COMMENT "Recording commit and flags")

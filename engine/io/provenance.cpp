@@ -11,6 +11,7 @@ namespace brittle {
 nlohmann::json build_provenance() {
   return {{"commit", build::commit},   {"dirty", build::dirty},         {"version", build::version},
           {"compiler", build::compiler}, {"flags", build::flags},       {"build_type", build::build_type},
+          {"engine_id", build::engine_id},
           {"cpu", cpu_model()},         {"cores", online_cores()}};
 }
 
