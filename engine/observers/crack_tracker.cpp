@@ -76,7 +76,13 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   const int n_nodes = int(g.nodes());
   std::vector<char> cracked(n_nodes, 0);
   int mirrored = 0;
-  for (int n = 0; n < n_nodes; ++n) cracked[n] = damage[n] >= options.threshold;
+  // The loaded edge rows (the body force acts on the outermost row) tear off under high loads;
+  // that damage is no crack, and once a crack meets it the band would route the crack's path
+  // along the edge. So nodes within one horizon of the top and bottom edges are left out.
+  const double radius = std::max(options.neighbourhood, 2 * g.dx);
+  const double edge = 0.5 * g.ny * g.dx - radius;
+  for (int n = 0; n < n_nodes; ++n)
+    cracked[n] = damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge;
   for (int n = 0; n < n_nodes; ++n)
     if (cracked[n]) {
       ++state.damaged_nodes;
@@ -85,7 +91,6 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   state.mirror_symmetry = state.damaged_nodes ? double(mirrored) / state.damaged_nodes : 1.0;
   if (!state.damaged_nodes) return state;
 
-  const double radius = std::max(options.neighbourhood, 2 * g.dx);
   const Geodesic geo = band_distances(g, cracked, radius + g.dx);
   const int reach = int(std::ceil(radius / g.dx));
 
@@ -114,10 +119,12 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
             [&](int a, int b) { return geo.distance[a] != geo.distance[b] ? geo.distance[a] > geo.distance[b] : a < b; });
 
   // Accept branches longest first. Each accepted path claims the nodes within `radius` of it
-  // (a candidate there is a bump on its flank) and marks the nodes within two spacings of it
-  // (a later path that reaches them has joined it: that node is the branching point).
-  std::vector<char> claimed(n_nodes, 0), joined(n_nodes, 0);
-  const double touch = 2.01 * g.dx;
+  // (a candidate there is a bump on its flank), and each claimed node remembers its nearest
+  // accepted path node (`owner`) and the squared distance to it.
+  std::vector<char> claimed(n_nodes, 0);
+  std::vector<int> owner(n_nodes, -1);
+  std::vector<double> owner_distance(n_nodes, kUnreached);
+  auto position = [&](int n) { return std::pair<double, double>{g.sym_x(g.column(n)), g.sym_y(g.row(n))}; };
   auto mark_path = [&](int from, int to) {
     for (int n = from; n != -1; n = geo.parent[n]) {
       const int i = g.column(n), j = g.row(n);
@@ -126,14 +133,37 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
           const int i2 = i + di, j2 = j + dj;
           if (i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
           const double r2 = (di * di + dj * dj) * g.dx * g.dx;
-          if (r2 <= radius * radius) claimed[g.index(i2, j2)] = 1;
-          if (r2 <= touch * touch) joined[g.index(i2, j2)] = 1;
+          if (r2 > radius * radius) continue;
+          const int m = g.index(i2, j2);
+          claimed[m] = 1;
+          if (r2 < owner_distance[m]) {
+            owner_distance[m] = r2;
+            owner[m] = n;
+          }
         }
       if (n == to) break;
     }
   };
+  // A tip's path length: along its chain to the seed, plus the seed's distance from the
+  // pre-crack tip (0, 0) (the seeds are the damaged nodes within about a horizon of it).
   auto tip_of = [&](int n) {
-    return CrackTip{g.sym_x(g.column(n)), g.sym_y(g.row(n)), chain_length(g, geo, n, -1)};
+    int root = n;
+    while (geo.parent[root] != -1) root = geo.parent[root];
+    return CrackTip{g.sym_x(g.column(n)), g.sym_y(g.row(n)), chain_length(g, geo, n, -1) + geo.distance[root]};
+  };
+  // Directions are taken over two horizons (at least two spacings): long enough to average
+  // out the 8-neighbour staircase, short enough to stay local.
+  const int direction_nodes = std::max(2, 2 * reach);
+  // The node `count` steps from `n` towards the pre-crack tip (or the seed, if nearer).
+  auto upstream = [&](int n, int count) {
+    for (int k = 0; k < count && geo.parent[n] != -1; ++k) n = geo.parent[n];
+    return n;
+  };
+  auto angle_between = [](std::pair<double, double> a, std::pair<double, double> b) {
+    const double na = std::hypot(a.first, a.second), nb = std::hypot(b.first, b.second);
+    if (na == 0 || nb == 0) return 0.0;
+    const double c = std::min(1.0, std::abs(a.first * b.first + a.second * b.second) / (na * nb));
+    return std::acos(c) * 180.0 / std::acos(-1.0);
   };
   for (size_t k = 0; k < candidates.size(); ++k) {
     const int tip = candidates[k];
@@ -143,9 +173,28 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
       continue;
     }
     if (claimed[tip]) continue;
-    int junction = tip;
-    while (geo.parent[junction] != -1 && !joined[junction]) junction = geo.parent[junction];
-    const CrackBranchPoint point{g.sym_x(g.column(junction)), g.sym_y(g.row(junction))};
+    // The branching point: walking from the tip towards the pre-crack, the side branch first
+    // comes within `radius` of the accepted paths, then keeps closing on them until it has
+    // merged. Its last step closer is the junction. (Stopping at the first contact would put
+    // the point up to a couple of horizons past the fork; stopping only at a few spacings would
+    // follow a wide band's far flank all the way back along the stem.)
+    std::vector<int> chain{tip};  // tip ... junction, along the side branch
+    while (geo.parent[chain.back()] != -1 && !claimed[chain.back()]) chain.push_back(geo.parent[chain.back()]);
+    while (geo.parent[chain.back()] != -1 && owner_distance[geo.parent[chain.back()]] < owner_distance[chain.back()])
+      chain.push_back(geo.parent[chain.back()]);
+    const int junction = chain.back();
+    CrackBranchPoint point{g.sym_x(g.column(junction)), g.sym_y(g.row(junction)), 0.0};
+    if (owner[junction] >= 0) {
+      // Side direction: from the junction out along the side branch. Parent direction: along
+      // the parent path at its node nearest the junction, pointing away from the pre-crack.
+      const int out = chain[chain.size() - 1 - std::min<size_t>(chain.size() - 1, size_t(direction_nodes))];
+      const int p = owner[junction], up = upstream(p, direction_nodes);
+      const auto [jx, jy] = position(junction);
+      const auto [ox, oy] = position(out);
+      const auto [px, py] = position(p);
+      const auto [ux, uy] = position(up);
+      point.angle = angle_between({ox - jx, oy - jy}, {px - ux, py - uy});
+    }
     if (chain_length(g, geo, tip, junction) >= options.min_branch_length) {
       state.tips.push_back(tip_of(tip));
       state.branch_points.push_back(point);
@@ -156,6 +205,11 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
     }
   }
   return state;
+}
+
+int secondary_crack_count(const CrackState& state, double min_angle) {
+  return int(std::count_if(state.branch_points.begin(), state.branch_points.end(),
+                           [&](const CrackBranchPoint& p) { return p.angle >= min_angle; }));
 }
 
 }  // namespace brittle

@@ -4,6 +4,11 @@
 // from the pre-crack tip; a tip is a node no damaged node near it is farther along; a side
 // branch counts as a lasting branch when it is at least min_branch_length long beyond the
 // point where it leaves the branches already found (that point is its branching point).
+// Nodes within one horizon of the loaded top and bottom edges are left out: the edge rows tear
+// off under high loads, and that is no crack.
+// Each side branch also gets the angle it makes with the branch it leaves: a fork at a running
+// tip leaves its stem at a few tens of degrees, a secondary crack grows out of a crack face at
+// nearly a right angle (the paper's Sec. 4.2), so the angle tells the two apart.
 #include "discretization/grid.hpp"
 
 #include <vector>
@@ -23,6 +28,9 @@ struct CrackTip {
 
 struct CrackBranchPoint {
   double x = 0, y = 0;      // m, symmetric frame
+  // Angle between the side branch's direction leaving this point and the direction of the
+  // branch it leaves, there (each over about two horizons), in degrees from 0 to 90.
+  double angle = 0;
 };
 
 struct CrackState {
@@ -30,9 +38,12 @@ struct CrackState {
   std::vector<CrackBranchPoint> branch_points; // where each lasting side branch leaves the others
   std::vector<CrackTip> attempts;              // tips of shorter side branches
   std::vector<CrackBranchPoint> attempt_points; // where each of them leaves the lasting branches
-  int damaged_nodes = 0;                       // D >= threshold, anywhere on the plate
+  int damaged_nodes = 0;                       // D >= threshold, outside the loaded-edge bands
   double mirror_symmetry = 1;                  // fraction of damaged nodes whose mirror is damaged
 };
+
+// Side branches leaving their parent at `min_angle` degrees or more: secondary cracks.
+int secondary_crack_count(const CrackState& state, double min_angle);
 
 CrackState find_crack(const GridShape& grid, const std::vector<double>& damage, const CrackOptions& options);
 

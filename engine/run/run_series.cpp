@@ -80,7 +80,7 @@ nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& 
         if (!near) break;
         since = series.crack[k].time;
       }
-      branch_points.push_back({{"x", bp.x}, {"y", bp.y}, {"time", since}});
+      branch_points.push_back({{"x", bp.x}, {"y", bp.y}, {"time", since}, {"angle", bp.angle}});
     }
     j["mirror_symmetry"] = last.mirror_symmetry;
     j["damaged_nodes"] = last.damaged_nodes;

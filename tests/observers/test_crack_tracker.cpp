@@ -1,0 +1,155 @@
+// The crack tracker on synthetic damage fields whose tips, branching points and side-branch
+// angles are known by construction, and the tip speed of a crack growing at a known rate.
+#include "observers/crack_tracker.hpp"
+#include "run/run_series.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace brittle {
+namespace {
+
+// A 0.1 m x 0.04 m plate at dx = 0.25 mm (the fine grid's spacing is 0.125 mm, the medium's
+// 0.25 mm): 400 x 160 nodes, as in the benchmark's medium grid.
+GridShape plate() {
+  GridShape g;
+  g.nx = 400;
+  g.ny = 160;
+  g.dx = 0.1 / 400;
+  return g;
+}
+
+// The tracker's options as the scenes set them: threshold 0.35, lasting branches >= 4 mm,
+// neighbourhood one horizon delta = 4.01 dx.
+CrackOptions options(const GridShape& g) { return {0.35, 0.004, 4.01 * g.dx}; }
+
+struct Segment {
+  double x0, y0, x1, y1;  // m, symmetric frame
+};
+
+// Damage 0.5 (a crack face's typical value) on every node within 0.8 dx of a segment: a band
+// two nodes wide, like a real crack, which damages the rows on both sides of its line.
+std::vector<double> draw(const GridShape& g, const std::vector<Segment>& segments) {
+  std::vector<double> d(g.nodes(), 0.0);
+  for (int n = 0; n < g.nodes(); ++n) {
+    const double x = g.sym_x(g.column(n)), y = g.sym_y(g.row(n));
+    for (const auto& s : segments) {
+      const double vx = s.x1 - s.x0, vy = s.y1 - s.y0;
+      const double t = std::clamp(((x - s.x0) * vx + (y - s.y0) * vy) / (vx * vx + vy * vy), 0.0, 1.0);
+      if (std::hypot(x - s.x0 - t * vx, y - s.y0 - t * vy) <= 0.8 * g.dx) d[n] = 0.5;
+    }
+  }
+  return d;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(CrackTracker, StraightCrackHasOneTipAtItsEnd) {
+  const GridShape g = plate();
+  const auto state = find_crack(g, draw(g, {{0, 0, 0.02, 0}}), options(g));
+  ASSERT_EQ(state.tips.size(), 1u);
+  EXPECT_TRUE(state.branch_points.empty());
+  // The band reaches 0.8 dx past the segment's end at x = 20 mm; the rows sit at y = +-dx/2.
+  EXPECT_NEAR(state.tips[0].x, 0.02, 0.8 * g.dx);
+  EXPECT_NEAR(std::abs(state.tips[0].y), 0.5 * g.dx, 1e-12);
+  // Measured from the pre-crack tip (0, 0): 20 mm, to within the band's 0.8 dx overhang.
+  EXPECT_NEAR(state.tips[0].path_length, 0.02, 0.8 * g.dx);
+  EXPECT_DOUBLE_EQ(state.mirror_symmetry, 1.0);  // the band is symmetric about y = 0 by construction
+}
+
+TEST(CrackTracker, ForkGivesTwoTipsAndItsBranchingPoint) {
+  const GridShape g = plate();
+  // Stem to (10, 0) mm, then two 12 mm branches at +-30 degrees (a typical branching angle).
+  const double a = 30 * kPi / 180, len = 0.012;
+  const auto state = find_crack(g,
+                                draw(g, {{0, 0, 0.01, 0},
+                                         {0.01, 0, 0.01 + len * std::cos(a), len * std::sin(a)},
+                                         {0.01, 0, 0.01 + len * std::cos(a), -len * std::sin(a)}}),
+                                options(g));
+  ASSERT_EQ(state.tips.size(), 2u);
+  ASSERT_EQ(state.branch_points.size(), 1u);
+  const double tip_x = 0.01 + len * std::cos(a), tip_y = len * std::sin(a);
+  for (const auto& t : state.tips) {
+    EXPECT_NEAR(t.x, tip_x, 1.5 * g.dx);
+    EXPECT_NEAR(std::abs(t.y), tip_y, 1.5 * g.dx);
+  }
+  EXPECT_LT(state.tips[0].y * state.tips[1].y, 0.0);  // one tip on each side of the crack line
+  // The side branch leaves the other within a few spacings of the fork at (10, 0) mm: the
+  // tracker's junction is where it comes within two spacings of the accepted path.
+  EXPECT_NEAR(state.branch_points[0].x, 0.01, 6 * g.dx);
+  EXPECT_NEAR(state.branch_points[0].y, 0.0, 4 * g.dx);
+  // Its angle to the parent (the stem, where it leaves) is the construction's 30 degrees, to
+  // within the staircase of a two-horizon chord.
+  EXPECT_NEAR(state.branch_points[0].angle, 30.0, 10.0);
+  EXPECT_EQ(secondary_crack_count(state, 60.0), 0);
+}
+
+TEST(CrackTracker, PerpendicularOffshootIsASecondaryCrack) {
+  const GridShape g = plate();
+  // Main crack to 30 mm; an 8 mm crack grows straight up from its face at x = 15 mm.
+  const auto state = find_crack(g, draw(g, {{0, 0, 0.03, 0}, {0.015, 0, 0.015, 0.008}}), options(g));
+  ASSERT_EQ(state.tips.size(), 2u);
+  ASSERT_EQ(state.branch_points.size(), 1u);
+  EXPECT_NEAR(state.tips[1].x, 0.015, 1.5 * g.dx);
+  EXPECT_NEAR(state.tips[1].y, 0.008, 1.5 * g.dx);
+  EXPECT_NEAR(state.branch_points[0].x, 0.015, 3 * g.dx);
+  EXPECT_GT(state.branch_points[0].angle, 75.0);  // built at 90 degrees
+  EXPECT_EQ(secondary_crack_count(state, 60.0), 1);
+  // One-sided, so not mirror symmetric: the offshoot's nodes have no damaged mirror.
+  EXPECT_LT(state.mirror_symmetry, 1.0);
+}
+
+TEST(CrackTracker, ShortOffshootIsAnAttemptNotABranch) {
+  const GridShape g = plate();
+  // A 2.5 mm offshoot: longer than the one-horizon neighbourhood (1 mm), shorter than 4 mm.
+  const auto state = find_crack(g, draw(g, {{0, 0, 0.03, 0}, {0.015, 0, 0.015, -0.0025}}), options(g));
+  EXPECT_EQ(state.tips.size(), 1u);
+  ASSERT_EQ(state.attempts.size(), 1u);
+  EXPECT_NEAR(state.attempts[0].y, -0.0025, 1.5 * g.dx);
+  EXPECT_TRUE(state.branch_points.empty());
+}
+
+TEST(CrackTracker, MirrorSymmetryIsTheFractionOfDamagedNodesWithADamagedMirror) {
+  const GridShape g = plate();
+  std::vector<double> d(g.nodes(), 0.0);
+  // 10 nodes on row ny/2 + 5 with their 10 mirrors (row ny/2 - 6): 20 nodes, all mirrored ...
+  for (int i = 0; i < 10; ++i) {
+    d[g.index(200 + i, g.ny / 2 + 5)] = 1.0;
+    d[g.index(200 + i, g.ny / 2 - 6)] = 1.0;
+  }
+  EXPECT_DOUBLE_EQ(find_crack(g, d, options(g)).mirror_symmetry, 1.0);
+  // ... plus 20 nodes above the line only: 20 of 40 mirrored.
+  for (int i = 0; i < 20; ++i) d[g.index(100 + i, g.ny / 2 + 20)] = 1.0;
+  const auto state = find_crack(g, d, options(g));
+  EXPECT_EQ(state.damaged_nodes, 40);
+  EXPECT_DOUBLE_EQ(state.mirror_symmetry, 0.5);
+}
+
+TEST(CrackTracker, TipSpeedOfACrackGrowingAtAKnownRate) {
+  const GridShape g = plate();
+  // 1000 m/s sampled every 0.5 us: the tip advances 0.5 mm = 2 spacings per sample, from 2 mm.
+  const double speed = 1000, every = 0.5e-6;
+  std::vector<double> times, lengths;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k * every;
+    times.push_back(t);
+    lengths.push_back(find_crack(g, draw(g, {{0, 0, 0.002 + speed * t, 0}}), options(g)).tips.at(0).path_length);
+  }
+  // Smoothed over 1 us as the scenes do; a straight band's path length is exact, so every
+  // increment is 0.5 mm per 0.5 us (to round-off in the coordinates).
+  const auto v = tip_speed(times, lengths, 1e-6);
+  for (size_t k = 0; k < v.size(); ++k) EXPECT_NEAR(v[k], speed, 1e-6 * speed) << "sample " << k;
+}
+
+TEST(CrackTracker, NoDamageNoTips) {
+  const GridShape g = plate();
+  const auto state = find_crack(g, std::vector<double>(g.nodes(), 0.0), options(g));
+  EXPECT_TRUE(state.tips.empty());
+  EXPECT_EQ(state.damaged_nodes, 0);
+  EXPECT_DOUBLE_EQ(state.mirror_symmetry, 1.0);  // nothing to break the symmetry
+}
+
+}  // namespace
+}  // namespace brittle
