@@ -1,0 +1,102 @@
+#include "render/figures.hpp"
+
+#include "render/gnuplot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+// Number formatting that is the same on every machine (no locale): %.10g.
+std::string num(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
+
+// Shared look: a readable sans font, UTF-8 (for µ and σ), no timestamps anywhere.
+void preamble(std::ostringstream& gp, int width, int height) {
+  gp << "set encoding utf8\n"
+     << "set terminal pngcairo size " << width << "," << height << " font 'DejaVu Sans,11' noenhanced\n"
+     << "set output brittle_output\n"
+     << "set datafile separator ','\n";
+  // Okabe-Ito colours: distinguishable with colour-blindness and in grey print.
+  const char* colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
+  for (int k = 0; k < 7; ++k) gp << "set linetype " << k + 1 << " lc rgb '" << colours[k] << "' lw 2\n";
+}
+
+}  // namespace
+
+void draw_maps(const std::string& directory, const std::string& output, const std::vector<MapPanel>& panels,
+               int columns) {
+  columns = std::max(1, std::min(columns, int(panels.size())));
+  const int rows = int((panels.size() + columns - 1) / columns);
+  // At least one screen pixel per node, so that a crack a few nodes wide stays visible.
+  int widest = 0;
+  double aspect = 0;
+  for (const auto& p : panels) {
+    widest = std::max(widest, p.width);
+    aspect = std::max(aspect, double(p.height) / double(p.width));
+  }
+  const int plot_width = std::max(560, widest);
+  const int panel_width = plot_width + 190;  // tick labels left, colour bar right
+  const int panel_height = int(std::lround(plot_width * aspect)) + 110;  // title above, axis label below
+  std::ostringstream gp;
+  preamble(gp, panel_width * columns, panel_height * rows);
+  gp << "set multiplot layout " << rows << "," << columns << "\n"
+     << "set size ratio -1\n"
+     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\n"
+     << "set tics out nomirror\n"
+     << "set colorbox vertical\n";
+  for (const auto& p : panels) {
+    const double x1 = p.x0 + (p.width - 1) * p.pixel, y1 = p.y0 + (p.height - 1) * p.pixel;
+    gp << "\n# " << p.title << "\n"
+       << "set title " << gp_quote(p.title) << "\n"
+       << "set xrange [" << num(p.x0 - 0.5 * p.pixel) << ":" << num(x1 + 0.5 * p.pixel) << "]\n"
+       << "set yrange [" << num(p.y0 - 0.5 * p.pixel) << ":" << num(y1 + 0.5 * p.pixel) << "]\n"
+       << p.scale.map->gnuplot_palette() << "\n"
+       << (p.scale.logarithmic ? "set logscale cb\nset format cb '1e%T'\n" : "unset logscale cb\nset format cb '%g'\n")
+       << "set cbrange [" << num(p.scale.lo) << ":" << num(p.scale.hi) << "]\n"
+       << "set cblabel " << gp_quote(p.colour_label) << "\n"
+       << (p.colour_bar ? "set colorbox\n" : "unset colorbox\n")
+       << "unset arrow\n";
+    if (p.precrack_length > 0)
+      gp << "set arrow 1 from " << num(p.x0 - 0.5 * p.pixel) << ",0 to " << num(p.x0 - 0.5 * p.pixel + p.precrack_length)
+         << ",0 nohead front lc rgb '#000000' lw 2\n";
+    // The image carries the colours; the invisible NaN point makes gnuplot draw the palette's bar.
+    gp << "plot " << gp_quote(p.image) << " binary filetype=png flipy dx=" << num(p.pixel) << " dy=" << num(p.pixel)
+       << " origin=(" << num(p.x0) << "," << num(p.y0) << ") with rgbimage notitle, NaN with points palette notitle\n";
+  }
+  gp << "unset multiplot\n";
+  run_gnuplot(gp.str(), directory, output);
+}
+
+void draw_curves(const std::string& directory, const std::string& output, const std::vector<CurvePanel>& panels,
+                 int columns) {
+  columns = std::max(1, std::min(columns, int(panels.size())));
+  const int rows = int((panels.size() + columns - 1) / columns);
+  std::ostringstream gp;
+  preamble(gp, 760 * columns, 500 * rows);
+  gp << "set multiplot layout " << rows << "," << columns << "\n"
+     << "set grid lc rgb '#dddddd'\nset key below maxrows 3\nset tics out nomirror\n";
+  for (const auto& p : panels) {
+    gp << "\nset title " << gp_quote(p.title) << "\n"
+       << "set xlabel " << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n"
+       << (p.log_y ? "set logscale y\nset format y '1e%T'\n" : "unset logscale y\nset format y '%g'\n");
+    gp << "plot ";
+    for (size_t k = 0; k < p.series.size(); ++k) {
+      const auto& s = p.series[k];
+      gp << (k ? ", \\\n     " : "") << gp_quote(s.data) << " using ($" << s.x_column << "*" << num(s.x_scale) << "):($"
+         << s.y_column << "*" << num(s.y_scale) << ") skip 1 "
+         << (s.points ? "with points pt 7 ps 1.5" : "with lines") << " title " << gp_quote(s.title);
+    }
+    if (p.series.empty()) gp << "NaN notitle";
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  run_gnuplot(gp.str(), directory, output);
+}
+
+}  // namespace brittle

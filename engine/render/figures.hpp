@@ -1,0 +1,45 @@
+#pragma once
+// The two kinds of figure the reports draw, as gnuplot scripts: panels of maps (PNG images of
+// nodal fields, made with libpng, placed on mm axes with a colour bar, the pre-crack and a
+// title) and panels of curves read from CSV files. Layout and styling live here only.
+#include "render/colour_map.hpp"
+
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+struct MapPanel {
+  std::string image;            // PNG file, relative to the figure's directory (top row = largest y)
+  int width = 0, height = 0;    // pixels = nodes
+  double x0 = 0, y0 = 0;        // centre of the lower-left pixel, mm (symmetric frame)
+  double pixel = 1;             // node spacing, mm
+  std::string title;            // run, case and time
+  ColourScale scale;            // what the colours mean; the bar is drawn from the same map
+  std::string colour_label;     // e.g. "damage D"
+  bool colour_bar = true;
+  double precrack_length = 0;   // mm from the left edge to the plate centre; 0: none drawn
+};
+
+// Draws the panels row by row, `columns` per row, into DIRECTORY/OUTPUT (PNG via pngcairo).
+void draw_maps(const std::string& directory, const std::string& output, const std::vector<MapPanel>& panels,
+               int columns);
+
+struct CurveSeries {
+  std::string title;            // legend entry
+  std::string data;             // CSV file, relative to the figure's directory
+  int x_column = 1, y_column = 2;  // 1-based, as gnuplot counts
+  double x_scale = 1, y_scale = 1;  // plotted value = column * scale (e.g. s -> us)
+  bool points = false;          // points instead of lines (e.g. the paper's table values)
+};
+
+struct CurvePanel {
+  std::string title, xlabel, ylabel;
+  bool log_y = false;
+  std::vector<CurveSeries> series;
+};
+
+void draw_curves(const std::string& directory, const std::string& output, const std::vector<CurvePanel>& panels,
+                 int columns);
+
+}  // namespace brittle

@@ -1,0 +1,45 @@
+// Figures through gnuplot: a figure appears complete with its script beside it, the same data
+// give the same bytes, and a failing script leaves no image behind.
+#include "core/errors.hpp"
+#include "render/csv_table.hpp"
+#include "render/figures.hpp"
+#include "render/gnuplot.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace brittle {
+namespace {
+
+std::string bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(Gnuplot, CurvesFigureIsRepeatable) {
+  ASSERT_TRUE(gnuplot_available());
+  test::TempDir dir;
+  write_csv(dir.file("d.csv"), {{"t", "v"}, {{0, 1}, {1e-6, 2}, {2e-6, NAN}, {3e-6, 4}}});
+  const CurvePanel panel{"t", "x", "y", false, {{"v", "d.csv", 1, 2, 1e6, 1, false}}};
+  draw_curves(dir.path(), "a.png", {panel}, 1);
+  const std::string first = bytes(dir.file("a.png"));
+  draw_curves(dir.path(), "a.png", {panel}, 1);
+  EXPECT_EQ(bytes(dir.file("a.png")), first);
+  EXPECT_EQ(first.substr(1, 3), "PNG");
+  EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"a.gp", "a.png", "d.csv"}));
+}
+
+TEST(Gnuplot, FailingScriptLeavesNoImage) {
+  test::TempDir dir;
+  EXPECT_THROW(run_gnuplot("set output brittle_output\nplot 'missing.csv'\n", dir.path(), "bad.png"), RunFailure);
+  EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"bad.gp"});  // the script stays, to debug it
+}
+
+TEST(CsvTable, MissingValuesAreEmptyCells) {
+  EXPECT_EQ(csv_text({{"a", "b"}, {{1, NAN}, {0.1, 2.5e-15}}}), "a,b\n1,\n0.1,2.5e-15\n");
+}
+
+}  // namespace
+}  // namespace brittle
