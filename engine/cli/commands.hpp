@@ -1,5 +1,5 @@
 #pragma once
-// Subcommands of `brittle`; each file adds one to the app and does its work in its callback.
+// Subcommands of `brittle` (run, check, keys, study); each file adds one to the app and does its work in its callback.
 #include <CLI/CLI.hpp>
 
 namespace brittle {
@@ -7,5 +7,6 @@ namespace brittle {
 void register_run(CLI::App& app);
 void register_check(CLI::App& app);
 void register_keys(CLI::App& app);
+void register_study(CLI::App& app);
 
 }  // namespace brittle

@@ -1,4 +1,4 @@
-// The `brittle` command: run a scene, check a scene. Bad input exits 2 with one message.
+// The `brittle` command: run a scene, check a scene, list scene keys, run a study. Bad input exits 2 with one message.
 #include "cli/commands.hpp"
 #include "core/build_info.hpp"
 #include "core/errors.hpp"
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   register_run(app);
   register_check(app);
   register_keys(app);
+  register_study(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,37 @@
+#include "cli/commands.hpp"
+#include "scene/scene.hpp"
+#include "study/study_file.hpp"
+#include "study/study_runner.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace brittle {
+
+void register_study(CLI::App& app) {
+  struct Args {
+    std::string study;
+    std::vector<std::string> sets;
+    StudyOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "study", "Run a study (studies/*.json): its runs (skipping up-to-date ones), figures, verdicts and report page");
+  cmd->add_option("study", args->study, "study file (JSON)")->required();
+  cmd->add_option("--out", args->options.runs_dir, "runs directory; each study's runs go to OUT/STUDY/")->capture_default_str();
+  cmd->add_option("--reports", args->options.reports_dir, "reports directory: STUDY.md, STUDY/, README.md")
+      ->capture_default_str();
+  cmd->add_option("--set", args->sets, "override a scene key in every run: KEY=VALUE (repeatable)");
+  cmd->add_option("--threads", args->options.threads, "OpenMP threads per run (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--quiet", args->options.quiet, "no progress lines from the runs");
+  cmd->add_flag("--force", args->options.force, "rerun every run, even the up-to-date ones");
+  cmd->callback([args]() {
+    Overrides overrides;
+    for (const auto& s : args->sets) overrides.push_back(parse_override(s));
+    const Study study = load_study(args->study, overrides);  // validates everything before anything is written
+    run_study(study, args->options, std::cout);
+  });
+}
+
+}  // namespace brittle

@@ -1,0 +1,212 @@
+#include "study/claims.hpp"
+
+#include "core/errors.hpp"
+#include "study/json_fields.hpp"
+#include "study/quantities.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+
+const std::vector<std::string> kTests = {"equals",     "at_least",  "at_most",       "between",
+                                         "increasing", "decreasing", "less_than",    "within_factor",
+                                         "relative_spread_at_most"};
+
+// One operand object expands to one operand per (run, time) or per function argument.
+std::vector<Operand> expand(const json& object, const std::string& path, const std::string& where) {
+  const JsonFields f(object, path, {"run", "runs", "quantity", "time", "times", "figure", "at", "at_values"}, where);
+  std::vector<Operand> out;
+  if (f.has("figure")) {
+    if (f.has("run") || f.has("runs") || f.has("quantity"))
+      f.fail("figure", "an operand is either a figure's function or a quantity on runs, not both");
+    std::vector<double> at = f.has("at_values") ? f.numbers("at_values") : std::vector<double>{f.number("at")};
+    for (double x : at) out.push_back({"", "", std::nullopt, f.text("figure"), x, path});
+    return out;
+  }
+  if (f.has("run") == f.has("runs")) f.fail("run", "give exactly one of 'run' and 'runs'");
+  if (f.has("time") && f.has("times")) f.fail("time", "give at most one of 'time' and 'times'");
+  const std::vector<std::string> runs = f.has("run") ? std::vector<std::string>{f.text("run")} : f.texts_or("runs");
+  if (runs.empty()) f.fail("runs", "expected a non-empty list of run names");
+  const std::string quantity = f.text("quantity");
+  if (!find_quantity(quantity)) f.fail("quantity", "unknown quantity '" + quantity + "'; " + did_you_mean(quantity, quantity_names()));
+  std::vector<std::optional<double>> times;
+  if (f.has("times"))
+    for (double t : f.numbers("times")) times.push_back(t);
+  else
+    times.push_back(f.number_if("time"));
+  for (const auto& run : runs)
+    for (const auto& t : times) out.push_back({run, quantity, t, "", 0, path});
+  return out;
+}
+
+std::vector<Operand> operands(const JsonFields& f, const std::string& key, const std::string& where) {
+  const json& v = f.at(key);
+  if (v.is_object()) return expand(v, f.path(key), where);
+  if (!v.is_array()) f.fail(key, "expected an operand object or a list of them");
+  std::vector<Operand> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    auto more = expand(v[i], element_path(f.path(key), i), where);
+    out.insert(out.end(), more.begin(), more.end());
+  }
+  return out;
+}
+
+bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> paper_numbers(const json& section, const std::string& dotted, const std::string& key) {
+  const json* node = &section;
+  std::stringstream parts(dotted);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    if (!node->is_object() || !node->contains(part))
+      throw InputError(key, "the paper section has no '" + dotted + "'");
+    node = &node->at(part);
+  }
+  if (node->is_number()) return {node->get<double>()};
+  if (!node->is_array()) throw InputError(key, "'" + dotted + "' in the paper section is not a number or a list");
+  std::vector<double> out;
+  for (const auto& v : *node) {
+    if (!v.is_number()) throw InputError(key, "'" + dotted + "' in the paper section has a non-number");
+    out.push_back(v.get<double>());
+  }
+  return out;
+}
+
+std::vector<Claim> parse_claims(const json& section, const std::string& section_path, const std::string& where) {
+  std::vector<Claim> out;
+  if (!section.contains("claims")) return out;
+  const json& list = section.at("claims");
+  if (!list.is_array()) throw InputError(section_path + ".claims", "expected a list in " + where);
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = element_path(section_path + ".claims", i);
+    const JsonFields f(list[i], path,
+                       {"id", "statement", "interpretation", "source", "values", "test", "value", "range", "than",
+                        "factor", "paper"},
+                       where);
+    Claim c;
+    c.path = path;
+    c.id = f.text("id");
+    if (std::find(ids.begin(), ids.end(), c.id) != ids.end()) f.fail("id", "duplicate claim id '" + c.id + "'");
+    ids.push_back(c.id);
+    c.statement = f.text("statement");
+    c.interpretation = f.text_or("interpretation", "");
+    c.source = f.text_or("source", "");
+    c.values = operands(f, "values", where);
+    c.test = f.text("test");
+    if (std::find(kTests.begin(), kTests.end(), c.test) == kTests.end())
+      f.fail("test", "unknown test '" + c.test + "'; " + did_you_mean(c.test, kTests));
+    if (c.test == "equals" || c.test == "at_least" || c.test == "at_most" || c.test == "relative_spread_at_most")
+      c.value = f.number("value");
+    if (c.test == "between") {
+      const auto r = f.numbers("range");
+      if (r.size() != 2 || !(r[0] <= r[1])) f.fail("range", "expected [lo, hi] with lo <= hi");
+      c.range[0] = r[0];
+      c.range[1] = r[1];
+    }
+    if (c.test == "less_than") {
+      c.than = operands(f, "than", where);
+      if (c.than.size() != c.values.size())
+        f.fail("than", "has " + std::to_string(c.than.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
+    }
+    if (c.test == "within_factor") {
+      c.factor = f.number("factor");
+      if (!(c.factor >= 1)) f.fail("factor", "must be at least 1");
+      const json& p = f.at("paper");
+      c.paper = p.is_string() ? paper_numbers(section, p.get<std::string>(), f.path("paper")) : f.numbers("paper");
+      if (c.paper.size() != c.values.size())
+        f.fail("paper", "has " + std::to_string(c.paper.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
+    }
+    if ((c.test == "increasing" || c.test == "decreasing") && c.values.size() < 2)
+      f.fail("values", "a trend needs at least two values");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::Agrees: return "agrees";
+    case Outcome::Differs: return "differs";
+    case Outcome::NotMeasured: return "not measured";
+  }
+  return "?";
+}
+
+Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe) {
+  std::vector<double> v, than;
+  std::vector<std::string> shown, shown_than;
+  bool missing = false;
+  for (const auto& op : c.values) {
+    const auto x = value_of(op);
+    shown.push_back(describe(op, x));
+    if (!x || !std::isfinite(*x)) missing = true;
+    v.push_back(x.value_or(NAN));
+  }
+  for (const auto& op : c.than) {
+    const auto x = value_of(op);
+    shown_than.push_back(describe(op, x));
+    if (!x || !std::isfinite(*x)) missing = true;
+    than.push_back(x.value_or(NAN));
+  }
+  Verdict out;
+  std::string test_text;
+  bool holds = true;
+  if (c.test == "equals") {
+    test_text = "expected " + display_number(c.value);
+    for (double x : v) holds = holds && close(x, c.value);
+  } else if (c.test == "at_least") {
+    test_text = "expected >= " + display_number(c.value);
+    for (double x : v) holds = holds && x >= c.value;
+  } else if (c.test == "at_most") {
+    test_text = "expected <= " + display_number(c.value);
+    for (double x : v) holds = holds && x <= c.value;
+  } else if (c.test == "between") {
+    test_text = "expected in [" + display_number(c.range[0]) + ", " + display_number(c.range[1]) + "]";
+    for (double x : v) holds = holds && x >= c.range[0] && x <= c.range[1];
+  } else if (c.test == "increasing" || c.test == "decreasing") {
+    const bool up = c.test == "increasing";
+    test_text = std::string("expected strictly ") + (up ? "increasing" : "decreasing") + " in this order";
+    for (size_t k = 1; k < v.size(); ++k) holds = holds && (up ? v[k] > v[k - 1] : v[k] < v[k - 1]);
+  } else if (c.test == "less_than") {
+    std::vector<std::string> pairs;
+    for (size_t k = 0; k < v.size(); ++k) {
+      holds = holds && v[k] < than[k];
+      pairs.push_back(shown[k] + " < " + shown_than[k]);
+    }
+    out.numbers = "expected " + join(pairs, "; ");
+  } else if (c.test == "within_factor") {
+    std::vector<std::string> ratios;
+    for (size_t k = 0; k < v.size(); ++k) {
+      const double ratio = v[k] / c.paper[k];
+      holds = holds && ratio >= 1 / c.factor && ratio <= c.factor;
+      ratios.push_back(shown[k] + " vs paper " + display_number(c.paper[k]) + " (ratio " + display_number(ratio) + ")");
+    }
+    out.numbers = join(ratios, "; ") + "; expected ratios within a factor " + display_number(c.factor);
+  } else if (c.test == "relative_spread_at_most") {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    double mean = 0;
+    for (double x : v) mean += x / double(v.size());
+    const double spread = (*hi - *lo) / std::abs(mean);
+    holds = spread <= c.value;
+    test_text = "relative spread (max - min) / mean = " + display_number(spread) + ", expected <= " + display_number(c.value);
+  }
+  if (out.numbers.empty()) out.numbers = join(shown, ", ") + "; " + test_text;
+  out.outcome = missing ? Outcome::NotMeasured : holds ? Outcome::Agrees : Outcome::Differs;
+  return out;
+}
+
+}  // namespace brittle

@@ -1,0 +1,291 @@
+#include "study/quantities.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+using Value = std::optional<double>;
+
+std::vector<QuantityInfo> build() {
+  using T = TimeUse;
+  return {
+      {"lasting_branches", "lasting branches", "", 1, T::Optional, false,
+       "crack branches at least outputs.crack.min_branch_length long (crack tracker); at a time: from the run's crack series"},
+      {"side_branches", "branch points", "", 1, T::Optional, true,
+       "branch points, one per lasting side branch (lasting branches - 1)"},
+      {"attempts", "arrested attempts", "", 1, T::Optional, true,
+       "side branches shorter than the lasting length: attempted branchings"},
+      {"tips_and_attempts", "tips + attempts", "", 1, T::Required, true,
+       "lasting branches plus attempts at a damage snapshot: 2 or more once a branching is attempted"},
+      {"first_branch_x", "first branch x", "mm", 1e3, T::None, false,
+       "x of the earliest lasting branch point (symmetric frame, pre-crack tip at x = 0)"},
+      {"first_branch_y", "first branch y", "mm", 1e3, T::None, false, "y of the earliest lasting branch point"},
+      {"first_branch_time", "first branch time", "us", 1e6, T::None, false,
+       "time of the earliest lasting branch point (from when it stays within two horizons)"},
+      {"branch_times_span", "branch times span", "us", 1e6, T::None, false,
+       "time between the first and the last lasting branch point"},
+      {"mirror_symmetry", "mirror symmetry", "", 1, T::Optional, true,
+       "fraction of damaged nodes (D >= threshold) whose mirror node about y = 0 is damaged too; 1 = symmetric"},
+      {"damaged_nodes", "damaged nodes", "", 1, T::Optional, true, "nodes with D >= the crack threshold"},
+      {"max_tip_x", "max tip x", "mm", 1e3, T::None, false, "largest x of a lasting branch tip at the end"},
+      {"tip_spread_y", "tip y spread", "mm", 1e3, T::None, false,
+       "largest minus smallest y of the lasting branch tips at the end"},
+      {"crack_length", "main crack length", "mm", 1e3, T::Optional, false,
+       "path length of the longest branch from the pre-crack tip"},
+      {"crack_start_time", "crack start", "us", 1e6, T::None, false, "first crack sample with damage at the pre-crack tip"},
+      {"edge_arrival_time", "edge reached", "us", 1e6, T::None, false,
+       "first crack sample with a tip within two horizons of the right, top or bottom edge"},
+      {"mean_tip_speed", "mean tip speed", "m/s", 1, T::None, false,
+       "growth of the main path length from crack start to edge arrival (or the end), over that time"},
+      {"peak_tip_speed", "peak tip speed", "m/s", 1, T::None, false,
+       "largest smoothed tip speed of the main branch (outputs.crack.smoothing), from crack start to edge arrival"},
+      {"divergence", "mirror-pair divergence", "", 1, T::Required, false,
+       "|d_y(a) + d_y(b)| / |d_y(a)| of the Table 1 probe nodes"},
+      {"whole_field", "whole-field divergence", "", 1, T::Required, false,
+       "max over mirror pairs of |u_y(a) + u_y(b)|, |u_x(a) - u_x(b)|, over max |u|"},
+      {"secondary_cracks", "secondary cracks", "", 1, T::Optional, true,
+       "lasting side branches leaving their parent at 60 degrees or more"},
+      {"first_secondary_crack_time", "first secondary crack", "us", 1e6, T::None, false,
+       "earliest damage snapshot with a secondary crack"},
+      {"energy_balance_error", "energy balance error", "", 1, T::None, false,
+       "max |kinetic + elastic + broken - external work| over max |external work|"},
+      {"wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
+  };
+}
+
+// Index of the series sample at `time` (within a hundredth of a step).
+std::optional<size_t> sample_at(const json& times, double time, double dt) {
+  for (size_t k = 0; k < times.size(); ++k)
+    if (!times[k].is_null() && std::abs(times[k].get<double>() - time) <= 0.01 * dt) return k;
+  return std::nullopt;
+}
+
+Value number_or_null(const json& v) {
+  if (v.is_number()) return v.get<double>();
+  return std::nullopt;
+}
+
+const json* crack(const RunOutputs& run) {
+  const auto& s = run.summary();
+  return s.contains("crack") ? &s.at("crack") : nullptr;
+}
+
+// Earliest lasting branch point (ties: smallest x).
+const json* first_branch(const RunOutputs& run) {
+  const json* c = crack(run);
+  if (!c) return nullptr;
+  const json* best = nullptr;
+  for (const auto& bp : c->at("branch_points")) {
+    if (!best) {
+      best = &bp;
+      continue;
+    }
+    const double t = bp.at("time").get<double>(), tb = best->at("time").get<double>();
+    if (t < tb || (t == tb && bp.at("x").get<double>() < best->at("x").get<double>())) best = &bp;
+  }
+  return best;
+}
+
+// Within two horizons of the right, top or bottom edge: the tracker leaves out one horizon
+// along the loaded top and bottom edges, so a tip there stops a horizon short of them.
+bool near_far_edge(const RunOutputs& run, double x, double y) {
+  const GridShape g = run.grid();
+  const double half_x = 0.5 * g.nx * g.dx, half_y = 0.5 * g.ny * g.dx, reach = 2 * run.horizon();
+  return half_x - x <= reach || half_y - std::abs(y) <= reach;
+}
+
+Value edge_arrival(const RunOutputs& run) {
+  const json* c = crack(run);
+  if (!c) return std::nullopt;
+  const auto& series = c->at("series");
+  const auto& times = series.at("times");
+  const auto& tips = series.at("tips");
+  for (size_t k = 0; k < times.size(); ++k)
+    for (const auto& tip : tips[k])
+      if (near_far_edge(run, tip[0].get<double>(), tip[1].get<double>())) return times[k].get<double>();
+  return std::nullopt;
+}
+
+Value crack_start(const RunOutputs& run) {
+  const json* c = crack(run);
+  if (!c) return std::nullopt;
+  const auto& series = c->at("series");
+  const auto& times = series.at("times");
+  const auto& length = series.at("main_path_length");
+  for (size_t k = 0; k < times.size(); ++k)
+    if (length[k].get<double>() > 0) return times[k].get<double>();
+  return std::nullopt;
+}
+
+// The samples of free running: from crack start to edge arrival (or the end). After a tip
+// meets an edge the main path can jump (the longest route through the damage changes), so
+// speeds from then on are not a tip's speed.
+std::optional<std::pair<size_t, size_t>> running_window(const RunOutputs& run) {
+  const json* c = crack(run);
+  const Value start = crack_start(run);
+  if (!c || !start) return std::nullopt;
+  const auto times = c->at("series").at("times").get<std::vector<double>>();
+  const double stop = edge_arrival(run).value_or(times.back());
+  size_t a = 0, b = 0;
+  for (size_t k = 0; k < times.size(); ++k) {
+    if (times[k] <= *start) a = k;
+    if (times[k] <= stop) b = k;
+  }
+  if (b <= a) return std::nullopt;
+  return std::make_pair(a, b);
+}
+
+Value mean_tip_speed(const RunOutputs& run) {
+  const auto window = running_window(run);
+  if (!window) return std::nullopt;
+  const auto& series = crack(run)->at("series");
+  const auto times = series.at("times").get<std::vector<double>>();
+  const auto length = series.at("main_path_length").get<std::vector<double>>();
+  const auto [a, b] = *window;
+  return (length[b] - length[a]) / (times[b] - times[a]);
+}
+
+Value peak_tip_speed(const RunOutputs& run) {
+  const auto window = running_window(run);
+  if (!window) return std::nullopt;
+  const auto& speed = crack(run)->at("series").at("tip_speed");
+  Value best;
+  for (size_t k = window->first; k <= window->second; ++k)
+    if (speed[k].is_number() && (!best || speed[k].get<double>() > *best)) best = speed[k].get<double>();
+  return best;
+}
+
+Value from_snapshot(const RunOutputs& run, const std::string& name, double time) {
+  if (!run.snapshot_index(time)) return std::nullopt;
+  const CrackState& st = run.crack_at(time);
+  if (name == "side_branches") return double(st.branch_points.size());
+  if (name == "attempts") return double(st.attempts.size());
+  if (name == "tips_and_attempts") return double(st.tips.size() + st.attempts.size());
+  if (name == "mirror_symmetry") return st.mirror_symmetry;
+  if (name == "damaged_nodes") return double(st.damaged_nodes);
+  if (name == "secondary_cracks") return double(secondary_crack_count(st, kSecondaryCrackAngle));
+  throw std::logic_error("quantity " + name + " has no snapshot form");
+}
+
+Value series_value(const RunOutputs& run, const char* section, const char* column, double time) {
+  const auto& s = run.summary();
+  if (!s.contains(section)) return std::nullopt;
+  const auto& sec = s.at(section);
+  const json& times = std::string(section) == "crack" ? sec.at("series").at("times") : sec.at("times");
+  const json& values = std::string(section) == "crack" ? sec.at("series").at(column) : sec.at(column);
+  const auto k = sample_at(times, time, run.time_step());
+  if (!k) return std::nullopt;
+  return number_or_null(values[*k]);
+}
+
+}  // namespace
+
+const std::vector<QuantityInfo>& quantities() {
+  static const std::vector<QuantityInfo> table = build();
+  return table;
+}
+
+const QuantityInfo* find_quantity(const std::string& name) {
+  for (const auto& q : quantities())
+    if (q.name == name) return &q;
+  return nullptr;
+}
+
+std::vector<std::string> quantity_names() {
+  std::vector<std::string> out;
+  for (const auto& q : quantities()) out.push_back(q.name);
+  return out;
+}
+
+Value measure(const RunOutputs& run, const std::string& name, std::optional<double> time) {
+  const QuantityInfo* q = find_quantity(name);
+  if (!q) throw InputError("quantity", "unknown quantity '" + name + "'");
+  if (time && q->from_snapshot) return from_snapshot(run, name, *time);
+  const auto& s = run.summary();
+  const json* c = crack(run);
+  if (name == "divergence") return series_value(run, "mirror_pair", "divergence", *time);
+  if (name == "whole_field") return series_value(run, "mirror_pair", "whole_field", *time);
+  if (name == "lasting_branches") {
+    if (time) return series_value(run, "crack", "lasting_branches", *time);
+    return c ? Value(c->at("lasting_branches").get<double>()) : Value(0.0);
+  }
+  if (name == "crack_length") {
+    if (time) return series_value(run, "crack", "main_path_length", *time);
+    if (!c || c->at("tip_path_lengths").empty()) return 0.0;
+    return c->at("tip_path_lengths")[0].get<double>();
+  }
+  if (!c && name != "energy_balance_error" && name != "wall_seconds") return std::nullopt;
+  if (name == "side_branches") return double(c->at("branch_points").size());
+  if (name == "attempts") return double(c->at("attempts").size());
+  if (name == "mirror_symmetry") return c->contains("mirror_symmetry") ? number_or_null(c->at("mirror_symmetry")) : Value(1.0);
+  if (name == "damaged_nodes") return c->contains("damaged_nodes") ? number_or_null(c->at("damaged_nodes")) : Value(0.0);
+  if (name == "first_branch_x" || name == "first_branch_y" || name == "first_branch_time") {
+    const json* bp = first_branch(run);
+    if (!bp) return std::nullopt;
+    return bp->at(name == "first_branch_x" ? "x" : name == "first_branch_y" ? "y" : "time").get<double>();
+  }
+  if (name == "branch_times_span") {
+    const auto& bps = c->at("branch_points");
+    if (bps.empty()) return std::nullopt;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& bp : bps) {
+      lo = std::min(lo, bp.at("time").get<double>());
+      hi = std::max(hi, bp.at("time").get<double>());
+    }
+    return hi - lo;
+  }
+  if (name == "max_tip_x" || name == "tip_spread_y") {
+    const auto& tips = c->at("tips");
+    if (tips.empty()) return std::nullopt;
+    double x = -std::numeric_limits<double>::infinity(), ylo = -x, yhi = x;
+    for (const auto& t : tips) {
+      x = std::max(x, t[0].get<double>());
+      ylo = std::min(ylo, t[1].get<double>());
+      yhi = std::max(yhi, t[1].get<double>());
+    }
+    return name == "max_tip_x" ? x : yhi - ylo;
+  }
+  if (name == "crack_start_time") return crack_start(run);
+  if (name == "edge_arrival_time") return edge_arrival(run);
+  if (name == "mean_tip_speed") return mean_tip_speed(run);
+  if (name == "peak_tip_speed") return peak_tip_speed(run);
+  if (name == "secondary_cracks") {
+    double count = 0;
+    for (const auto& bp : c->at("branch_points"))
+      if (bp.value("angle", 0.0) >= kSecondaryCrackAngle) ++count;
+    return count;
+  }
+  if (name == "first_secondary_crack_time") {
+    for (double t : run.snapshot_times())
+      if (secondary_crack_count(run.crack_at(t), kSecondaryCrackAngle) > 0) return t;
+    return std::nullopt;
+  }
+  if (name == "energy_balance_error")
+    return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
+  if (name == "wall_seconds") return number_or_null(s.at("wall_seconds"));
+  throw std::logic_error("quantity " + name + " is listed but not measured");
+}
+
+std::string display_number(double v) {
+  char text[32];
+  const double a = std::abs(v);
+  if (v == std::floor(v) && a < 1e7) std::snprintf(text, sizeof text, "%.0f", v);
+  else if (a >= 1e-3 && a < 1e5) std::snprintf(text, sizeof text, "%.4g", v);
+  else std::snprintf(text, sizeof text, "%.2e", v);
+  return text;
+}
+
+std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit) {
+  if (!value || !std::isfinite(*value)) return "n/a";
+  const std::string number = display_number(*value * q.display_scale);
+  return q.unit.empty() || !with_unit ? number : number + " " + q.unit;
+}
+
+}  // namespace brittle

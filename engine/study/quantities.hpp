@@ -1,0 +1,44 @@
+#pragma once
+// The numbers a study can measure on a finished run, by name: what tables show and what the
+// paper's claims are checked against. Values are SI (m, s, m/s); `display` converts for pages.
+#include "study/run_outputs.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+enum class TimeUse {
+  None,      // a property of the whole run
+  Optional,  // at the end of the run, or at a given time
+  Required,  // only at a given time
+};
+
+struct QuantityInfo {
+  std::string name;
+  std::string label;         // table heading
+  std::string unit;          // display unit ("" for counts and ratios)
+  double display_scale = 1;  // SI value * scale = displayed value
+  TimeUse time = TimeUse::None;
+  bool from_snapshot = false;  // with a time: needs a damage snapshot at that time
+  std::string doc;
+};
+
+const std::vector<QuantityInfo>& quantities();
+const QuantityInfo* find_quantity(const std::string& name);
+std::vector<std::string> quantity_names();
+
+// Side branches leaving their parent at this angle or more count as secondary cracks: forks at a
+// running tip leave at a few tens of degrees, the paper's secondary cracks at nearly 90.
+constexpr double kSecondaryCrackAngle = 60.0;
+
+// The value on `run` (at `time` if given); nullopt if the run does not have it (no branch
+// point, no sample at that time, ...).
+std::optional<double> measure(const RunOutputs& run, const std::string& quantity, std::optional<double> time);
+
+// "18.2 mm", "2", "3.1e-15", or "n/a" (without the unit for table cells under a heading that has it).
+std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit = true);
+std::string display_number(double value);
+
+}  // namespace brittle

@@ -1,0 +1,285 @@
+#include "study/report_page.hpp"
+
+#include "core/build_info.hpp"
+#include "io/provenance.hpp"
+#include "study/quantities.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+// Markdown table cell: pipes escaped, newlines flattened.
+std::string cell(std::string text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+std::string micro(double t) { return display_number(std::round(t * 1e9) / 1e3) + " µs"; }
+
+std::string heading(const QuantityInfo& q, std::optional<double> time, const std::string& label) {
+  std::string h = label.empty() ? q.label : label;
+  if (!q.unit.empty()) h += " (" + q.unit + ")";
+  if (time && label.empty()) h += " at " + micro(*time);
+  return h;
+}
+
+const RunOutputs* find_run(const RunSet& runs, const std::string& name) {
+  const auto it = runs.find(name);
+  return it == runs.end() ? nullptr : &it->second;
+}
+
+std::optional<double> operand_value(const Study& study, const RunSet& runs, const Operand& op) {
+  if (!op.figure.empty()) return function_value(*study.figure(op.figure), op.at);
+  const RunOutputs* run = find_run(runs, op.run);
+  if (!run) return std::nullopt;
+  return measure(*run, op.quantity, op.time);
+}
+
+std::string operand_text(const Operand& op, std::optional<double> v) {
+  if (!op.figure.empty()) return op.figure + "(" + display_number(op.at) + ") = " + (v ? display_number(*v) : "n/a");
+  const QuantityInfo& q = *find_quantity(op.quantity);
+  return op.run + " " + q.label + (op.time ? " at " + micro(*op.time) : "") + " = " + display(q, v);
+}
+
+// UTC date and time a run finished: when its summary (written last) was written.
+std::string finished_at(const RunOutputs& run) {
+  struct stat st {};
+  if (::stat(run.summary_path().c_str(), &st) != 0) return "unknown";
+  const std::time_t t = st.st_mtime;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &tm);
+  return text;
+}
+
+void runs_section(std::ostringstream& md, const Study& s) {
+  if (s.runs.empty()) {
+    md << "No simulation: this figure is drawn from the engine's own formula.";
+    if (!s.overrides.empty()) {
+      md << " Study-level overrides";
+      for (const auto& [k, v] : s.overrides) md << " `" << k << "=" << v << "`";
+      md << " were given; with no runs they change nothing.";
+    }
+    md << "\n\n";
+    return;
+  }
+  md << "| run | case | scene | overrides | grid | fracture | sigma | end |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : s.runs) {
+    const Scene& sc = r.scene.scene;
+    std::string sets;
+    for (const auto& k : r.sets) sets += (sets.empty() ? "" : " ") + ("`" + k + "`");
+    md << "| `" << r.name << "` | " << cell(r.label) << " | `" << fs::path(r.scene_file).filename().string() << "` | "
+       << (sets.empty() ? "none" : sets) << " | " << sc.grid.nx << " x " << sc.grid.ny << ", " << frame_name(sc.grid.frame)
+       << " | " << fracture_model_name(sc.fracture.model) << " | " << display_number(sc.loading.traction * 1e-6) << " MPa | "
+       << micro(sc.time.end) << " |\n";
+  }
+  md << "\nStudy-level overrides (applied to every run): ";
+  if (s.overrides.empty()) md << "none.\n\n";
+  else {
+    for (size_t k = 0; k < s.overrides.size(); ++k)
+      md << (k ? " " : "") << "`" << s.overrides[k].first << "=" << s.overrides[k].second << "`";
+    md << " — these pages are *not* the paper's set-up where the overrides change it (e.g. a coarser grid).\n\n";
+  }
+}
+
+void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) {
+  for (const auto& t : s.tables) {
+    if (!t.title.empty()) md << "**" << cell(t.title) << "**\n\n";
+    if (t.kind == "runs") {
+      md << "| run |";
+      for (const auto& c : t.quantities) md << " " << cell(heading(*find_quantity(c.quantity), c.time, c.label)) << " |";
+      md << "\n|---|";
+      for (size_t k = 0; k < t.quantities.size(); ++k) md << "---|";
+      md << "\n";
+      for (const auto& name : t.runs) {
+        md << "| `" << name << "` |";
+        const RunOutputs* run = find_run(runs, name);
+        for (const auto& c : t.quantities)
+          md << " " << cell(run ? display(*find_quantity(c.quantity), measure(*run, c.quantity, c.time), false) : "n/a") << " |";
+        md << "\n";
+      }
+    } else {
+      md << "| time |";
+      for (const auto& c : t.columns) md << " " << cell(c.label) << " |";
+      md << "\n|---|";
+      for (size_t k = 0; k < t.columns.size(); ++k) md << "---|";
+      md << "\n";
+      for (size_t row = 0; row < t.times.size(); ++row) {
+        md << "| " << micro(t.times[row]) << " |";
+        for (const auto& c : t.columns) {
+          std::string text = "n/a";
+          if (!c.paper.empty()) {
+            const auto values = paper_numbers(s.paper, c.paper, c.label);
+            if (row < values.size()) text = display_number(values[row]);
+          } else if (const RunOutputs* run = find_run(runs, c.run)) {
+            text = display(*find_quantity(c.quantity), measure(*run, c.quantity, t.times[row]));
+          }
+          md << " " << cell(text) << " |";
+        }
+        md << "\n";
+      }
+    }
+    md << "\n";
+  }
+}
+
+void provenance_section(std::ostringstream& md, const Study& s, const RunSet& runs) {
+  md << "## Provenance\n\n";
+  if (runs.empty()) {
+    md << "Drawn by brittle " << build::version << ", commit `" << std::string(build::commit).substr(0, 12) << "`"
+       << (std::string(build::dirty) == "true" ? " (dirty)" : "") << ", engine `" << std::string(build::engine_id).substr(0, 12)
+       << "`, " << build::compiler << ", flags `" << build::flags << "`; machine " << cpu_model() << ", " << online_cores()
+       << " cores.\n";
+    return;
+  }
+  md << "| run | commit | engine id | scalar | summation | kernel | threads | wall time | ns per bond update | finished |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::set<std::string> builds, machines;
+  for (const auto& r : s.runs) {
+    const RunOutputs* run = find_run(runs, r.name);
+    if (!run) continue;
+    const json& sum = run->summary();
+    const json& p = sum.at("provenance");
+    md << "| `" << r.name << "` | `" << p.value("commit", "?").substr(0, 12) << "`"
+       << (p.value("dirty", "") == "true" ? " (dirty)" : "") << " | `" << p.value("engine_id", "none").substr(0, 12) << "` | "
+       << sum.value("scalar", "?") << " | " << sum.value("order", "?") << " order, " << sum.value("accumulator", "?") << " | "
+       << sum.value("kernel", "?") << " | " << sum.value("threads", 0) << " | "
+       << display_number(std::round(sum.value("wall_seconds", 0.0) * 10) / 10) << " s | "
+       << display_number(sum.value("ns_per_bond_update", 0.0)) << " | " << finished_at(*run) << " |\n";
+    builds.insert(p.value("compiler", "?") + ", " + p.value("build_type", "?") + ", flags `" + p.value("flags", "?") + "`");
+    machines.insert(p.value("cpu", "?") + ", " + std::to_string(p.value("cores", 0)) + " cores");
+  }
+  md << "\n";
+  for (const auto& b : builds) md << "Build: " << b << ".  \n";
+  for (const auto& m : machines) md << "Machine: " << m << ".\n";
+}
+
+}  // namespace
+
+std::vector<ClaimResult> judge_claims(const Study& study, const RunSet& runs) {
+  std::vector<ClaimResult> out;
+  for (const auto& c : study.claims)
+    out.push_back({&c, evaluate(c, [&](const Operand& op) { return operand_value(study, runs, op); }, operand_text)});
+  return out;
+}
+
+std::string report_markdown(const StudyReport& r) {
+  const Study& s = *r.study;
+  std::ostringstream md;
+  md << "# " << s.title << "\n\n";
+  if (!s.description.empty()) md << s.description << "\n\n";
+  md << "Study file `studies/" << fs::path(s.file).filename().string() << "`; regenerate with `make " << s.name
+     << "`. Back to the [index](README.md).\n\n";
+  md << "## Runs\n\n";
+  runs_section(md, s);
+
+  md << "## What the paper reports\n\n";
+  if (s.paper.contains("source")) md << "Source: " << s.paper.at("source").get<std::string>() << ".\n\n";
+  if (r.claims.empty()) md << "No checkable claims.\n\n";
+  for (const auto& c : r.claims) {
+    md << "- **" << c.claim->id << "**: " << c.claim->statement;
+    if (!c.claim->source.empty()) md << " (" << c.claim->source << ")";
+    md << "\n";
+  }
+  md << "\n## Our figures\n\n";
+  for (const auto& f : r.figures) {
+    const std::string dir = s.name + "/";
+    md << "![" << f.name << "](" << dir << f.image << ")\n\n";
+    if (!f.caption.empty()) md << "*" << f.caption << "*\n\n";
+    md << "Data:";
+    for (size_t k = 0; k < f.data.size(); ++k)
+      md << (k ? "," : "") << " [" << fs::path(f.data[k]).filename().string() << "](" << dir << f.data[k] << ")";
+    md << (f.data.empty() ? " none" : "") << "; gnuplot script [" << f.name << ".gp](" << dir << f.name << ".gp).\n\n";
+  }
+  md << "## Our numbers\n\n";
+  if (s.tables.empty()) md << "No tables.\n\n";
+  tables_section(md, s, *r.runs);
+
+  md << "## Verdicts\n\n";
+  if (r.claims.empty()) md << "No claims to judge.\n\n";
+  else {
+    md << "| claim | verdict | numbers | how the claim is tested |\n|---|---|---|---|\n";
+    for (const auto& c : r.claims)
+      md << "| " << c.claim->id << " | **" << outcome_name(c.verdict.outcome) << "** | " << cell(c.verdict.numbers) << " | "
+         << cell(c.claim->interpretation) << " |\n";
+    md << "\n";
+  }
+  provenance_section(md, s, *r.runs);
+  return md.str();
+}
+
+json report_results(const StudyReport& r) {
+  const Study& s = *r.study;
+  json out;
+  out["name"] = s.name;
+  out["title"] = s.title;
+  out["order"] = s.order;
+  out["page"] = s.name + ".md";
+  json overrides = json::array();
+  for (const auto& [k, v] : s.overrides) overrides.push_back(k + "=" + v);
+  out["overrides"] = overrides;
+  json verdicts = json::array();
+  int agree = 0, differ = 0, unmeasured = 0;
+  for (const auto& c : r.claims) {
+    verdicts.push_back({{"id", c.claim->id}, {"statement", c.claim->statement}, {"verdict", outcome_name(c.verdict.outcome)},
+                        {"numbers", c.verdict.numbers}});
+    agree += c.verdict.outcome == Outcome::Agrees;
+    differ += c.verdict.outcome == Outcome::Differs;
+    unmeasured += c.verdict.outcome == Outcome::NotMeasured;
+  }
+  out["verdicts"] = verdicts;
+  out["counts"] = {{"agrees", agree}, {"differs", differ}, {"not_measured", unmeasured}};
+  json figures = json::array();
+  for (const auto& f : r.figures) figures.push_back(s.name + "/" + f.image);
+  out["figures"] = figures;
+  return out;
+}
+
+std::string report_index_markdown(const std::vector<json>& results) {
+  std::vector<json> sorted = results;
+  std::sort(sorted.begin(), sorted.end(), [](const json& a, const json& b) {
+    return std::make_pair(a.value("order", 0), a.value("name", "")) < std::make_pair(b.value("order", 0), b.value("name", ""));
+  });
+  std::ostringstream md;
+  md << "# brittle: reproducing Ha & Bobaru (2011), study by study\n\n"
+     << "Each page below regenerates one table or figure of Ha & Bobaru, \"Characteristics of dynamic brittle fracture "
+        "captured with peridynamics\" (Eng. Fract. Mech. 2011): the paper's claims (from `reference/paper.json`), our "
+        "figures and numbers, one verdict per claim, and the provenance of every run. `make reproduce` runs every study "
+        "(runs that are up to date are skipped) and rewrites these pages; `make quick` does the same on the coarse grid "
+        "into `reports-quick/`; `make report-html` turns the pages into a small HTML site.\n\n"
+     << "| study | verdicts | figures |\n|---|---|---|\n";
+  std::set<std::string> overrides;
+  for (const auto& r : sorted) {
+    const auto& c = r.at("counts");
+    md << "| [" << cell(r.value("title", r.value("name", "?"))) << "](" << r.value("page", "") << ") | "
+       << c.value("agrees", 0) << " agree, " << c.value("differs", 0) << " differ"
+       << (c.value("not_measured", 0) ? ", " + std::to_string(c.value("not_measured", 0)) + " not measured" : "") << " | "
+       << r.at("figures").size() << " |\n";
+    std::string o;
+    for (const auto& v : r.at("overrides")) o += (o.empty() ? "" : " ") + ("`" + v.get<std::string>() + "`");
+    overrides.insert(o);
+  }
+  md << "\n";
+  for (const auto& o : overrides)
+    if (!o.empty()) md << "Runs overridden for every study: " << o << " (not the paper's grids).\n";
+  return md.str();
+}
+
+}  // namespace brittle

@@ -1,0 +1,371 @@
+#include "study/study_file.hpp"
+
+#include "core/errors.hpp"
+#include "io/sha256.hpp"
+#include "model/material.hpp"
+#include "scene/schema.hpp"
+#include "study/json_fields.hpp"
+#include "study/quantities.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+json read_json(const std::string& path, const std::string& key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(key, "cannot read '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    size_t line = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) line += text[i] == '\n';
+    throw InputError(key, "malformed JSON in '" + path + "' near line " + std::to_string(line) + ": " + e.what());
+  }
+}
+
+void check_name(const std::string& name, const std::string& key, const std::string& where) {
+  bool ok = !name.empty() && name.find("..") == std::string::npos;
+  for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+  if (!ok)
+    throw InputError(key, "'" + name + "' may use only letters, digits, '_', '-' and '.' (it names files) in " + where);
+}
+
+std::string scene_error_context(const StudyRun& r, size_t index) {
+  return "runs[" + std::to_string(index) + "] (\"" + r.name + "\", scene " + r.scene_file + ")";
+}
+
+const std::vector<std::string> kMapFields = {"damage", "energy_density"};
+const std::vector<std::string> kCurveSeries = {"tip_speed", "divergence", "whole_field", "crack_length"};
+const std::vector<std::string> kFunctions = {"critical_stretch_ratio"};
+
+class Loader {
+ public:
+  Loader(const std::string& path, const Overrides& overrides) {
+    s_.file = path;
+    s_.directory = fs::path(path).parent_path().string();
+    s_.overrides = overrides;
+    where_ = path;
+  }
+
+  Study load() {
+    for (const auto& [key, value] : s_.overrides)
+      if (!find_key(key)) {
+        std::vector<std::string> keys;
+        for (const auto& k : scene_schema()) keys.push_back(k.path);
+        throw InputError("--set " + key, "unknown scene key; " + did_you_mean(key, keys));
+      }
+    const json doc = read_json(s_.file, "study");
+    const JsonFields top(doc, "", {"name", "title", "description", "order", "paper", "runs", "tables", "figures"}, where_);
+    s_.name = top.text("name");
+    check_name(s_.name, "name", where_);
+    s_.title = top.text("title");
+    s_.description = top.text_or("description", "");
+    s_.order = top.integer_or("order", 0);
+    load_runs(top);
+    load_figures(top);
+    load_tables(top);
+    load_paper(top);
+    return std::move(s_);
+  }
+
+ private:
+  std::string relative(const std::string& p) const { return (fs::path(s_.directory) / p).lexically_normal().string(); }
+
+  const StudyRun& run_named(const std::string& name, const std::string& key) const {
+    if (const StudyRun* r = s_.run(name)) return *r;
+    std::vector<std::string> names;
+    for (const auto& r : s_.runs) names.push_back(r.name);
+    throw InputError(key, "unknown run '" + name + "'" + (names.empty() ? " (this study has no runs)" : "; " + did_you_mean(name, names)) +
+                              " in " + where_);
+  }
+
+  static std::string times_list(const std::vector<double>& times) {
+    std::string out;
+    for (double t : times) out += (out.empty() ? "" : ", ") + display_number(t * 1e6);
+    return out + " us";
+  }
+
+  void check_snapshot(const StudyRun& r, double time, const std::string& key) const {
+    const auto& snaps = r.scene.scene.outputs.snapshots;
+    const double dt = r.scene.scene.numerics.time_step;
+    for (double t : snaps)
+      if (std::abs(t - time) <= 0.01 * dt) return;
+    throw InputError(key, "run '" + r.name + "' has no snapshot at " + display_number(time * 1e6) + " us (its snapshots: " +
+                              (snaps.empty() ? std::string("none") : times_list(snaps)) + ") in " + where_);
+  }
+
+  // A quantity used on a run, optionally at a time: known, time as the quantity needs it,
+  // snapshot present if it reads one.
+  void check_quantity(const std::string& run, const std::string& quantity, std::optional<double> time,
+                      const std::string& key) const {
+    const StudyRun& r = run_named(run, key);
+    const QuantityInfo* q = find_quantity(quantity);
+    if (!q) throw InputError(key, "unknown quantity '" + quantity + "'; " + did_you_mean(quantity, quantity_names()) + " in " + where_);
+    if (q->time == TimeUse::None && time)
+      throw InputError(key, "quantity '" + quantity + "' is a property of the whole run and takes no time, in " + where_);
+    if (q->time == TimeUse::Required && !time)
+      throw InputError(key, "quantity '" + quantity + "' needs a time (s), in " + where_);
+    if (time && !(*time > 0 && *time <= r.scene.scene.time.end * (1 + 1e-12)))
+      throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
+                                display_number(r.scene.scene.time.end) + "] s, in " + where_);
+    if (time && q->from_snapshot) check_snapshot(r, *time, key);
+  }
+
+  void load_runs(const JsonFields& top) {
+    const json& runs = top.array_or_empty("runs");
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const std::string path = element_path("runs", i);
+      const JsonFields f(runs[i], path, {"name", "scene", "set", "label"}, where_);
+      StudyRun r;
+      r.name = f.text("name");
+      check_name(r.name, f.path("name"), where_);
+      for (size_t k = 0; k < s_.runs.size(); ++k)
+        if (s_.runs[k].name == r.name)
+          f.fail("name", "duplicate run name '" + r.name + "' (also runs[" + std::to_string(k) +
+                             "].name); run names name the output files and must be unique");
+      r.label = f.text_or("label", r.name);
+      r.scene_file = relative(f.text("scene"));
+      if (!fs::is_regular_file(r.scene_file))
+        f.fail("scene", "scene file '" + r.scene_file + "' does not exist (scene paths are relative to the study file)");
+      r.sets = f.texts_or("set");
+      Overrides overrides{{"name", r.name}};
+      for (size_t k = 0; k < r.sets.size(); ++k) {
+        const std::string key = element_path(f.path("set"), k);
+        auto kv = parse_override(r.sets[k]);
+        if (kv.first == "name") throw InputError(key, "the run's name is its study name; do not set it, in " + where_);
+        overrides.push_back(kv);
+      }
+      overrides.insert(overrides.end(), s_.overrides.begin(), s_.overrides.end());
+      try {
+        r.scene = load_scene_file(r.scene_file, overrides);
+      } catch (const InputError& e) {
+        throw InputError(scene_error_context(r, i), e.what());
+      }
+      r.scene_sha256 = sha256_hex(r.scene.resolved.dump());  // as run/runner_impl.hpp records it
+      s_.runs.push_back(std::move(r));
+    }
+  }
+
+  void load_figures(const JsonFields& top) {
+    const json& figures = top.array_or_empty("figures");
+    for (size_t i = 0; i < figures.size(); ++i) {
+      const std::string path = element_path("figures", i);
+      const JsonFields f(figures[i], path,
+                         {"name", "kind", "title", "caption", "columns", "panels", "field", "series", "runs", "log_y",
+                          "paper", "function", "parameters"},
+                         where_);
+      StudyFigure fig;
+      fig.name = f.text("name");
+      check_name(fig.name, f.path("name"), where_);
+      if (s_.figure(fig.name)) f.fail("name", "duplicate figure name '" + fig.name + "' (it names the image file)");
+      fig.kind = f.text("kind");
+      const std::vector<std::string> kinds = {"maps", "curves", "energies", "function"};
+      if (std::find(kinds.begin(), kinds.end(), fig.kind) == kinds.end())
+        f.fail("kind", "unknown figure kind '" + fig.kind + "'; " + did_you_mean(fig.kind, kinds));
+      fig.title = f.text_or("title", "");
+      fig.caption = f.text_or("caption", "");
+      fig.columns = f.integer_or("columns", 0);
+      if (fig.columns < 0) f.fail("columns", "must be >= 0");
+      auto only_for = [&](std::initializer_list<const char*> keys, const std::string& kind) {
+        for (const char* k : keys)
+          if (f.has(k) && fig.kind != kind) f.fail(k, "only '" + kind + "' figures take this key");
+      };
+      only_for({"panels", "field"}, "maps");
+      only_for({"series", "log_y", "paper"}, "curves");
+      only_for({"function", "parameters"}, "function");
+      if (f.has("runs") && fig.kind != "curves" && fig.kind != "energies")
+        f.fail("runs", "only 'curves' and 'energies' figures take this key");
+      if (fig.kind == "maps") load_maps(f, fig);
+      if (fig.kind == "curves" || fig.kind == "energies") load_curve_runs(f, fig);
+      if (fig.kind == "function") load_function(f, fig);
+      s_.figures.push_back(std::move(fig));
+    }
+  }
+
+  void load_maps(const JsonFields& f, StudyFigure& fig) {
+    const std::string default_field = f.text_or("field", "damage");
+    const json& panels = f.array("panels");
+    if (panels.empty()) f.fail("panels", "a maps figure needs at least one panel");
+    for (size_t k = 0; k < panels.size(); ++k) {
+      const std::string path = element_path(f.path("panels"), k);
+      const JsonFields p(panels[k], path, {"run", "time", "field", "label"}, where_);
+      MapPanelSpec spec;
+      spec.run = p.text("run");
+      const StudyRun& r = run_named(spec.run, p.path("run"));
+      spec.time = p.number("time");
+      check_snapshot(r, spec.time, p.path("time"));
+      spec.field = p.text_or("field", default_field);
+      if (std::find(kMapFields.begin(), kMapFields.end(), spec.field) == kMapFields.end())
+        p.fail("field", "cannot draw '" + spec.field + "'; " + did_you_mean(spec.field, kMapFields));
+      const Field wanted = spec.field == "damage" ? Field::Damage : Field::EnergyDensity;
+      if (!r.scene.scene.wants_field(wanted))
+        p.fail("field", "run '" + r.name + "' does not write '" + spec.field + "' (add it to its outputs.fields)");
+      spec.label = p.text_or("label", "");
+      fig.panels.push_back(spec);
+    }
+  }
+
+  void load_curve_runs(const JsonFields& f, StudyFigure& fig) {
+    fig.runs = f.texts_or("runs");
+    if (fig.runs.empty()) f.fail("runs", "expected a non-empty list of run names");
+    if (fig.kind == "curves") {
+      fig.series = f.text("series");
+      if (std::find(kCurveSeries.begin(), kCurveSeries.end(), fig.series) == kCurveSeries.end())
+        f.fail("series", "unknown series '" + fig.series + "'; " + did_you_mean(fig.series, kCurveSeries));
+      fig.log_y = f.flag_or("log_y", false);
+      const json& paper = f.array_or_empty("paper");
+      for (size_t k = 0; k < paper.size(); ++k) {
+        const JsonFields p(paper[k], element_path(f.path("paper"), k), {"label", "times", "values"}, where_);
+        fig.paper.push_back({p.text("label"), p.text("times"), p.text("values")});
+      }
+    }
+    for (size_t k = 0; k < fig.runs.size(); ++k) {
+      const std::string key = element_path(f.path("runs"), k);
+      const Scene& sc = run_named(fig.runs[k], key).scene.scene;
+      if (fig.kind == "energies" && !(sc.outputs.energies.every > 0))
+        throw InputError(key, "run '" + fig.runs[k] + "' records no energies (outputs.energies.every = 0), in " + where_);
+      if ((fig.series == "divergence" || fig.series == "whole_field") && !sc.outputs.mirror_pair.enabled)
+        throw InputError(key, "run '" + fig.runs[k] + "' records no mirror pair (outputs.mirror_pair.enabled = false), in " + where_);
+      if ((fig.series == "tip_speed" || fig.series == "crack_length") && !sc.has_fracture())
+        throw InputError(key, "run '" + fig.runs[k] + "' has no fracture (fracture.model = none), in " + where_);
+    }
+  }
+
+  void load_function(const JsonFields& f, StudyFigure& fig) {
+    fig.function = f.text("function");
+    if (std::find(kFunctions.begin(), kFunctions.end(), fig.function) == kFunctions.end())
+      f.fail("function", "unknown function '" + fig.function + "'; " + did_you_mean(fig.function, kFunctions));
+    const JsonFields p(f.at("parameters"), f.path("parameters"), {"alpha", "beta", "gamma"}, where_);
+    fig.alpha = p.number("alpha");
+    fig.beta = p.number("beta");
+    fig.gamma = p.number("gamma");
+    if (!(fig.alpha >= 0 && fig.alpha < 1)) p.fail("alpha", "allowed: 0 <= alpha < 1 (as fracture.alpha)");
+    if (!(fig.beta >= 0)) p.fail("beta", "allowed: beta >= 0 (as fracture.beta)");
+    if (!(fig.gamma >= 1)) p.fail("gamma", "allowed: gamma >= 1 (as fracture.gamma)");
+  }
+
+  void load_tables(const JsonFields& top) {
+    const json& tables = top.array_or_empty("tables");
+    for (size_t i = 0; i < tables.size(); ++i) {
+      const std::string path = element_path("tables", i);
+      const JsonFields f(tables[i], path, {"kind", "title", "runs", "quantities", "times", "columns"}, where_);
+      StudyTable t;
+      t.kind = f.text("kind");
+      if (t.kind != "runs" && t.kind != "at_times")
+        f.fail("kind", "unknown table kind '" + t.kind + "'; " + did_you_mean(t.kind, {"runs", "at_times"}));
+      t.title = f.text_or("title", "");
+      if (t.kind == "runs") {
+        t.runs = f.texts_or("runs");
+        if (t.runs.empty())
+          for (const auto& r : s_.runs) t.runs.push_back(r.name);
+        const json& qs = f.array("quantities");
+        for (size_t k = 0; k < qs.size(); ++k) {
+          const std::string key = element_path(f.path("quantities"), k);
+          QuantityColumn c;
+          if (qs[k].is_string()) {
+            c.quantity = qs[k].get<std::string>();
+          } else {
+            const JsonFields q(qs[k], key, {"quantity", "time", "label"}, where_);
+            c.quantity = q.text("quantity");
+            c.time = q.number_if("time");
+            c.label = q.text_or("label", "");
+          }
+          for (const auto& run : t.runs) check_quantity(run, c.quantity, c.time, key);
+          t.quantities.push_back(c);
+        }
+        if (f.has("times") || f.has("columns")) f.fail(f.has("times") ? "times" : "columns", "only 'at_times' tables take this key");
+      } else {
+        t.times = f.numbers("times");
+        const json& cols = f.array("columns");
+        for (size_t k = 0; k < cols.size(); ++k) {
+          const std::string key = element_path(f.path("columns"), k);
+          const JsonFields c(cols[k], key, {"label", "run", "quantity", "paper"}, where_);
+          StudyTable::Column col{c.text("label"), c.text_or("run", ""), c.text_or("quantity", ""), c.text_or("paper", "")};
+          if (col.paper.empty() == col.run.empty()) c.fail("run", "give either 'run' and 'quantity', or 'paper'");
+          if (!col.run.empty())
+            for (double t : t.times) check_quantity(col.run, col.quantity, t, key);
+          t.columns.push_back(col);
+        }
+        if (f.has("runs") || f.has("quantities")) f.fail(f.has("runs") ? "runs" : "quantities", "only 'runs' tables take this key");
+      }
+      s_.tables.push_back(std::move(t));
+    }
+  }
+
+  void load_paper(const JsonFields& top) {
+    if (!top.has("paper")) return;
+    const JsonFields p(top.at("paper"), "paper", {"file", "section"}, where_);
+    s_.paper_file = relative(p.text("file"));
+    s_.paper_section = p.text("section");
+    const json doc = read_json(s_.paper_file, "paper.file");
+    if (!doc.is_object() || !doc.contains(s_.paper_section))
+      p.fail("section", "'" + s_.paper_file + "' has no section '" + s_.paper_section + "'");
+    s_.paper = doc.at(s_.paper_section);
+    const std::string paper_where = s_.paper_file;
+    s_.claims = parse_claims(s_.paper, s_.paper_section, paper_where);
+    // Claims name this study's runs and figures: check them here, before anything runs.
+    for (const auto& c : s_.claims)
+      for (const auto* list : {&c.values, &c.than})
+        for (const auto& op : *list) {
+          if (!op.figure.empty()) {
+            const StudyFigure* fig = s_.figure(op.figure);
+            if (!fig || fig->kind != "function")
+              throw InputError(op.path + ".figure", "study '" + s_.name + "' has no function figure '" + op.figure + "' (claim " +
+                                                        c.id + " in " + paper_where + ")");
+            continue;
+          }
+          try {
+            check_quantity(op.run, op.quantity, op.time, op.path);
+          } catch (const InputError& e) {
+            throw InputError("", std::string(e.what()) + " (claim " + c.id + " in " + paper_where + ")");
+          }
+        }
+    for (const auto& t : s_.tables)
+      for (const auto& col : t.columns)
+        if (!col.paper.empty()) paper_numbers(s_.paper, col.paper, "tables: column '" + col.label + "'");
+    for (const auto& fig : s_.figures)
+      for (const auto& ps : fig.paper) {
+        const auto times = paper_numbers(s_.paper, ps.times, "figures." + fig.name + ".paper.times");
+        const auto values = paper_numbers(s_.paper, ps.values, "figures." + fig.name + ".paper.values");
+        if (times.size() != values.size())
+          throw InputError("figures." + fig.name + ".paper", "'" + ps.times + "' and '" + ps.values + "' differ in length");
+      }
+  }
+
+  Study s_;
+  std::string where_;
+};
+
+}  // namespace
+
+const StudyRun* Study::run(const std::string& n) const {
+  for (const auto& r : runs)
+    if (r.name == n) return &r;
+  return nullptr;
+}
+
+const StudyFigure* Study::figure(const std::string& n) const {
+  for (const auto& f : figures)
+    if (f.name == n) return &f;
+  return nullptr;
+}
+
+Study load_study(const std::string& path, const Overrides& overrides) { return Loader(path, overrides).load(); }
+
+double critical_stretch_ratio(double damage, double alpha, double beta, double gamma) {
+  // The engine's own eq. 11, with s0 = 1: the figure shows exactly what the runs use.
+  return DamageDependentCriticalStretch<double>{1.0, alpha, beta, gamma}(damage);
+}
+
+}  // namespace brittle

@@ -1,0 +1,100 @@
+#pragma once
+// A study: the runs behind one table or figure of the paper, what to measure on them and what
+// to draw (studies/*.json). Loading validates everything before anything runs: unknown keys
+// (with the nearest key suggested), duplicate run names, missing scenes, bad overrides, figures
+// or claims naming runs, snapshots or quantities that do not exist. All are InputErrors.
+//
+//   {"name": "fig4", "title": "...", "description": "...", "order": 2,
+//    "paper": {"file": "../reference/paper.json", "section": "fig4"},
+//    "runs": [{"name": "fig4a", "scene": "scenes/fig4a.json", "set": ["grid.frame=biased"],
+//              "label": "symmetric frame, 12 MPa"}],
+//    "tables": [{"kind": "runs", "quantities": ["lasting_branches", {"quantity": "divergence", "time": 5e-6}]},
+//               {"kind": "at_times", "times": [...], "columns": [{"label": "...", "run": "...",
+//                "quantity": "divergence"} | {"label": "...", "paper": "data.divergence.symmetric"}]}],
+//    "figures": [{"name": "damage", "kind": "maps", "columns": 3,
+//                 "panels": [{"run": "fig4a", "time": 4.6e-5, "field": "damage", "label": "(a)"}]},
+//                {"name": "speed", "kind": "curves", "series": "tip_speed", "runs": [...]},
+//                {"name": "energies", "kind": "energies", "runs": [...]},
+//                {"name": "s-crit", "kind": "function", "function": "critical_stretch_ratio",
+//                 "parameters": {"alpha": 0.2, "beta": 0.2, "gamma": 1.4}}]}
+//
+// Paths (scenes, the paper file) are relative to the study file's directory.
+#include "scene/scene.hpp"
+#include "study/claims.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brittle {
+
+struct StudyRun {
+  std::string name, label;
+  std::string scene_file;         // path as opened (study directory / scene)
+  std::vector<std::string> sets;  // the run's own KEY=VALUE overrides, as written
+  LoadedScene scene;              // with name = run name, the run's sets, then the study-level sets
+  std::string scene_sha256;       // of the resolved scene, as `brittle run` records it
+};
+
+struct QuantityColumn {
+  std::string quantity;
+  std::optional<double> time;
+  std::string label;  // heading; default: the quantity's label (and the time)
+};
+
+struct StudyTable {
+  std::string kind;   // "runs" or "at_times"
+  std::string title;
+  std::vector<std::string> runs;         // runs: rows (default every run)
+  std::vector<QuantityColumn> quantities;  // runs: columns
+  std::vector<double> times;             // at_times: rows
+  struct Column {
+    std::string label, run, quantity, paper;  // a quantity on a run, or paper numbers (a path in the section)
+  };
+  std::vector<Column> columns;           // at_times: columns
+};
+
+struct MapPanelSpec {
+  std::string run, field, label;
+  double time = 0;
+};
+
+struct StudyFigure {
+  std::string name, kind, title, caption;
+  int columns = 0;                       // maps, energies: panels per row (0: all in one row)
+  std::vector<MapPanelSpec> panels;      // maps
+  std::string series;                    // curves: tip_speed | divergence | whole_field | crack_length
+  std::vector<std::string> runs;         // curves, energies
+  bool log_y = false;                    // curves
+  struct PaperSeries {
+    std::string label, times, values;    // paths into the paper section
+  };
+  std::vector<PaperSeries> paper;        // curves: the paper's numbers as points
+  std::string function;                  // function: critical_stretch_ratio
+  double alpha = 0, beta = 0, gamma = 1; // its parameters (eq. 11)
+};
+
+struct Study {
+  std::string file, directory;
+  std::string name, title, description;
+  int order = 0;                          // position in reports/README.md
+  std::string paper_file, paper_section;  // empty: no claims
+  nlohmann::json paper;                   // that section of the paper file
+  std::vector<Claim> claims;
+  std::vector<StudyRun> runs;
+  std::vector<StudyTable> tables;
+  std::vector<StudyFigure> figures;
+  Overrides overrides;                    // study-level --set, applied to every run
+
+  const StudyRun* run(const std::string& name) const;
+  const StudyFigure* figure(const std::string& name) const;
+};
+
+Study load_study(const std::string& path, const Overrides& overrides);
+
+// Eq. 11 divided by s0: the function the `critical_stretch_ratio` figure draws.
+double critical_stretch_ratio(double damage, double alpha, double beta, double gamma);
+
+}  // namespace brittle

@@ -1,0 +1,132 @@
+#include "study/study_runner.hpp"
+
+#include "core/build_info.hpp"
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "render/gnuplot.hpp"
+#include "run/runner.hpp"
+#include "study/report_page.hpp"
+#include "study/up_to_date.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+
+namespace brittle {
+namespace fs = std::filesystem;
+
+namespace {
+
+// A run killed hard leaves its hidden temporary files (".NAME.h5.partial-PID"); remove those
+// whose process is gone, so an interrupted study leaves no debris once it has resumed.
+void remove_stale_partials(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".partial-");
+    if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+    const long pid = std::strtol(name.c_str() + at + 9, nullptr, 10);
+    if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(entry.path(), ec);
+  }
+}
+
+class IndexLock {
+ public:
+  explicit IndexLock(const std::string& dir) {
+    fd_ = ::open((fs::path(dir) / ".index.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~IndexLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  IndexLock(const IndexLock&) = delete;
+  IndexLock& operator=(const IndexLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+void write_report_index(const std::string& reports_dir) {
+  IndexLock lock(reports_dir);
+  std::vector<nlohmann::json> results;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(reports_dir, ec)) {
+    const fs::path file = entry.path() / "results.json";
+    if (!entry.is_directory() || !fs::exists(file)) continue;
+    try {
+      std::ifstream in(file);
+      results.push_back(nlohmann::json::parse(in));
+    } catch (const nlohmann::json::exception&) {
+      // A results file from another version of brittle: leave it out rather than fail.
+    }
+  }
+  write_file_atomically((fs::path(reports_dir) / "README.md").string(), report_index_markdown(results));
+}
+
+StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ostream& log) {
+  if (!gnuplot_available())
+    throw InputError("gnuplot", "not found on PATH; the figures need it (Debian package gnuplot-nox, see scripts/install-deps.sh)");
+  const std::string runs_dir = (fs::path(options.runs_dir) / study.name).string();
+  const std::string page_dir = (fs::path(options.reports_dir) / study.name).string();
+  ensure_writable_directory(options.reports_dir, "--reports");
+  if (!study.runs.empty()) {
+    ensure_writable_directory(runs_dir, "--out");
+    remove_stale_partials(runs_dir);
+  }
+
+  StudyOutcome outcome;
+  log << "study " << study.name << ": " << study.runs.size() << " run" << (study.runs.size() == 1 ? "" : "s") << " in "
+      << runs_dir << ", engine " << std::string(build::engine_id).substr(0, 12) << "\n";
+  for (size_t k = 0; k < study.runs.size(); ++k) {
+    const StudyRun& run = study.runs[k];
+    const RunDecision d = decide_run(run, runs_dir, build::engine_id, options.force);
+    log << "[" << k + 1 << "/" << study.runs.size() << "] " << run.name << ": " << (d.run ? "run, " : "skip, ") << d.reason
+        << "\n";
+    log.flush();
+    if (!d.run) {
+      ++outcome.skipped;
+      continue;
+    }
+    RunOptions ro;
+    ro.out_dir = runs_dir;
+    ro.threads = options.threads;
+    ro.quiet = options.quiet;
+    ro.force = true;  // whatever is there is stale or incomplete
+    const auto summary = run_scene(run.scene, ro);
+    log << "    " << run.name << ": " << summary["steps"].get<long long>() << " steps in "
+        << summary["wall_seconds"].get<double>() << " s\n";
+    ++outcome.ran;
+  }
+
+  RunSet runs;
+  for (const auto& run : study.runs) runs.emplace(run.name, RunOutputs(runs_dir, run.name));
+  StudyReport report;
+  report.study = &study;
+  report.runs = &runs;
+  for (const auto& fig : study.figures) report.figures.push_back(draw_figure(study, fig, runs, page_dir));
+  report.claims = judge_claims(study, runs);
+  for (const auto& c : report.claims) {
+    outcome.agrees += c.verdict.outcome == Outcome::Agrees;
+    outcome.differs += c.verdict.outcome == Outcome::Differs;
+    outcome.not_measured += c.verdict.outcome == Outcome::NotMeasured;
+  }
+  fs::create_directories(page_dir);
+  outcome.page = (fs::path(options.reports_dir) / (study.name + ".md")).string();
+  write_file_atomically((fs::path(page_dir) / "results.json").string(), report_results(report).dump(2) + "\n");
+  write_file_atomically(outcome.page, report_markdown(report));
+  write_report_index(options.reports_dir);
+  log << "study " << study.name << ": " << outcome.ran << " ran, " << outcome.skipped << " skipped; "
+      << report.figures.size() << " figure" << (report.figures.size() == 1 ? "" : "s") << "; claims: " << outcome.agrees
+      << " agree, " << outcome.differs << " differ" << (outcome.not_measured ? ", " + std::to_string(outcome.not_measured) + " not measured" : "")
+      << "; page " << outcome.page << "\n";
+  return outcome;
+}
+
+}  // namespace brittle

@@ -1,0 +1,34 @@
+#pragma once
+// `brittle study`: run a study's scenes (skipping the up-to-date ones, so an interrupted study
+// resumes where it stopped), then draw its figures, judge the paper's claims and write its
+// page. Runs go to RUNS/STUDY/, the page to REPORTS/STUDY.md with its files in REPORTS/STUDY/,
+// and REPORTS/README.md is rewritten to index every study found there.
+#include "study/study_file.hpp"
+
+#include <ostream>
+#include <string>
+
+namespace brittle {
+
+struct StudyOptions {
+  std::string runs_dir = "runs";
+  std::string reports_dir = "reports";
+  int threads = 0;     // per run; 0: OpenMP's default
+  bool quiet = false;  // no progress lines from the runs
+  bool force = false;  // rerun even the up-to-date runs
+};
+
+struct StudyOutcome {
+  int ran = 0, skipped = 0;
+  int agrees = 0, differs = 0, not_measured = 0;
+  std::string page;
+};
+
+// `log` gets one line per run (what it does and why) and a last line with the verdicts.
+StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ostream& log);
+
+// Rewrites REPORTS/README.md from every REPORTS/*/results.json (under a lock, so studies that
+// finish at the same time under `make -j` do not lose each other's line).
+void write_report_index(const std::string& reports_dir);
+
+}  // namespace brittle

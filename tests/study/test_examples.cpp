@@ -1,0 +1,65 @@
+// Every study in studies/ runs end to end on a tiny grid (examples as tests, MFEM's idea):
+// the same `brittle study` code path as `make reproduce`, with every run shrunk to 41 x 16
+// nodes (delta ~ 10 mm: the physics is meaningless, the plumbing is not). Each study must
+// produce its page, its figures and a verdict for every claim.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class StudyExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
+  const std::string name = GetParam();
+  test::TempDir dir;
+  const std::string study = std::string(BRITTLE_SOURCE_DIR) + "/studies/" + name + ".json";
+  const auto r = test::run_brittle("study " + study + " --set grid.nx=41 --set grid.ny=16 --threads 1 --quiet --out " +
+                                   dir.file("runs") + " --reports " + dir.file("reports"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path reports(dir.file("reports"));
+  const std::string page = read(reports / (name + ".md"));
+  for (const char* section : {"## What the paper reports", "## Our figures", "## Our numbers", "## Verdicts", "## Provenance"})
+    EXPECT_NE(page.find(section), std::string::npos) << section << " missing from " << name << ".md";
+  EXPECT_NE(page.find("`grid.nx=41` `grid.ny=16`"), std::string::npos) << "the page must say the grid was overridden";
+
+  const json results = json::parse(read(reports / name / "results.json"));
+  const json study_file = json::parse(read(study));
+  ASSERT_EQ(results["figures"].size(), study_file["figures"].size());
+  for (const auto& figure : results["figures"]) {
+    const std::string png = read(reports / figure.get<std::string>());
+    ASSERT_GT(png.size(), 8u) << figure;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << figure;
+  }
+  // One verdict per claim of the study's section of the paper file.
+  const json paper = json::parse(read(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json"));
+  EXPECT_EQ(results["verdicts"].size(), paper[name]["claims"].size());
+  EXPECT_NE(read(reports / "README.md").find("(" + name + ".md)"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
+                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11"),
+                         [](const auto& info) { return info.param; });
+
+TEST(StudyExamples, EveryStudyFileIsCovered) {
+  // A study added to studies/ without being added above would go untested.
+  std::set<std::string> found;
+  for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
+    if (e.path().extension() == ".json") found.insert(e.path().stem().string());
+  EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11"}));
+}
+
+}  // namespace
+}  // namespace brittle

@@ -1,0 +1,129 @@
+// The study quantities on a hand-written summary whose answers are known by construction.
+#include "study/quantities.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+
+// A 400 x 160 grid, dx = 0.25 mm (plate half-length 50 mm, half-width 20 mm), delta = 1.0025 mm,
+// dt = 25 ns. The main path is 0 until 2 us, then grows 1 mm per us (1000 m/s); a tip comes
+// within two horizons of the right edge at 8 us.
+json summary() {
+  std::vector<double> times, length, speed;
+  std::vector<int> lasting;
+  json tips = json::array();
+  for (int k = 0; k <= 10; ++k) {
+    times.push_back(k * 1e-6);
+    length.push_back(k <= 2 ? 0.0 : (k - 2) * 1e-3);
+    speed.push_back(k <= 2 ? 0.0 : k == 10 ? 5e4 : 1000.0 + k);  // 1008 at the edge arrival, then a jump
+    lasting.push_back(k < 5 ? 1 : 2);
+    const double x = k == 8 ? 0.05 - 0.5e-3 : 0.01;
+    tips.push_back(json::array({json::array({x, 0.0})}));
+  }
+  return {{"nx", 400},
+          {"ny", 160},
+          {"wall_seconds", 12.5},
+          {"derived", {{"dx", 2.5e-4}, {"delta", 1.0025e-3}, {"critical_stretch", 2e-3}}},
+          {"scene",
+           {{"numerics", {{"time_step", 2.5e-8}}},
+            {"outputs", {{"snapshots", json::array()}, {"crack", {{"damage_threshold", 0.35}, {"min_branch_length", 0.004}}}}}}},
+          {"mirror_pair", {{"times", {5e-6, 1e-5}}, {"divergence", {1.5e-15, nullptr}}, {"whole_field", {2e-15, 3e-15}}}},
+          {"energies", {{"relative_balance_error", 0.0025}}},
+          {"crack",
+           {{"lasting_branches", 3},
+            {"branch_points",
+             {{{"x", 0.02}, {"y", 0.001}, {"time", 3e-5}, {"angle", 85.0}},
+              {{"x", 0.01}, {"y", 0.0}, {"time", 2e-5}, {"angle", 25.0}}}},
+            {"attempts", {{0.0, 0.0}}},
+            {"tips", {{0.04, 0.012}, {0.043, -0.01}, {0.03, 0.005}}},
+            {"tip_path_lengths", {0.05, 0.045, 0.03}},
+            {"mirror_symmetry", 0.75},
+            {"damaged_nodes", 1200},
+            {"series", {{"times", times}, {"main_path_length", length}, {"tip_speed", speed}, {"lasting_branches", lasting}, {"tips", tips}}}}}};
+}
+
+struct Fixture {
+  test::TempDir dir;
+  RunOutputs run;
+  Fixture() : run((test::write_json(dir, "q.summary.json", summary()), dir.path()), "q") {}
+  std::optional<double> m(const std::string& q, std::optional<double> t = std::nullopt) { return measure(run, q, t); }
+};
+
+TEST(Quantities, BranchPoints) {
+  Fixture f;
+  // The earliest branch point (2e-5 s) is the first, whatever the order in the list.
+  EXPECT_DOUBLE_EQ(*f.m("first_branch_x"), 0.01);
+  EXPECT_DOUBLE_EQ(*f.m("first_branch_time"), 2e-5);
+  EXPECT_DOUBLE_EQ(*f.m("branch_times_span"), 1e-5);
+  EXPECT_DOUBLE_EQ(*f.m("side_branches"), 2);
+  EXPECT_DOUBLE_EQ(*f.m("secondary_cracks"), 1);  // only the 85-degree one reaches 60 degrees
+  EXPECT_DOUBLE_EQ(*f.m("attempts"), 1);
+}
+
+TEST(Quantities, Tips) {
+  Fixture f;
+  EXPECT_DOUBLE_EQ(*f.m("lasting_branches"), 3);
+  EXPECT_DOUBLE_EQ(*f.m("max_tip_x"), 0.043);
+  EXPECT_DOUBLE_EQ(*f.m("tip_spread_y"), 0.022);
+  EXPECT_DOUBLE_EQ(*f.m("crack_length"), 0.05);
+  EXPECT_DOUBLE_EQ(*f.m("lasting_branches", 4e-6), 1);  // from the series
+  EXPECT_DOUBLE_EQ(*f.m("lasting_branches", 6e-6), 2);
+  EXPECT_FALSE(f.m("lasting_branches", 6.5e-6));  // not sampled
+}
+
+TEST(Quantities, SpeedsAndTimes) {
+  Fixture f;
+  EXPECT_DOUBLE_EQ(*f.m("crack_start_time"), 3e-6);
+  EXPECT_DOUBLE_EQ(*f.m("edge_arrival_time"), 8e-6);
+  // From 3 us (1 mm) to the edge arrival at 8 us (6 mm): 5 mm in 5 us.
+  EXPECT_NEAR(*f.m("mean_tip_speed"), 1000.0, 1e-9);
+  EXPECT_DOUBLE_EQ(*f.m("peak_tip_speed"), 1008.0);  // the jump after the edge arrival is left out
+}
+
+TEST(Quantities, SeriesAtTimes) {
+  Fixture f;
+  EXPECT_DOUBLE_EQ(*f.m("divergence", 5e-6), 1.5e-15);
+  EXPECT_FALSE(f.m("divergence", 1e-5));  // written as null: d_y(a) was 0
+  EXPECT_DOUBLE_EQ(*f.m("whole_field", 1e-5), 3e-15);
+  EXPECT_FALSE(f.m("divergence", 7e-6));  // no sample
+}
+
+TEST(Quantities, WholeRun) {
+  Fixture f;
+  EXPECT_DOUBLE_EQ(*f.m("mirror_symmetry"), 0.75);
+  EXPECT_DOUBLE_EQ(*f.m("damaged_nodes"), 1200);
+  EXPECT_DOUBLE_EQ(*f.m("energy_balance_error"), 0.0025);
+  EXPECT_DOUBLE_EQ(*f.m("wall_seconds"), 12.5);
+}
+
+TEST(Quantities, Display) {
+  const QuantityInfo& x = *find_quantity("first_branch_x");
+  EXPECT_EQ(display(x, 0.01823), "18.23 mm");
+  EXPECT_EQ(display(x, 0.01823, false), "18.23");
+  EXPECT_EQ(display(*find_quantity("divergence"), 1.5e-15), "1.50e-15");
+  EXPECT_EQ(display(*find_quantity("lasting_branches"), 2.0), "2");
+  EXPECT_EQ(display(x, std::nullopt), "n/a");
+}
+
+TEST(Quantities, EveryListedQuantityIsMeasured) {
+  Fixture f;
+  // A quantity in the table without code behind it would throw std::logic_error here.
+  for (const auto& q : quantities()) {
+    if (q.time == TimeUse::Required) {
+      if (!q.from_snapshot) {
+        EXPECT_NO_THROW(f.m(q.name, 5e-6)) << q.name;
+      }
+      continue;
+    }
+    if (q.name == "first_secondary_crack_time") continue;  // reads snapshots; this summary has none
+    EXPECT_NO_THROW(f.m(q.name)) << q.name;
+  }
+  EXPECT_FALSE(f.m("first_secondary_crack_time"));
+}
+
+}  // namespace
+}  // namespace brittle

@@ -1,0 +1,181 @@
+// Study files validate before anything runs: unknown keys (with the nearest key suggested),
+// duplicate run names, missing scenes, bad overrides and dangling references all fail with one
+// message naming the key, exit status 2 from the command line, and no output files.
+#include "core/errors.hpp"
+#include "study/study_file.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+using test::TempDir;
+
+// A valid study of two tiny runs (the test scene: 41 x 16 nodes, 10 steps of 25 ns) with a
+// snapshot at 0.25 us, a maps figure and a table; each test breaks one thing.
+struct Fixture {
+  TempDir dir;
+  json study;
+  Fixture() {
+    json scene = test::small_scene();
+    scene["outputs"]["snapshots"] = {2.5e-7};
+    test::write_json(dir, "scene.json", scene);
+    study = {{"name", "tiny"},
+             {"title", "a tiny study"},
+             {"runs", {{{"name", "a"}, {"scene", "scene.json"}}, {{"name", "b"}, {"scene", "scene.json"}, {"set", {"loading.traction=13e6"}}}}},
+             {"tables", {{{"kind", "runs"}, {"quantities", {"lasting_branches", "mirror_symmetry"}}}}},
+             {"figures", {{{"name", "maps"}, {"kind", "maps"}, {"panels", {{{"run", "a"}, {"time", 2.5e-7}}}}}}}};
+  }
+  std::string write() { return test::write_json(dir, "study.json", study); }
+  // The InputError's full message, or "" if the study loads.
+  std::string error() {
+    try {
+      load_study(write(), {});
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST(StudyFile, ValidStudyLoadsWithItsRunsResolved) {
+  Fixture f;
+  const Study s = load_study(f.write(), {{"grid.nx", "43"}});
+  ASSERT_EQ(s.runs.size(), 2u);
+  // The run's name becomes the scene's name (its output files), the study-level --set applies to
+  // every run and comes after the run's own overrides.
+  EXPECT_EQ(s.runs[1].scene.scene.name, "b");
+  EXPECT_EQ(s.runs[1].scene.scene.loading.traction, 13e6);
+  EXPECT_EQ(s.runs[0].scene.scene.grid.nx, 43);
+  EXPECT_NE(s.runs[0].scene_sha256, s.runs[1].scene_sha256);
+}
+
+TEST(StudyFile, UnknownTopLevelKeySuggestsTheNearest) {
+  Fixture f;
+  f.study["runz"] = f.study["runs"];
+  f.study.erase("runs");
+  f.study.erase("tables");
+  f.study.erase("figures");
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runz: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'runs'"), std::string::npos) << e;
+}
+
+TEST(StudyFile, UnknownRunKeyNamesItsPath) {
+  Fixture f;
+  f.study["runs"][1]["sett"] = f.study["runs"][1]["set"];
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runs[1].sett: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'set'"), std::string::npos) << e;
+}
+
+TEST(StudyFile, DuplicateRunNamesAreRefused) {
+  Fixture f;
+  f.study["runs"][1]["name"] = "a";
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runs[1].name: duplicate run name 'a' (also runs[0].name)"), std::string::npos) << e;
+}
+
+TEST(StudyFile, MissingSceneNamesTheKey) {
+  Fixture f;
+  f.study["runs"][0]["scene"] = "nowhere.json";
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runs[0].scene"), std::string::npos) << e;
+  EXPECT_NE(e.find("nowhere.json' does not exist"), std::string::npos) << e;
+}
+
+TEST(StudyFile, BadOverrideInARunNamesTheRunAndTheSceneKey) {
+  Fixture f;
+  f.study["runs"][1]["set"] = {"grid.nz=100"};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runs[1] (\"b\""), std::string::npos) << e;
+  EXPECT_NE(e.find("grid.nz: unknown key; did you mean 'grid.nx'?"), std::string::npos) << e;
+}
+
+TEST(StudyFile, OutOfRangeOverrideGivesTheAllowedRange) {
+  Fixture f;
+  f.study["runs"][0]["set"] = {"grid.ny=17"};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("grid.ny: must be even"), std::string::npos) << e;
+}
+
+TEST(StudyFile, FigureNamingAnUnknownRun) {
+  Fixture f;
+  f.study["figures"][0]["panels"][0]["run"] = "c";
+  const std::string e = f.error();
+  EXPECT_NE(e.find("figures[0].panels[0].run: unknown run 'c'"), std::string::npos) << e;
+}
+
+TEST(StudyFile, MapAtATimeWithoutASnapshot) {
+  Fixture f;
+  f.study["figures"][0]["panels"][0]["time"] = 1e-7;
+  const std::string e = f.error();
+  EXPECT_NE(e.find("figures[0].panels[0].time: run 'a' has no snapshot at 0.1 us"), std::string::npos) << e;
+}
+
+TEST(StudyFile, UnknownQuantitySuggestsTheNearest) {
+  Fixture f;
+  f.study["tables"][0]["quantities"][1] = "mirror_symetry";
+  const std::string e = f.error();
+  EXPECT_NE(e.find("tables[0].quantities[1]: unknown quantity 'mirror_symetry'; did you mean 'mirror_symmetry'?"),
+            std::string::npos)
+      << e;
+}
+
+TEST(StudyFile, QuantityThatNeedsATimeWithoutOne) {
+  Fixture f;
+  f.study["tables"][0]["quantities"][1] = "divergence";
+  const std::string e = f.error();
+  EXPECT_NE(e.find("quantity 'divergence' needs a time"), std::string::npos) << e;
+}
+
+TEST(StudyFile, ClaimNamingAnUnknownRun) {
+  Fixture f;
+  test::write_json(f.dir, "paper.json",
+                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"values", {{"run", "z"}, {"quantity", "lasting_branches"}}},
+                                           {"test", "equals"}, {"value", 2}}}}}}});
+  f.study["paper"] = {{"file", "paper.json"}, {"section", "tiny"}};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("unknown run 'z'"), std::string::npos) << e;
+  EXPECT_NE(e.find("claim x"), std::string::npos) << e;
+}
+
+TEST(StudyFile, ClaimWithAnUnknownTest) {
+  Fixture f;
+  test::write_json(f.dir, "paper.json",
+                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"values", {{"run", "a"}, {"quantity", "lasting_branches"}}},
+                                           {"test", "equal"}, {"value", 2}}}}}}});
+  f.study["paper"] = {{"file", "paper.json"}, {"section", "tiny"}};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("tiny.claims[0].test: unknown test 'equal'; did you mean 'equals'?"), std::string::npos) << e;
+}
+
+TEST(StudyFile, CommandLineExitsTwoAndWritesNothing) {
+  Fixture f;
+  f.study["runs"][1]["name"] = "a";
+  const std::string study = f.write();
+  const std::string out = f.dir.file("runs"), reports = f.dir.file("reports");
+  const auto r = test::run_brittle("study " + study + " --out " + out + " --reports " + reports);
+  EXPECT_EQ(r.status, kExitInputError) << r.output;
+  EXPECT_NE(r.output.find("duplicate run name 'a'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(reports));
+}
+
+TEST(StudyFile, UnknownStudyLevelOverrideExitsTwo) {
+  Fixture f;
+  const std::string study = f.write();
+  const std::string out = f.dir.file("runs"), reports = f.dir.file("reports");
+  const auto r = test::run_brittle("study " + study + " --set grid.nxx=10 --out " + out + " --reports " + reports);
+  EXPECT_EQ(r.status, kExitInputError) << r.output;
+  EXPECT_NE(r.output.find("--set grid.nxx: unknown scene key; did you mean 'grid.nx'?"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(reports));
+}
+
+}  // namespace
+}  // namespace brittle
