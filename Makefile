@@ -1,12 +1,23 @@
 # brittle: the two commands of the README, and the pieces they are made of.
-#   make reproduce   set up, build, run the studies, write reports/
+#   make reproduce   set up, build, run every study, write reports/ (up-to-date runs are skipped)
 #   make test        set up, build, run the whole test suite
+#   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
+#   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
+#   make report-html the report pages as one HTML site (pandoc) in reports-html/
+# Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
+# threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).
 BUILD   ?= build
 JOBS    ?= $(shell nproc)
 BRITTLE := $(BUILD)/bin/brittle
 RUNS    ?= runs
+REPORTS ?= reports
+THREADS ?=
+STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11
+QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
-.PHONY: all deps configure build test reproduce clean
+STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
+
+.PHONY: all deps configure build test reproduce quick report-html clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -24,9 +35,32 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# For now the main job is the Fig. 4a scene on the coarse grid.
-reproduce: build
-	$(BRITTLE) run studies/scenes/fig4a.json --set grid.nx=203 --set grid.ny=82 --out $(RUNS)/fig4a-coarse --force
+# One target per study; each writes REPORTS/STUDY.md and REPORTS/STUDY/ and refreshes REPORTS/README.md.
+$(STUDIES): build
+	$(BRITTLE) study studies/$@.json $(STUDY_FLAGS)
+
+reproduce: $(STUDIES)
+
+# The same studies on the coarse grid, into their own directories (the committed reports/ stay as they are).
+$(addprefix quick-,$(STUDIES)): build
+	$(BRITTLE) study studies/$(@:quick-%=%).json --out runs-quick --reports reports-quick $(QUICK_SET) \
+	  $(if $(THREADS),--threads $(THREADS))
+
+quick: $(addprefix quick-,$(STUDIES))
+
+# pandoc turns each page into HTML; a Lua filter points the .md links at the .html pages.
+report-html:
+	@scripts/install-deps.sh html
+	@test -f $(REPORTS)/README.md || { echo "no $(REPORTS)/README.md: run make reproduce (or REPORTS=reports-quick make quick) first" >&2; exit 2; }
+	rm -rf $(REPORTS)-html && mkdir -p $(REPORTS)-html
+	for dir in $(REPORTS)/*/; do cp -r $$dir $(REPORTS)-html/; done
+	for page in $(REPORTS)/*.md; do \
+	  name=$$(basename $$page .md); out=$$([ $$name = README ] && echo index || echo $$name); \
+	  pandoc --standalone --lua-filter scripts/md-links-to-html.lua --metadata pagetitle="brittle: $$name" \
+	    --css style.css -o $(REPORTS)-html/$$out.html $$page || exit 1; \
+	done
+	cp scripts/report-style.css $(REPORTS)-html/style.css
+	@echo "open $(REPORTS)-html/index.html"
 
 clean:
 	rm -rf $(BUILD)
