@@ -85,6 +85,8 @@ void draw_curves(const std::string& directory, const std::string& output, const 
     gp << "\nset title " << gp_quote(p.title) << "\n"
        << "set xlabel " << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n"
        << (p.log_y ? "set logscale y\nset format y '1e%T'\n" : "unset logscale y\nset format y '%g'\n");
+    if (p.y_min < p.y_max) gp << "set yrange [" << num(p.y_min) << ":" << num(p.y_max) << "]\n";
+    else gp << "set yrange [*:*]\n";
     gp << "plot ";
     for (size_t k = 0; k < p.series.size(); ++k) {
       const auto& s = p.series[k];

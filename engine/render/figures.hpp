@@ -37,6 +37,7 @@ struct CurvePanel {
   std::string title, xlabel, ylabel;
   bool log_y = false;
   std::vector<CurveSeries> series;
+  double y_min = 0, y_max = 0;  // y range; equal: gnuplot's automatic range
 };
 
 void draw_curves(const std::string& directory, const std::string& output, const std::vector<CurvePanel>& panels,

@@ -146,7 +146,8 @@ const char* outcome_name(Outcome o) {
   return "?";
 }
 
-Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe) {
+Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe, const ThresholdText& show_in) {
+  const ThresholdText show = show_in ? show_in : ThresholdText(display_number);
   std::vector<double> v, than;
   std::vector<std::string> shown, shown_than;
   bool missing = false;
@@ -166,16 +167,16 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
   std::string test_text;
   bool holds = true;
   if (c.test == "equals") {
-    test_text = "expected " + display_number(c.value);
+    test_text = "expected " + show(c.value);
     for (double x : v) holds = holds && close(x, c.value);
   } else if (c.test == "at_least") {
-    test_text = "expected >= " + display_number(c.value);
+    test_text = "expected >= " + show(c.value);
     for (double x : v) holds = holds && x >= c.value;
   } else if (c.test == "at_most") {
-    test_text = "expected <= " + display_number(c.value);
+    test_text = "expected <= " + show(c.value);
     for (double x : v) holds = holds && x <= c.value;
   } else if (c.test == "between") {
-    test_text = "expected in [" + display_number(c.range[0]) + ", " + display_number(c.range[1]) + "]";
+    test_text = "expected in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
     for (double x : v) holds = holds && x >= c.range[0] && x <= c.range[1];
   } else if (c.test == "increasing" || c.test == "decreasing") {
     const bool up = c.test == "increasing";
@@ -193,7 +194,7 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
     for (size_t k = 0; k < v.size(); ++k) {
       const double ratio = v[k] / c.paper[k];
       holds = holds && ratio >= 1 / c.factor && ratio <= c.factor;
-      ratios.push_back(shown[k] + " vs paper " + display_number(c.paper[k]) + " (ratio " + display_number(ratio) + ")");
+      ratios.push_back(shown[k] + " vs paper " + show(c.paper[k]) + " (ratio " + display_number(ratio) + ")");
     }
     out.numbers = join(ratios, "; ") + "; expected ratios within a factor " + display_number(c.factor);
   } else if (c.test == "relative_spread_at_most") {

@@ -64,6 +64,10 @@ using OperandValue = std::function<std::optional<double>(const Operand&)>;
 // Describes an operand for the verdict line ("fig4a lasting branches").
 using OperandName = std::function<std::string(const Operand&, std::optional<double>)>;
 
-Verdict evaluate(const Claim& claim, const OperandValue& value_of, const OperandName& describe);
+// Shows a threshold or paper number in the operands' unit ("19 us" for a time in s).
+using ThresholdText = std::function<std::string(double)>;
+
+Verdict evaluate(const Claim& claim, const OperandValue& value_of, const OperandName& describe,
+                 const ThresholdText& show = nullptr);
 
 }  // namespace brittle

@@ -175,8 +175,15 @@ void provenance_section(std::ostringstream& md, const Study& s, const RunSet& ru
 
 std::vector<ClaimResult> judge_claims(const Study& study, const RunSet& runs) {
   std::vector<ClaimResult> out;
-  for (const auto& c : study.claims)
-    out.push_back({&c, evaluate(c, [&](const Operand& op) { return operand_value(study, runs, op); }, operand_text)});
+  for (const auto& c : study.claims) {
+    // Thresholds in the unit of the claim's first quantity (a function figure's values are plain numbers).
+    ThresholdText show = display_number;
+    if (!c.values.empty() && !c.values.front().quantity.empty()) {
+      const QuantityInfo* q = find_quantity(c.values.front().quantity);
+      show = [q](double v) { return display(*q, v); };
+    }
+    out.push_back({&c, evaluate(c, [&](const Operand& op) { return operand_value(study, runs, op); }, operand_text, show)});
+  }
   return out;
 }
 

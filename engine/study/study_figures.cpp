@@ -206,6 +206,9 @@ RenderedFigure draw_function_figure(const Study& study, const StudyFigure& fig, 
   std::snprintf(title, sizeof title, "eq. 11: alpha = %g, beta = %g, gamma = %g", fig.alpha, fig.beta, fig.gamma);
   CurvePanel p{fig.title.empty() ? std::string(title) : fig.title + " (" + title + ")", "damage index D",
                "s_crit(D) / s0", false, {{"s_crit / s0", fig.name + ".csv", 1, 2, 1, 1, false}}};
+  // From just below 1 to just above the cap, so that the flat parts do not hide in the frame.
+  p.y_min = 0.9;
+  p.y_max = std::max(1.1, fig.gamma + 0.1);
   (void)study;
   draw_curves(dir, out.image, {p}, 1);
   return out;
