@@ -146,10 +146,33 @@ const char* outcome_name(Outcome o) {
   return "?";
 }
 
+namespace {
+
+std::string full(const OperandText& t) { return t.subject + (t.at.empty() ? "" : " at " + t.at) + " = " + t.value; }
+
+// Runs of operands with the same subject become one "subject at t1, t2 = v1, v2".
+std::string grouped(const std::vector<OperandText>& texts) {
+  std::vector<std::string> parts;
+  for (size_t k = 0; k < texts.size();) {
+    size_t end = k + 1;
+    while (end < texts.size() && texts[end].subject == texts[k].subject) ++end;
+    std::vector<std::string> ats, values;
+    for (size_t j = k; j < end; ++j) {
+      if (!texts[j].at.empty()) ats.push_back(texts[j].at);
+      values.push_back(texts[j].value);
+    }
+    parts.push_back(texts[k].subject + (ats.empty() ? "" : " at " + join(ats, ", ")) + " = " + join(values, ", "));
+    k = end;
+  }
+  return join(parts, "; ");
+}
+
+}  // namespace
+
 Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe, const ThresholdText& show_in) {
   const ThresholdText show = show_in ? show_in : ThresholdText(display_number);
   std::vector<double> v, than;
-  std::vector<std::string> shown, shown_than;
+  std::vector<OperandText> shown, shown_than;
   bool missing = false;
   for (const auto& op : c.values) {
     const auto x = value_of(op);
@@ -183,20 +206,22 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
     test_text = std::string("expected strictly ") + (up ? "increasing" : "decreasing") + " in this order";
     for (size_t k = 1; k < v.size(); ++k) holds = holds && (up ? v[k] > v[k - 1] : v[k] < v[k - 1]);
   } else if (c.test == "less_than") {
-    std::vector<std::string> pairs;
-    for (size_t k = 0; k < v.size(); ++k) {
-      holds = holds && v[k] < than[k];
-      pairs.push_back(shown[k] + " < " + shown_than[k]);
+    for (size_t k = 0; k < v.size(); ++k) holds = holds && v[k] < than[k];
+    if (v.size() == 1) {
+      out.numbers = full(shown[0]) + ", " + full(shown_than[0]) + "; expected the first below the second";
+    } else {
+      out.numbers = grouped(shown) + "; " + grouped(shown_than) + "; expected each of the first below its partner in the second";
     }
-    out.numbers = "expected " + join(pairs, "; ");
   } else if (c.test == "within_factor") {
-    std::vector<std::string> ratios;
+    std::vector<std::string> paper, ratios;
     for (size_t k = 0; k < v.size(); ++k) {
       const double ratio = v[k] / c.paper[k];
       holds = holds && ratio >= 1 / c.factor && ratio <= c.factor;
-      ratios.push_back(shown[k] + " vs paper " + show(c.paper[k]) + " (ratio " + display_number(ratio) + ")");
+      paper.push_back(show(c.paper[k]));
+      ratios.push_back(display_number(ratio));
     }
-    out.numbers = join(ratios, "; ") + "; expected ratios within a factor " + display_number(c.factor);
+    out.numbers = grouped(shown) + "; paper " + join(paper, ", ") + "; ratios " + join(ratios, ", ") +
+                  ", expected each within a factor " + display_number(c.factor);
   } else if (c.test == "relative_spread_at_most") {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     double mean = 0;
@@ -205,7 +230,7 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
     holds = spread <= c.value;
     test_text = "relative spread (max - min) / mean = " + display_number(spread) + ", expected <= " + display_number(c.value);
   }
-  if (out.numbers.empty()) out.numbers = join(shown, ", ") + "; " + test_text;
+  if (out.numbers.empty()) out.numbers = grouped(shown) + "; " + test_text;
   out.outcome = missing ? Outcome::NotMeasured : holds ? Outcome::Agrees : Outcome::Differs;
   return out;
 }

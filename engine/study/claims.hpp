@@ -61,8 +61,13 @@ struct Verdict {
 
 // Looks an operand's value up: a run quantity or a function figure.
 using OperandValue = std::function<std::optional<double>(const Operand&)>;
-// Describes an operand for the verdict line ("fig4a lasting branches").
-using OperandName = std::function<std::string(const Operand&, std::optional<double>)>;
+// Describes an operand for the verdict line: what it is ("fig4a lasting branches"), when
+// ("5 µs", or empty) and its value ("2"). Consecutive operands of one run and quantity are
+// listed together: "table1-symmetric divergence at 5, 10 µs = 1e-15, 2e-15".
+struct OperandText {
+  std::string subject, at, value;
+};
+using OperandName = std::function<OperandText(const Operand&, std::optional<double>)>;
 
 // Shows a threshold or paper number in the operands' unit ("19 us" for a time in s).
 using ThresholdText = std::function<std::string(double)>;

@@ -34,6 +34,10 @@ std::vector<QuantityInfo> build() {
       {"mirror_symmetry", "mirror symmetry", "", 1, T::Optional, true,
        "fraction of damaged nodes (D >= threshold) whose mirror node about y = 0 is damaged too; 1 = symmetric"},
       {"damaged_nodes", "damaged nodes", "", 1, T::Optional, true, "nodes with D >= the crack threshold"},
+      {"mirror_distance", "mirror distance", "mm", 1e3, T::Optional, true,
+       "largest distance from the mirror image of a damaged node to the nearest damaged node (0 = symmetric): "
+       "how far apart the two halves' cracks are at worst, where the mirror-symmetry score only counts exact matches; "
+       "without a time, at the run's last snapshot if it is at the end"},
       {"max_tip_x", "max tip x", "mm", 1e3, T::None, false, "largest x of a lasting branch tip at the end"},
       {"tip_spread_y", "tip y spread", "mm", 1e3, T::None, false,
        "largest minus smallest y of the lasting branch tips at the end"},
@@ -162,8 +166,35 @@ Value peak_tip_speed(const RunOutputs& run) {
   return best;
 }
 
+// Hausdorff-type distance between the damaged set and its mirror image about y = 0, over the
+// nodes the crack tracker counts (D >= threshold, outside the loaded-edge bands). Brute force:
+// a few thousand damaged nodes even on the fine grid.
+Value mirror_distance(const RunOutputs& run, double time) {
+  const GridShape g = run.grid();
+  const CrackOptions options = run.crack_options();
+  const auto damage = run.field("damage", time);
+  const double edge = 0.5 * g.ny * g.dx - std::max(options.neighbourhood, 2 * g.dx);  // as find_crack
+  std::vector<std::pair<int, int>> cracked;
+  for (int n = 0; n < g.nodes(); ++n)
+    if (damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge) cracked.push_back({g.column(n), g.row(n)});
+  if (cracked.empty()) return 0.0;
+  long worst = 0;  // squared, in spacings
+  for (const auto& [i, j] : cracked) {
+    const int jm = g.ny - 1 - j;
+    long best = std::numeric_limits<long>::max();
+    for (const auto& [i2, j2] : cracked) {
+      const long d = long(i2 - i) * (i2 - i) + long(j2 - jm) * (j2 - jm);
+      if (d < best) best = d;
+      if (best == 0) break;
+    }
+    worst = std::max(worst, best);
+  }
+  return std::sqrt(double(worst)) * g.dx;
+}
+
 Value from_snapshot(const RunOutputs& run, const std::string& name, double time) {
   if (!run.snapshot_index(time)) return std::nullopt;
+  if (name == "mirror_distance") return mirror_distance(run, time);
   const CrackState& st = run.crack_at(time);
   if (name == "side_branches") return double(st.branch_points.size());
   if (name == "attempts") return double(st.attempts.size());
@@ -208,6 +239,10 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
   const QuantityInfo* q = find_quantity(name);
   if (!q) throw InputError("quantity", "unknown quantity '" + name + "'");
   if (time && q->from_snapshot) return from_snapshot(run, name, *time);
+  if (name == "mirror_distance") {
+    const double end = run.summary().at("end_time").get<double>();
+    return run.snapshot_index(end) ? from_snapshot(run, name, end) : std::nullopt;
+  }
   const auto& s = run.summary();
   const json* c = crack(run);
   if (name == "divergence") return series_value(run, "mirror_pair", "divergence", *time);

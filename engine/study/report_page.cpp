@@ -51,10 +51,10 @@ std::optional<double> operand_value(const Study& study, const RunSet& runs, cons
   return measure(*run, op.quantity, op.time);
 }
 
-std::string operand_text(const Operand& op, std::optional<double> v) {
-  if (!op.figure.empty()) return op.figure + "(" + display_number(op.at) + ") = " + (v ? display_number(*v) : "n/a");
+OperandText operand_text(const Operand& op, std::optional<double> v) {
+  if (!op.figure.empty()) return {op.figure, "D = " + display_number(op.at), v ? display_number(*v) : "n/a"};
   const QuantityInfo& q = *find_quantity(op.quantity);
-  return op.run + " " + q.label + (op.time ? " at " + micro(*op.time) : "") + " = " + display(q, v);
+  return {op.run + " " + q.label, op.time ? micro(*op.time) : "", display(q, v)};
 }
 
 // UTC date and time a run finished: when its summary (written last) was written.
@@ -95,7 +95,7 @@ void runs_section(std::ostringstream& md, const Study& s) {
   else {
     for (size_t k = 0; k < s.overrides.size(); ++k)
       md << (k ? " " : "") << "`" << s.overrides[k].first << "=" << s.overrides[k].second << "`";
-    md << " — these pages are *not* the paper's set-up where the overrides change it (e.g. a coarser grid).\n\n";
+    md << ": every number and figure below is for this modified set-up, not the paper's.\n\n";
   }
 }
 

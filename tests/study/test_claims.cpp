@@ -22,7 +22,9 @@ Verdict judge(json body, const std::vector<std::optional<double>>& values, const
   const auto claims = parse_claims(section, "sec", "test");
   size_t next = 0;
   auto value_of = [&](const Operand&) { return values.at(next++); };
-  auto name = [](const Operand& op, std::optional<double> v) { return op.run + "=" + (v ? std::to_string(*v) : "n/a"); };
+  auto name = [](const Operand& op, std::optional<double> v) {
+    return OperandText{op.run, op.time ? std::to_string(*op.time) : "", v ? std::to_string(*v) : "n/a"};
+  };
   return evaluate(claims.at(0), value_of, name);
 }
 
@@ -55,7 +57,7 @@ TEST(Claims, WithinFactorOfThePapersNumbers) {
   EXPECT_EQ(judge(body, {0.11, 19.0, 3.0}).outcome, Outcome::Agrees);
   const Verdict far = judge(body, {0.05, 2.0, 3.0});
   EXPECT_EQ(far.outcome, Outcome::Differs);
-  EXPECT_NE(far.numbers.find("ratio 0.05"), std::string::npos) << far.numbers;
+  EXPECT_NE(far.numbers.find("ratios 0.05, 1, 1"), std::string::npos) << far.numbers;
 }
 
 TEST(Claims, RelativeSpread) {
@@ -71,8 +73,9 @@ TEST(Claims, MissingValueIsNotMeasured) {
 
 TEST(Claims, VerdictLineCarriesTheNumbers) {
   const Verdict v = judge({{"test", "at_least"}, {"value", 0.9}}, {0.5, 1.0, 1.0});
-  EXPECT_NE(v.numbers.find("r=0.500000"), std::string::npos) << v.numbers;
-  EXPECT_NE(v.numbers.find("expected >= 0.9"), std::string::npos) << v.numbers;
+  // One subject ("r"), its three times and three values, then the test.
+  EXPECT_EQ(v.numbers,
+            "r at 1.000000, 2.000000, 3.000000 = 0.500000, 1.000000, 1.000000; expected >= 0.9");
 }
 
 TEST(Claims, BadClaimsAreInputErrors) {

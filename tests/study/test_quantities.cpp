@@ -26,6 +26,7 @@ json summary() {
   }
   return {{"nx", 400},
           {"ny", 160},
+          {"end_time", 1e-5},
           {"wall_seconds", 12.5},
           {"derived", {{"dx", 2.5e-4}, {"delta", 1.0025e-3}, {"critical_stretch", 2e-3}}},
           {"scene",
