@@ -151,8 +151,8 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
     while (geo.parent[root] != -1) root = geo.parent[root];
     return CrackTip{g.sym_x(g.column(n)), g.sym_y(g.row(n)), chain_length(g, geo, n, -1) + geo.distance[root]};
   };
-  // Directions are taken over two horizons (at least two spacings): long enough to average
-  // out the 8-neighbour staircase, short enough to stay local.
+  // Directions are taken over about two horizons (at least two spacings): long enough to
+  // average out the 8-neighbour staircase, short enough to stay local.
   const int direction_nodes = std::max(2, 2 * reach);
   // The node `count` steps from `n` towards the pre-crack tip (or the seed, if nearer).
   auto upstream = [&](int n, int count) {
@@ -185,15 +185,20 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
     const int junction = chain.back();
     CrackBranchPoint point{g.sym_x(g.column(junction)), g.sym_y(g.row(junction)), 0.0};
     if (owner[junction] >= 0) {
-      // Side direction: from the junction out along the side branch. Parent direction: along
-      // the parent path at its node nearest the junction, pointing away from the pre-crack.
-      const int out = chain[chain.size() - 1 - std::min<size_t>(chain.size() - 1, size_t(direction_nodes))];
+      // Side direction: the chord of the side branch from one to three horizons out of the
+      // junction (or what there is of it). The first horizon is skipped: there the side
+      // branch's path still runs in the merged damage of the junction, often along the parent
+      // for a node or two. Parent direction: along the parent path over two horizons up to its
+      // node nearest the junction.
+      auto along = [&](size_t steps) { return chain[chain.size() - 1 - std::min(chain.size() - 1, steps)]; };
+      const size_t near_steps = chain.size() > size_t(direction_nodes) ? size_t(reach) : 0;
+      const int from = along(near_steps), to = along(size_t(3 * reach));
       const int p = owner[junction], up = upstream(p, direction_nodes);
-      const auto [jx, jy] = position(junction);
-      const auto [ox, oy] = position(out);
+      const auto [fx, fy] = position(from);
+      const auto [tx, ty] = position(to);
       const auto [px, py] = position(p);
       const auto [ux, uy] = position(up);
-      point.angle = angle_between({ox - jx, oy - jy}, {px - ux, py - uy});
+      point.angle = angle_between({tx - fx, ty - fy}, {px - ux, py - uy});
     }
     if (chain_length(g, geo, tip, junction) >= options.min_branch_length) {
       state.tips.push_back(tip_of(tip));

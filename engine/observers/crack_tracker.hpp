@@ -28,8 +28,9 @@ struct CrackTip {
 
 struct CrackBranchPoint {
   double x = 0, y = 0;      // m, symmetric frame
-  // Angle between the side branch's direction leaving this point and the direction of the
-  // branch it leaves, there (each over about two horizons), in degrees from 0 to 90.
+  // Angle between the side branch's direction (its chord from one to three horizons out of
+  // this point) and the direction of the branch it leaves, there (over two horizons), in
+  // degrees from 0 to 90.
   double angle = 0;
 };
 

@@ -101,6 +101,31 @@ TEST(CrackTracker, PerpendicularOffshootIsASecondaryCrack) {
   EXPECT_LT(state.mirror_symmetry, 1.0);
 }
 
+TEST(CrackTracker, SecondaryCrackOffAnInclinedBranch) {
+  const GridShape g = plate();
+  // A fork at (10, 0) mm into branches at +-25 degrees (20 mm long), and from the upper branch,
+  // 12 mm along it, an 8 mm crack leaning back at 120 degrees from the x axis: 95 degrees from
+  // the branch's 25, that is 85 degrees between the two lines.
+  const double b = 25 * kPi / 180, s = 120 * kPi / 180;
+  const double rx = 0.01 + 0.012 * std::cos(b), ry = 0.012 * std::sin(b);
+  const auto state = find_crack(g,
+                                draw(g, {{0, 0, 0.01, 0},
+                                         {0.01, 0, 0.01 + 0.02 * std::cos(b), 0.02 * std::sin(b)},
+                                         {0.01, 0, 0.01 + 0.02 * std::cos(b), -0.02 * std::sin(b)},
+                                         {rx, ry, rx + 0.008 * std::cos(s), ry + 0.008 * std::sin(s)}}),
+                                options(g));
+  ASSERT_EQ(state.branch_points.size(), 2u);
+  EXPECT_EQ(secondary_crack_count(state, 60.0), 1);
+  for (const auto& p : state.branch_points) {
+    if (p.x < 0.015) {
+      EXPECT_NEAR(p.angle, 25.0, 10.0);  // the fork: the side branch against the stem
+    } else {
+      EXPECT_NEAR(p.x, rx, 4 * g.dx);
+      EXPECT_NEAR(p.angle, 85.0, 10.0);  // the secondary crack against the branch
+    }
+  }
+}
+
 TEST(CrackTracker, ShortOffshootIsAnAttemptNotABranch) {
   const GridShape g = plate();
   // A 2.5 mm offshoot: longer than the one-horizon neighbourhood (1 mm), shorter than 4 mm.
