@@ -117,7 +117,12 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) 
       }
     } else {
       md << "| time |";
-      for (const auto& c : t.columns) md << " " << cell(c.label) << " |";
+      for (const auto& c : t.columns) {
+        // The unit goes in the heading (once), unless the label already gives one.
+        const QuantityInfo* q = c.quantity.empty() ? nullptr : find_quantity(c.quantity);
+        const bool add_unit = q && !q->unit.empty() && c.label.find('(') == std::string::npos;
+        md << " " << cell(c.label + (add_unit ? " (" + q->unit + ")" : "")) << " |";
+      }
       md << "\n|---|";
       for (size_t k = 0; k < t.columns.size(); ++k) md << "---|";
       md << "\n";
@@ -129,7 +134,7 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) 
             const auto values = paper_numbers(s.paper, c.paper, c.label);
             if (row < values.size()) text = display_number(values[row]);
           } else if (const RunOutputs* run = find_run(runs, c.run)) {
-            text = display(*find_quantity(c.quantity), measure(*run, c.quantity, t.times[row]));
+            text = display(*find_quantity(c.quantity), measure(*run, c.quantity, t.times[row]), false);
           }
           md << " " << cell(text) << " |";
         }
@@ -227,6 +232,10 @@ std::string report_markdown(const StudyReport& r) {
       md << "| " << c.claim->id << " | **" << outcome_name(c.verdict.outcome) << "** | " << cell(c.verdict.numbers) << " | "
          << cell(c.claim->interpretation) << " |\n";
     md << "\n";
+  }
+  if (!s.discussion.empty()) {
+    md << "## Discussion\n\n";
+    for (const auto& paragraph : s.discussion) md << paragraph << "\n\n";
   }
   provenance_section(md, s, *r.runs);
   return md.str();

@@ -66,12 +66,14 @@ class Loader {
         throw InputError("--set " + key, "unknown scene key; " + did_you_mean(key, keys));
       }
     const json doc = read_json(s_.file, "study");
-    const JsonFields top(doc, "", {"name", "title", "description", "order", "paper", "runs", "tables", "figures"}, where_);
+    const JsonFields top(doc, "", {"name", "title", "description", "order", "discussion", "paper", "runs", "tables", "figures"},
+                         where_);
     s_.name = top.text("name");
     check_name(s_.name, "name", where_);
     s_.title = top.text("title");
     s_.description = top.text_or("description", "");
     s_.order = top.integer_or("order", 0);
+    s_.discussion = top.texts_or("discussion");
     load_runs(top);
     load_figures(top);
     load_tables(top);

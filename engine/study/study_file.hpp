@@ -4,7 +4,7 @@
 // (with the nearest key suggested), duplicate run names, missing scenes, bad overrides, figures
 // or claims naming runs, snapshots or quantities that do not exist. All are InputErrors.
 //
-//   {"name": "fig4", "title": "...", "description": "...", "order": 2,
+//   {"name": "fig4", "title": "...", "description": "...", "order": 2, "discussion": ["...", "..."],
 //    "paper": {"file": "../reference/paper.json", "section": "fig4"},
 //    "runs": [{"name": "fig4a", "scene": "scenes/fig4a.json", "set": ["grid.frame=biased"],
 //              "label": "symmetric frame, 12 MPa"}],
@@ -79,6 +79,7 @@ struct StudyFigure {
 struct Study {
   std::string file, directory;
   std::string name, title, description;
+  std::vector<std::string> discussion;    // paragraphs: what the verdicts mean (mechanisms, not numbers)
   int order = 0;                          // position in reports/README.md
   std::string paper_file, paper_section;  // empty: no claims
   nlohmann::json paper;                   // that section of the paper file
