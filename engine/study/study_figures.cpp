@@ -166,26 +166,30 @@ RenderedFigure draw_curves_figure(const Study& study, const StudyFigure& fig, co
 RenderedFigure draw_energies_figure(const Study& study, const StudyFigure& fig, const RunSet& runs, const std::string& dir) {
   RenderedFigure out{fig.name, fig.name + ".png", {}, fig.caption};
   std::vector<CurvePanel> panels;
+  // Log scale: the work of the loads and the kinetic energy of the opening flanks outgrow the
+  // elastic and fracture energies by orders of magnitude; |balance| on the same axis shows how
+  // far below them the integrator's error stays.
   const char* columns[] = {"kinetic", "elastic", "external_work", "broken", "balance"};
   const char* titles[] = {"kinetic", "elastic", "work of the loads", "fracture (broken bonds)",
-                          "balance (kinetic + elastic + fracture - work)"};
+                          "|balance| = |kinetic + elastic + fracture - work|"};
   for (const auto& name : fig.runs) {
     const json& e = run_of(runs, name).summary().at("energies");
     CsvTable t;
-    t.header = {"time_s", "kinetic", "elastic", "external_work", "broken", "balance"};
+    t.header = {"time_s", "kinetic", "elastic", "external_work", "broken", "balance", "abs_balance"};
     const auto time = numbers(e.at("times"));
     std::vector<std::vector<double>> cols;
     for (const char* c : columns) cols.push_back(numbers(e.at(c)));
     for (size_t k = 0; k < time.size(); ++k) {
       std::vector<double> row{time[k]};
       for (const auto& c : cols) row.push_back(c[k]);
+      row.push_back(std::abs(cols[4][k]));
       t.rows.push_back(row);
     }
     const std::string file = fig.name + "-" + name + ".csv";
     write_csv((fs::path(dir) / file).string(), t);
     out.data.push_back(file);
-    CurvePanel p{label_of(study, name), "time (µs)", "energy per unit thickness (J/m)", false, {}};
-    for (int c = 0; c < 5; ++c) p.series.push_back({titles[c], file, 1, c + 2, 1e6, 1, false});
+    CurvePanel p{label_of(study, name), "time (µs)", "energy per unit thickness (J/m)", true, {}};
+    for (int c = 0; c < 5; ++c) p.series.push_back({titles[c], file, 1, c < 4 ? c + 2 : 7, 1e6, 1, false});
     panels.push_back(p);
   }
   draw_curves(dir, out.image, panels, fig.columns > 0 ? fig.columns : std::min<int>(2, int(panels.size())));
