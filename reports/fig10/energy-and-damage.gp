@@ -1,0 +1,159 @@
+if (!exists('brittle_output')) brittle_output = 'energy-and-damage.png'
+set encoding utf8
+set terminal pngcairo size 1500,1675 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 5,2
+set size ratio -1
+set xlabel 'x (mm)'
+set ylabel 'y (mm)'
+set tics out nomirror
+set colorbox vertical
+
+# fig10: 23 MPa, damage-dependent, t = 13 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 13 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
+set logscale cb
+set format cb '1e%T'
+set cbrange [406.9230769:430453.0343]
+set cblabel 'strain energy density W (J/m^3)'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-energy_density-13us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 13 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 13 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-damage-13us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 21 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 21 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
+set logscale cb
+set format cb '1e%T'
+set cbrange [406.9230769:430453.0343]
+set cblabel 'strain energy density W (J/m^3)'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-energy_density-21us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 21 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 21 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-damage-21us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 31 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 31 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
+set logscale cb
+set format cb '1e%T'
+set cbrange [406.9230769:430453.0343]
+set cblabel 'strain energy density W (J/m^3)'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-energy_density-31us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 31 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 31 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-damage-31us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 60 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 60 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
+set logscale cb
+set format cb '1e%T'
+set cbrange [406.9230769:430453.0343]
+set cblabel 'strain energy density W (J/m^3)'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-energy_density-60us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 60 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 60 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-damage-60us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 75 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 75 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
+set logscale cb
+set format cb '1e%T'
+set cbrange [406.9230769:430453.0343]
+set cblabel 'strain energy density W (J/m^3)'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-energy_density-75us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig10: 23 MPa, damage-dependent, t = 75 µs
+set title 'fig10: 23 MPa, damage-dependent, t = 75 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig10-damage-75us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+unset multiplot

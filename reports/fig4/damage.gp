@@ -1,0 +1,89 @@
+if (!exists('brittle_output')) brittle_output = 'damage.png'
+set encoding utf8
+set terminal pngcairo size 2250,670 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 2,3
+set size ratio -1
+set xlabel 'x (mm)'
+set ylabel 'y (mm)'
+set tics out nomirror
+set colorbox vertical
+
+# fig4a: (a) symmetric frame, 12 MPa, t = 46 µs
+set title 'fig4a: (a) symmetric frame, 12 MPa, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4a-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4b: (b) biased frame, 12 MPa, t = 46 µs
+set title 'fig4b: (b) biased frame, 12 MPa, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4b-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4c: (c) symmetric frame, 27 MPa, t = 38 µs
+set title 'fig4c: (c) symmetric frame, 27 MPa, t = 38 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4c-damage-38us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4a-float: (a) in float, t = 46 µs
+set title 'fig4a-float: (a) in float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4a-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4b-float: (b) in float, t = 46 µs
+set title 'fig4b-float: (b) in float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4b-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+unset multiplot

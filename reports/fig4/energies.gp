@@ -1,0 +1,77 @@
+if (!exists('brittle_output')) brittle_output = 'energies.png'
+set encoding utf8
+set terminal pngcairo size 2280,1000 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 2,3
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'fig4a: (a) symmetric frame, 12 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig4a.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig4a.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig4a.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig4a.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig4a.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig4b: (b) biased frame, 12 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig4b.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig4b.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig4b.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig4b.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig4b.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig4c: (c) symmetric frame, 27 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig4c.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig4c.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig4c.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig4c.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig4c.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig4a-float: (a) in float'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig4a-float.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig4a-float.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig4a-float.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig4a-float.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig4a-float.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig4b-float: (b) in float'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig4b-float.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig4b-float.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig4b-float.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig4b-float.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig4b-float.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+unset multiplot

@@ -1,0 +1,25 @@
+if (!exists('brittle_output')) brittle_output = 's-crit.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Critical stretch against damage (eq. 11: alpha = 0.2, beta = 0.2, gamma = 1.4)'
+set xlabel 'damage index D'
+set ylabel 's_crit(D) / s0'
+unset logscale y
+set format y '%g'
+set yrange [0.9:1.5]
+plot 's-crit.csv' using ($1*1):($2*1) skip 1 with lines title 's_crit / s0'
+unset multiplot

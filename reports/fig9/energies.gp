@@ -1,0 +1,89 @@
+if (!exists('brittle_output')) brittle_output = 'energies.png'
+set encoding utf8
+set terminal pngcairo size 1520,1500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 3,2
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'fig9a: (a) damage-dependent, 12 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9a.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9a.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9a.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9a.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9a.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig9b: (b) damage-dependent, 27 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9b.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9b.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9b.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9b.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9b.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig9c: (c) damage-dependent, 32 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9c.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9c.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9c.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9c.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9c.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig9d: (d) constant s0, 32 MPa'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9d.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9d.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9d.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9d.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9d.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig9c-float: (c) in float'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9c-float.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9c-float.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9c-float.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9c-float.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9c-float.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'fig9d-float: (d) in float'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-fig9d-float.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-fig9d-float.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-fig9d-float.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-fig9d-float.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-fig9d-float.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+unset multiplot
