@@ -28,6 +28,24 @@ template <class S> bool state_is_finite(const State<S>& st) {
   return true;
 }
 
+// Energy can only come from the loads: kinetic + elastic + broken-bond energy = work of the
+// loads, all terms >= 0, so the kinetic energy never exceeds that work (Velocity-Verlet's
+// bounded truncation error aside: (h^2/8) sum m |a|^2, at most the potential energy below the
+// stability bound). A kinetic energy ten times the work means the integration is unstable,
+// even while every value is still finite.
+template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<S>& body_force_y, const S& density,
+                                          const S& volume) {
+  using W = Wide<S>;
+  W kinetic(0), work(0);
+  for (std::int64_t n = 0; n < st.nodes(); ++n) {
+    kinetic += W(st.vx[n]) * W(st.vx[n]) + W(st.vy[n]) * W(st.vy[n]);
+    work += W(body_force_y[n]) * W(st.uy[n]);
+  }
+  kinetic *= W(0.5) * W(density);
+  const W bound = W(10) * (work > W(0) ? work : W(0));
+  return !(kinetic * W(volume) > bound * W(volume) + W(1e-30));
+}
+
 // The latest usable checkpoint of DIR/NAME: the newest file, or the one before it if the
 // newest is unusable (for example cut short by a crash while it was being written).
 template <class S>
@@ -130,11 +148,15 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   while (engine.steps_done() < total_steps) {
     engine.step();
     const std::int64_t step = engine.steps_done();
-    if ((step % kFiniteCheckEvery == 0 || step == total_steps) && !state_is_finite(engine.state())) {
-      std::ostringstream msg;
-      msg << "the state became non-finite by step " << step << " (t = " << step * dt * 1e6 << " us); the time step "
-          << dt << " s is probably unstable (bound " << derived.stable_time_step << " s). No output was written.";
-      throw RunFailure(msg.str());
+    if (step % kFiniteCheckEvery == 0 || step == total_steps) {
+      const bool finite = state_is_finite(engine.state());
+      if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume)) {
+        std::ostringstream msg;
+        msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
+            << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
+            << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
+        throw RunFailure(msg.str());
+      }
     }
     recorder.record(step, rec);
     if (progress.due(step)) {

@@ -1,0 +1,54 @@
+#pragma once
+// Shared by the stability tests: run an engine step by step and account for its energy.
+#include "core/summation.hpp"
+#include "observers/energies.hpp"
+#include "run/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace brittle::test {
+
+// Velocity-Verlet's exactly conserved "shadow" correction for a linear system:
+// E~ = E - (h^2/8) sum_i m_i |a_i|^2 (see tests/integrator/test_energy_conservation.cpp).
+template <class S, class Acc> double verlet_correction(const Engine<S, Acc>& engine) {
+  using W = Wide<S>;
+  const auto& st = engine.state();
+  W sum(0);
+  for (std::int64_t n = 0; n < st.nodes(); ++n) sum += W(st.ax[n]) * W(st.ax[n]) + W(st.ay[n]) * W(st.ay[n]);
+  const W h(engine.time_step());
+  return to_double(W(h * h / W(8) * W(engine.law().density) * W(engine.law().volume) * sum));
+}
+
+struct EnergyAudit {
+  double worst_balance = 0;    // max |KE + elastic + broken - work|
+  double worst_excess = 0;     // max of |balance| - bound(t): <= 0 when the bound holds everywhere
+  double max_correction = 0;   // max (h^2/8) sum m |a|^2
+  double scale = 0;            // max |work of the loads|
+  double final_broken = 0;
+  bool finite = true;
+};
+
+// Steps `steps` times, sampling every `every` steps. bound(t) = (h^2/8) max sum m|a|^2
+// (truncation, all types) + kappa * broken(t) (bond removal: see test_energy.cpp) + roundoff.
+template <class S, class Acc>
+EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double kappa, double roundoff_factor) {
+  EnergyAudit a;
+  const double eps = double(std::numeric_limits<S>::epsilon());
+  for (int k = 1; k <= steps; ++k) {
+    engine.step();
+    if (k % every && k != steps) continue;
+    const EnergySample e = sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
+    a.finite = a.finite && std::isfinite(e.balance) && std::isfinite(e.kinetic);
+    a.max_correction = std::max(a.max_correction, verlet_correction(engine));
+    a.scale = std::max({a.scale, std::abs(e.external_work), e.kinetic + e.elastic});
+    const double bound = a.max_correction + kappa * e.broken + roundoff_factor * eps * std::sqrt(double(k)) * a.scale;
+    a.worst_balance = std::max(a.worst_balance, std::abs(e.balance));
+    a.worst_excess = std::max(a.worst_excess, std::abs(e.balance) - bound);
+    a.final_broken = e.broken;
+  }
+  return a;
+}
+
+}  // namespace brittle::test
