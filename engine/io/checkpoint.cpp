@@ -79,7 +79,8 @@ CheckpointPaths checkpoint_paths(const std::string& dir_and_name) {
 }
 
 std::string current_build_identity() {
-  return std::string(build::commit) + " dirty=" + build::dirty + " " + build::compiler + " " + build::flags;
+  // The engine identity (sources, compiler, flags, libraries): what decides a run's bits.
+  return std::string("engine ") + build::engine_id;
 }
 
 void reseal_checkpoint_for_fuzzing(const std::string& path) { seal(path); }

@@ -44,7 +44,7 @@ CheckpointPaths checkpoint_paths(const std::string& dir_and_name);
 struct CheckpointIdentity {
   nlohmann::json scene;  // resolved
   std::string scalar;
-  std::string build;     // commit, dirty flag and flags of the binary that writes it
+  std::string build;     // engine identity (build::engine_id) of the binary that writes it
 };
 std::string current_build_identity();
 
