@@ -24,18 +24,21 @@ template <class S, class Acc> double verlet_correction(const Engine<S, Acc>& eng
 struct EnergyAudit {
   double worst_balance = 0;    // max |KE + elastic + broken - work|
   double worst_excess = 0;     // max of |balance| - bound(t): <= 0 when the bound holds everywhere
-  double max_correction = 0;   // max (h^2/8) sum m |a|^2
+  double max_correction = 0;   // max over the samples t > 0 of (h^2/8) sum m |a|^2
   double scale = 0;            // max |work of the loads|
   double final_broken = 0;
   bool finite = true;
 };
 
-// Steps `steps` times, sampling every `every` steps. bound(t) = (h^2/8) max sum m|a|^2
+// Steps `steps` times, sampling every `every` steps. bound(t) = C(0) + max_{s<=t} C(s), C = (h^2/8) sum m|a|^2
 // (truncation, all types) + kappa * broken(t) (bond removal: see test_energy.cpp) + roundoff.
+// The shadow energy E - C is conserved, so E(t) - E(0) = C(t) - C(0), bounded by C(0) + C(t):
+// under a sudden traction C(0) (the whole load on the edge rows) is often the largest term.
 template <class S, class Acc>
 EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double kappa, double roundoff_factor) {
   EnergyAudit a;
   const double eps = double(std::numeric_limits<S>::epsilon());
+  const double initial_correction = verlet_correction(engine);
   for (int k = 1; k <= steps; ++k) {
     engine.step();
     if (k % every && k != steps) continue;
@@ -43,7 +46,7 @@ EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double ka
     a.finite = a.finite && std::isfinite(e.balance) && std::isfinite(e.kinetic);
     a.max_correction = std::max(a.max_correction, verlet_correction(engine));
     a.scale = std::max({a.scale, std::abs(e.external_work), e.kinetic + e.elastic});
-    const double bound = a.max_correction + kappa * e.broken + roundoff_factor * eps * std::sqrt(double(k)) * a.scale;
+    const double bound = initial_correction + a.max_correction + kappa * e.broken + roundoff_factor * eps * std::sqrt(double(k)) * a.scale;
     a.worst_balance = std::max(a.worst_balance, std::abs(e.balance));
     a.worst_excess = std::max(a.worst_excess, std::abs(e.balance) - bound);
     a.final_broken = e.broken;
