@@ -1,12 +1,12 @@
 // The one place where the engine is instantiated: every scalar type times every accumulator.
+#include "kernel/fast_kernel.hpp"
 #include "run/engine_impl.hpp"
 
 namespace brittle {
 
 template <class S, class Acc>
 std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law) {
-  if (scene.numerics.kernel == KernelKind::Fast)
-    throw InputError("numerics.kernel", "the fast kernel is not built yet; use reference");
+  if (scene.numerics.kernel == KernelKind::Fast) return std::make_unique<FastKernel<S, Acc>>(scene, grid, law);
   return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law);
 }
 

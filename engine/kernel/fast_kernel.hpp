@@ -1,0 +1,555 @@
+#pragma once
+// The fast bond loop: the reference kernel's arithmetic (reference_kernel.hpp), bit for bit,
+// on the uniform grid's stencil. Why the bits cannot change:
+//
+// * One evaluation per bond. A bond is evaluated by its lower end (its "forward" slot, see
+//   stencil_geometry.hpp) and its force term is used with a minus sign at the other end. The
+//   reference's per-entry values are exactly antisymmetric: eta = u_m - u_n and xi = x_m - x_n
+//   negate exactly, so does r = xi + eta (round-to-nearest is symmetric), |r| = sqrt(rx rx + ry ry),
+//   |xi|, s and c V s / |r| are the same bits from both ends, so the other end's term
+//   coef * (-r) is exactly -(coef * r). The fracture test s > s_crit is the same from both ends
+//   (min(s_crit(D_i), s_crit(D_j)) picks the same positive value in either order). A test checks
+//   all of this against the reference for every configuration.
+// * Every node sums its own terms in its own family order with its own accumulator. Rows are
+//   processed bottom to top; the terms of the bonds a row owns wait in small ring buffers (one
+//   per forward slot, dj + 1 rows deep) until the partner row, at most `radius` rows up, adds them.
+// * Missing bonds (edges, pre-crack) and broken ones contribute a +-0 term instead of being
+//   skipped, so whole packs of nodes run the same instructions. That is the same sum: one that
+//   starts at +0 is never -0 (x + y is -0 only when both are -0), so sum + (+-0) == sum; in
+//   KahanSum t == sum, and comp += (sum - t) + (+-0) adds +0, leaving comp unchanged. (Only a
+//   non-finite sum would differ, through inf - inf in the compensation; such a run is stopped
+//   as non-finite either way.)
+// * Packs: W neighbouring nodes of a row at once (simd.hpp); each lane is the scalar arithmetic.
+// * Threads: each thread owns a band of rows and processes it bottom to top. The first rows of a
+//   band need terms of bonds owned by the band below; rather than wait for them, the upper end
+//   evaluates such a "crossing" bond itself, exactly as the reference does at every end. Each node
+//   keeps the intact bits of all its bonds (both ends hold a copy), and a thread writes only the
+//   bits of its own nodes, so nothing one thread writes during a step is read by another:
+//   no atomics, no reductions, the same bits for any thread count.
+// * Breaks are rare. Each is recorded as (node, position in the node's order, energy) and the
+//   broken-bond energies are added after the loop sorted by node and position, which is the
+//   reference's order of additions. Damage-dependent s_crit values are refreshed then for the
+//   nodes that lost bonds, so the next evaluation sees s_crit(D) of the end of this one.
+#include "core/errors.hpp"
+#include "discretization/precrack.hpp"
+#include "kernel/force_kernel.hpp"
+#include "kernel/reference_kernel.hpp"  // the fracture effect tags NoFracture, ConstantCritical, ...
+#include "kernel/simd.hpp"
+#include "kernel/stencil_geometry.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <new>
+#include <type_traits>
+
+namespace brittle {
+
+// std::vector storage on 64-byte boundaries (one AVX-512 register, one cache line).
+template <class T> struct CacheAligned {
+  using value_type = T;
+  CacheAligned() = default;
+  template <class U> CacheAligned(const CacheAligned<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <class U> bool operator==(const CacheAligned<U>&) const { return true; }
+  template <class U> bool operator!=(const CacheAligned<U>&) const { return false; }
+};
+template <class T> using AlignedVector = std::vector<T, CacheAligned<T>>;
+
+template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
+  using P = simd::Pack<S>;
+  using V = typename P::V;
+  using M = typename P::M;
+  using Words = typename P::Words;
+  static constexpr int W = P::width;
+  static constexpr int kMaxWords = 4;  // 128 forward slots: horizon factors up to 9
+
+  // With one lane the scalar accumulator itself; with packs its lane-wise twin.
+  struct ScalarSum {
+    Acc acc;
+    void add(const S& x) { acc.add(x); }
+    void add_negated(const S& x) { acc.add(-x); }
+    S value() const { return acc.value(); }
+  };
+  using Sum = std::conditional_t<W == 1, ScalarSum, simd::LaneSum<P, Acc::kind>>;
+
+ public:
+  FastKernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law)
+      : geo_(make_stencil_geometry<S>(grid, scene.grid.horizon_factor, W)), law_(law) {
+    const int nx = geo_.nx, ny = geo_.ny, F = geo_.half;
+    nodes_ = std::int64_t(nx) * ny;
+    words_ = (F + 31) / 32;
+    if (words_ > kMaxWords) throw InputError("numerics.kernel", "the fast kernel handles horizon factors up to 9");
+    forward_bits_.assign(std::size_t(words_) * nodes_, 0u);
+    backward_bits_.assign(std::size_t(words_) * nodes_, 0u);
+    initial_bonds_.assign(nodes_, 0);
+    precrack_bonds_.assign(nodes_, 0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        for (int f = 0; f < F; ++f) {
+          const Offset o = geo_.forward[f];
+          const int i2 = i + o.di, j2 = j + o.dj;
+          if (i2 < 0 || i2 >= nx || j2 >= ny) continue;
+          const std::int64_t n = std::int64_t(j) * nx + i, m = std::int64_t(j2) * nx + i2;
+          if (scene.precrack.enabled && bond_crosses_precrack(nx, ny, i, j, i2, j2)) {
+            ++precrack_bonds_[n];
+            ++precrack_bonds_[m];
+            continue;
+          }
+          forward_bits_[std::size_t(f / 32) * nodes_ + n] |= 1u << (f % 32);
+          backward_bits_[std::size_t(f / 32) * nodes_ + m] |= 1u << (f % 32);
+          ++initial_bonds_[n];
+          ++initial_bonds_[m];
+        }
+    entries_ = 0;
+    for (std::int32_t b : initial_bonds_) entries_ += b;
+    broken_energy_.assign(nodes_, S(0));
+    if (law_.model == FractureModel::DamageDependent) {
+      node_critical_.resize(nodes_);
+      for (std::int64_t n = 0; n < nodes_; ++n) node_critical_[n] = law_.damage_dependent(node_damage(n));
+    }
+    // Family orders: position p of a node visits search slot order_[o][p] (o = 0 search, 1 mirrored).
+    mirrored_ = scene.numerics.order == FamilyOrder::Mirrored;
+    for (int o = 0; o < 2; ++o) {
+      order_[o].resize(geo_.slots);
+      position_[o].resize(geo_.slots);
+      for (int p = 0; p < geo_.slots; ++p) {
+        const Offset s = geo_.stencil[p];
+        order_[o][p] = o == 0 ? p : stencil_index(geo_.stencil, s.di, -s.dj);
+      }
+      for (int p = 0; p < geo_.slots; ++p) position_[o][order_[o][p]] = p;
+    }
+    ring_row_.resize(F);
+    std::int64_t rows = 0;
+    for (int f = 0; f < F; ++f) {
+      ring_row_[f] = rows;
+      rows += geo_.forward[f].dj + 1;
+    }
+    ring_rows_ = rows;
+  }
+
+  void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
+    switch (law_.model) {
+      case FractureModel::None: run<NoFracture, false>(ux, uy, by, ax, ay); break;
+      case FractureModel::Constant:
+        if (law_.break_before_force) run<ConstantCritical, true>(ux, uy, by, ax, ay);
+        else run<ConstantCritical, false>(ux, uy, by, ax, ay);
+        break;
+      case FractureModel::DamageDependent:
+        if (law_.break_before_force) run<DamageDependentCritical, true>(ux, uy, by, ax, ay);
+        else run<DamageDependentCritical, false>(ux, uy, by, ax, ay);
+        break;
+    }
+  }
+
+  void damage(std::vector<S>& out) const override {
+    out.resize(nodes_);
+    for (std::int64_t n = 0; n < nodes_; ++n) out[n] = node_damage(n);
+  }
+
+  std::int64_t bond_entries() const override { return entries_; }
+
+  std::int64_t broken_bonds() const override {
+    std::int64_t intact_ends = 0;
+    for (std::int64_t n = 0; n < nodes_; ++n) intact_ends += intact(n);
+    return (entries_ - intact_ends) / 2;
+  }
+
+  void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override;
+
+  Wide<S> broken_bond_energy() const override {
+    Wide<S> total(0);
+    for (const S& e : broken_energy_) total += Wide<S>(e);
+    return total;
+  }
+
+  void append_bond_state(std::vector<std::uint8_t>& bytes) const override {
+    const int K = geo_.slots, F = geo_.half;
+    const std::size_t per_node = std::size_t(K + 7) / 8;
+    for (std::int64_t n = 0; n < nodes_; ++n) {
+      std::uint8_t bits[32] = {};
+      for (int s = 0; s < K; ++s) {
+        const bool on = s >= F ? forward_bit(n, s - F) : backward_bit(n, F - 1 - s);
+        if (on) bits[s / 8] |= std::uint8_t(1u << (s % 8));
+      }
+      bytes.insert(bytes.end(), bits, bits + per_node);
+    }
+  }
+
+ private:
+  // What one position of a row's family order does for a pack of nodes.
+  enum class Kind : std::uint8_t {
+    Skip,          // the partner row is off the grid: no entry
+    OwnCompute,    // forward slot, partner in a row above: evaluate, keep the term for the partner
+    OwnLoad,       // forward slot in the same row: evaluated just ahead (see run_band), reload it
+    PartnerLoad,   // backward slot: the partner evaluated it; add its term negated
+    CrossCompute,  // backward slot whose partner row belongs to another thread: evaluate here
+  };
+  struct RowTerm {
+    Kind kind = Kind::Skip;
+    int f = 0;                 // forward slot of the bond
+    int column = 0;            // partner column - this column
+    int partner_row = 0;
+    const S* ux = nullptr;     // partner row of u, element [i] is column i
+    const S* uy = nullptr;
+    const S* critical = nullptr;
+    const S* length = nullptr; // |xi| of this node's bond, element [i] is column i
+    S xi_y{0};
+    const S* tx = nullptr;     // loads: the term for column i at tx[i]
+    const S* ty = nullptr;
+    S* wx = nullptr;           // OwnCompute: where the term waits for the partner row
+    S* wy = nullptr;
+  };
+  struct BreakEvent {
+    std::int64_t node;
+    std::int32_t position;
+    S energy;
+    bool operator<(const BreakEvent& o) const { return node != o.node ? node < o.node : position < o.position; }
+  };
+  struct Scratch {
+    AlignedVector<S> ring;     // per forward slot, dj + 1 rows of (x terms, y terms), each `pitch` long
+    std::vector<RowTerm> terms, same_row;
+    std::vector<BreakEvent> events;
+  };
+  // A pack of nodes of one row: their lanes of u, x, s_crit and bond bits.
+  struct NodePack {
+    int i0 = 0, count = 0;
+    V ux, uy, x, critical;
+    Words forward[kMaxWords], backward[kMaxWords];
+  };
+  struct Bond {
+    V fx, fy, s, length;
+    M broke;
+  };
+
+  int order_of_row(int j) const { return mirrored_ && j < geo_.ny / 2 ? 1 : 0; }
+  bool forward_bit(std::int64_t n, int f) const { return (forward_bits_[std::size_t(f / 32) * nodes_ + n] >> (f % 32)) & 1u; }
+  bool backward_bit(std::int64_t n, int f) const { return (backward_bits_[std::size_t(f / 32) * nodes_ + n] >> (f % 32)) & 1u; }
+  std::int32_t intact(std::int64_t n) const {
+    std::int32_t c = 0;
+    for (int w = 0; w < words_; ++w)
+      c += __builtin_popcount(forward_bits_[std::size_t(w) * nodes_ + n]) +
+           __builtin_popcount(backward_bits_[std::size_t(w) * nodes_ + n]);
+    return c;
+  }
+  S node_damage(std::int64_t n) const {
+    const std::int32_t total = initial_bonds_[n] + (law_.precrack_counts_as_damage ? precrack_bonds_[n] : 0);
+    if (total == 0) return S(0);
+    return S(1) - S(intact(n)) / S(total);
+  }
+  std::size_t ring_size() const { return std::size_t(ring_rows_) * 2 * geo_.pitch; }
+  S* ring_x(Scratch& sc, int f, int row) const {
+    const int depth = geo_.forward[f].dj + 1;
+    return sc.ring.data() + std::size_t(ring_row_[f] + row % depth) * 2 * geo_.pitch + geo_.lead;
+  }
+
+  // The row's family order resolved into pointers: band [j0, j1) is this thread's.
+  void plan_row(Scratch& sc, int j, int j0, const S* ux, const S* uy) const {
+    const int K = geo_.slots, F = geo_.half, nx = geo_.nx, ny = geo_.ny;
+    const auto& order = order_[order_of_row(j)];
+    sc.terms.resize(K);
+    sc.same_row.clear();
+    for (int p = 0; p < K; ++p) {
+      const int s = order[p];
+      RowTerm& t = sc.terms[p];
+      const bool own = s >= F;
+      t.f = own ? s - F : F - 1 - s;
+      const Offset o = geo_.forward[t.f];
+      t.column = own ? o.di : -o.di;
+      t.partner_row = own ? j + o.dj : j - o.dj;
+      if (t.partner_row < 0 || t.partner_row >= ny) {
+        t.kind = Kind::Skip;
+        continue;
+      }
+      t.ux = ux + std::int64_t(t.partner_row) * nx;
+      t.uy = uy + std::int64_t(t.partner_row) * nx;
+      t.critical = node_critical_.empty() ? nullptr : node_critical_.data() + std::int64_t(t.partner_row) * nx;
+      t.xi_y = geo_.xi_y(j, t.partner_row - j);
+      if (own) {
+        t.kind = o.dj == 0 ? Kind::OwnLoad : Kind::OwnCompute;
+        t.length = geo_.length(t.f, j);
+        t.wx = ring_x(sc, t.f, j);
+        t.wy = t.wx + geo_.pitch;
+        t.tx = t.wx;
+        t.ty = t.wy;
+        if (o.dj == 0) sc.same_row.push_back(t);
+      } else if (t.partner_row < j0) {
+        t.kind = Kind::CrossCompute;
+        t.length = geo_.length(t.f, t.partner_row) - o.di;
+      } else {
+        t.kind = Kind::PartnerLoad;
+        t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
+        t.ty = t.tx + geo_.pitch;
+      }
+    }
+  }
+
+  NodePack load_nodes(int j, int block, const S* ux, const S* uy, bool need_critical) const {
+    NodePack np;
+    const int nx = geo_.nx;
+    np.i0 = block * W;
+    np.count = std::min(W, nx - np.i0);
+    const std::int64_t n0 = std::int64_t(j) * nx + np.i0;
+    np.ux = P::load_lanes(ux + n0, 0, np.count);
+    np.uy = P::load_lanes(uy + n0, 0, np.count);
+    np.x = P::load(geo_.x() + np.i0);
+    np.critical = need_critical ? P::load_lanes(node_critical_.data() + n0, 0, np.count) : P::zero();
+    for (int w = 0; w < words_; ++w) {
+      np.forward[w] = P::load_words(forward_bits_.data() + std::size_t(w) * nodes_ + n0, np.count);
+      np.backward[w] = P::load_words(backward_bits_.data() + std::size_t(w) * nodes_ + n0, np.count);
+    }
+    return np;
+  }
+
+  // The reference's stretch of an entry, for the pack's nodes and their partners at t.column:
+  // eta first, then xi + eta (BENCHMARK.md), |xi| from the table.
+  struct Stretch {
+    V rx, ry, length, xi_length, s;
+  };
+  Stretch stretch(const NodePack& np, const RowTerm& t) const {
+    Stretch b;
+    const int c0 = np.i0 + t.column;
+    const int lo = -c0, hi = geo_.nx - c0;  // lanes whose partner column is on the grid
+    const V ex = P::load_lanes(t.ux + c0, lo, hi) - np.ux;
+    const V ey = P::load_lanes(t.uy + c0, lo, hi) - np.uy;
+    const V xi_x = P::load(geo_.x() + c0) - np.x;
+    b.rx = xi_x + ex;
+    b.ry = P::broadcast(t.xi_y) + ey;
+    b.length = P::square_root(b.rx * b.rx + b.ry * b.ry);
+    b.xi_length = P::load(t.length + np.i0);
+    b.s = (b.length - b.xi_length) / b.xi_length;
+    return b;
+  }
+
+  // The reference's entry: force term, and whether the bond breaks in this evaluation.
+  template <class Effect, bool BreakFirst>
+  Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits) const {
+    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
+    const Stretch st = stretch(np, t);
+    const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
+    const M exists = P::test_bit(bits, t.f % 32);
+    M keep = exists, broke = P::none();
+    if constexpr (fracture) {
+      V critical = P::broadcast(law_.s0);
+      if constexpr (std::is_same_v<Effect, DamageDependentCritical>) {
+        const int c0 = np.i0 + t.column;
+        critical = P::minimum(np.critical, P::load_lanes(t.critical + c0, -c0, geo_.nx - c0));
+      }
+      const M over = P::greater(s, critical);
+      broke = P::both(exists, over);
+      if constexpr (BreakFirst) keep = P::but_not(exists, over);
+    }
+    const V coefficient = (P::broadcast(law_.c_volume) * s) / length;
+    return {P::select(keep, coefficient * rx, P::zero()), P::select(keep, coefficient * ry, P::zero()), s, xi_length,
+            broke};
+  }
+
+  // Rare: bonds of this pack broke. Clear the bits this thread owns and record the energies.
+  void record_breaks(Scratch& sc, int j, int j1, const NodePack& np, const RowTerm& t, const Bond& b) {
+    const int nx = geo_.nx, F = geo_.half;
+    S s[W], length[W];
+    P::store(s, b.s);
+    P::store(length, b.length);
+    const unsigned lanes = P::lane_bits(b.broke);
+    const std::size_t word = std::size_t(t.f / 32) * nodes_;
+    const std::uint32_t bit = 1u << (t.f % 32);
+    for (int l = 0; l < W; ++l) {
+      if (!((lanes >> l) & 1u)) continue;
+      // This end's half of the bond energy c s^2 |xi| / 2 V_i V_j, as the reference computes it.
+      const S energy = law_.c_volume * law_.volume * s[l] * s[l] * length[l] / S(4);
+      const std::int64_t n = std::int64_t(j) * nx + np.i0 + l;
+      if (t.kind == Kind::CrossCompute) {
+        backward_bits_[word + n] &= ~bit;
+        sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F - 1 - t.f]), energy});
+        continue;
+      }
+      forward_bits_[word + n] &= ~bit;
+      sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F + t.f]), energy});
+      if (t.partner_row < j1) {  // otherwise the partner's thread evaluates this bond itself
+        const std::int64_t m = std::int64_t(t.partner_row) * nx + np.i0 + l + t.column;
+        backward_bits_[word + m] &= ~bit;
+        sc.events.push_back({m, std::int32_t(position_[order_of_row(t.partner_row)][F - 1 - t.f]), energy});
+      }
+    }
+  }
+
+  template <class Effect, bool BreakFirst>
+  void run_band(Scratch& sc, int j0, int j1, const S* ux, const S* uy, const S* by, S* ax, S* ay) {
+    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
+    constexpr bool damage_dependent = std::is_same_v<Effect, DamageDependentCritical>;
+    const int nx = geo_.nx;
+    const V density = P::broadcast(law_.density);
+    // Same-row bonds (dj = 0) of pack b + 1 are evaluated before pack b sums: pack b needs the
+    // terms of the bonds its nodes' left neighbours own, and those may lie in pack b.
+    auto same_row_ahead = [&](int j, int block) {
+      const NodePack np = load_nodes(j, block, ux, uy, damage_dependent);
+      for (const RowTerm& t : sc.same_row) {
+        const Bond b = evaluate<Effect, BreakFirst>(np, t, np.forward[t.f / 32]);
+        P::store(t.wx + np.i0, b.fx);
+        P::store(t.wy + np.i0, b.fy);
+        if constexpr (fracture)
+          if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+      }
+    };
+    for (int j = j0; j < j1; ++j) {
+      plan_row(sc, j, j0, ux, uy);
+      same_row_ahead(j, 0);
+      for (int block = 0; block < geo_.blocks; ++block) {
+        if (block + 1 < geo_.blocks) same_row_ahead(j, block + 1);
+        const NodePack np = load_nodes(j, block, ux, uy, damage_dependent);
+        Sum sx, sy;
+        for (const RowTerm& t : sc.terms) {
+          switch (t.kind) {
+            case Kind::Skip: break;
+            case Kind::OwnLoad:
+              sx.add(P::load(t.tx + np.i0));
+              sy.add(P::load(t.ty + np.i0));
+              break;
+            case Kind::PartnerLoad:
+              sx.add_negated(P::load(t.tx + np.i0));
+              sy.add_negated(P::load(t.ty + np.i0));
+              break;
+            case Kind::OwnCompute: {
+              const Bond b = evaluate<Effect, BreakFirst>(np, t, np.forward[t.f / 32]);
+              P::store(t.wx + np.i0, b.fx);
+              P::store(t.wy + np.i0, b.fy);
+              sx.add(b.fx);
+              sy.add(b.fy);
+              if constexpr (fracture)
+                if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+              break;
+            }
+            case Kind::CrossCompute: {
+              const Bond b = evaluate<Effect, BreakFirst>(np, t, np.backward[t.f / 32]);
+              sx.add(b.fx);
+              sy.add(b.fy);
+              if constexpr (fracture)
+                if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+              break;
+            }
+          }
+        }
+        const std::int64_t n0 = std::int64_t(j) * nx + np.i0;
+        P::store_lanes(ax + n0, sx.value() / density, np.count);
+        P::store_lanes(ay + n0, (sy.value() + P::load_lanes(by + n0, 0, np.count)) / density, np.count);
+      }
+    }
+  }
+
+  template <class Effect, bool BreakFirst> void run(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
+    const int threads = std::max(1, std::min(omp_get_max_threads(), geo_.ny));
+    if (int(scratch_.size()) < threads) scratch_.resize(threads);
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      Scratch& sc = scratch_[t];
+      if (sc.ring.size() != ring_size()) sc.ring.assign(ring_size(), S(0));  // padding stays zero
+      sc.events.clear();
+      const int j0 = int(std::int64_t(geo_.ny) * t / nt), j1 = int(std::int64_t(geo_.ny) * (t + 1) / nt);
+      run_band<Effect, BreakFirst>(sc, j0, j1, ux, uy, by, ax, ay);
+    }
+    if constexpr (!std::is_same_v<Effect, NoFracture>) apply_breaks();
+  }
+
+  // The broken-bond energies of this evaluation, added per node in its family order.
+  void apply_breaks() {
+    std::size_t total = 0;
+    for (const Scratch& sc : scratch_) total += sc.events.size();
+    if (total == 0) return;
+    events_.clear();
+    for (const Scratch& sc : scratch_) events_.insert(events_.end(), sc.events.begin(), sc.events.end());
+    std::sort(events_.begin(), events_.end());
+    for (const BreakEvent& e : events_) broken_energy_[e.node] += e.energy;
+    if (law_.model == FractureModel::DamageDependent)
+      for (const BreakEvent& e : events_) node_critical_[e.node] = law_.damage_dependent(node_damage(e.node));
+  }
+
+  StencilGeometry<S> geo_;
+  LawConstants<S> law_;
+  std::int64_t nodes_ = 0, entries_ = 0;
+  int words_ = 1;
+  bool mirrored_ = false;
+  std::vector<int> order_[2], position_[2];
+  std::vector<std::int64_t> ring_row_;
+  std::int64_t ring_rows_ = 0;
+  std::vector<std::uint32_t> forward_bits_, backward_bits_;  // [word][node]: intact, at each end
+  std::vector<std::int32_t> initial_bonds_, precrack_bonds_;
+  std::vector<S> broken_energy_;  // per node, this end's shares, in the order they broke
+  std::vector<S> node_critical_;  // per node, damage-dependent model only
+  std::vector<Scratch> scratch_;  // per thread
+  std::vector<BreakEvent> events_;
+};
+
+// W_i = 1/2 sum_j Wide(c s^2 |xi| / 2 V) over the intact entries in i's family order, as the
+// reference sums it. Each bond's term is computed once (s is the same bits from both ends) and
+// added at both ends; the Wide sums run four nodes at a time so that the (x87) additions of
+// different nodes overlap.
+template <class S, class Acc>
+void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const {
+  using Wd = Wide<S>;
+  const int K = geo_.slots, nx = geo_.nx, ny = geo_.ny, pitch = geo_.pitch;
+  out.assign(nodes_, Wd(0));
+  const int threads = std::max(1, std::min(omp_get_max_threads(), ny));
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int j0 = int(std::int64_t(ny) * t / nt), j1 = int(std::int64_t(ny) * (t + 1) / nt);
+    Scratch sc;
+    sc.ring.assign(ring_size(), S(0));
+    AlignedVector<S> cross(std::size_t(K) * pitch, S(0));
+    std::vector<const S*> source;
+    const V c_volume = P::broadcast(law_.c_volume);
+    auto term = [&](const NodePack& np, const RowTerm& rt, const Words& bits) {
+      const Stretch st = stretch(np, rt);
+      const V e = c_volume * st.s * st.s * st.xi_length / P::broadcast(S(2));
+      return P::select(P::test_bit(bits, rt.f % 32), e, P::zero());
+    };
+    for (int j = j0; j < j1; ++j) {
+      plan_row(sc, j, j0, ux, uy);
+      for (int block = 0; block < geo_.blocks; ++block) {
+        const NodePack np = load_nodes(j, block, ux, uy, false);
+        for (int p = 0; p < K; ++p) {
+          const RowTerm& rt = sc.terms[p];
+          if (rt.kind == Kind::OwnCompute || rt.kind == Kind::OwnLoad)
+            P::store(rt.wx + np.i0, term(np, rt, np.forward[rt.f / 32]));
+          else if (rt.kind == Kind::CrossCompute)
+            P::store(cross.data() + std::size_t(p) * pitch + geo_.lead + np.i0, term(np, rt, np.backward[rt.f / 32]));
+        }
+      }
+      source.clear();
+      for (int p = 0; p < K; ++p) {
+        const RowTerm& rt = sc.terms[p];
+        switch (rt.kind) {
+          case Kind::Skip: break;
+          case Kind::OwnCompute:
+          case Kind::OwnLoad: source.push_back(rt.wx); break;
+          case Kind::PartnerLoad: source.push_back(rt.tx); break;
+          case Kind::CrossCompute: source.push_back(cross.data() + std::size_t(p) * pitch + geo_.lead); break;
+        }
+      }
+      Wd* row_out = out.data() + std::int64_t(j) * nx;
+      int i = 0;
+      for (; i + 4 <= nx; i += 4) {
+        Wd w0(0), w1(0), w2(0), w3(0);
+        for (const S* q : source) {
+          w0 += Wd(q[i]);
+          w1 += Wd(q[i + 1]);
+          w2 += Wd(q[i + 2]);
+          w3 += Wd(q[i + 3]);
+        }
+        row_out[i] = w0 / Wd(2);
+        row_out[i + 1] = w1 / Wd(2);
+        row_out[i + 2] = w2 / Wd(2);
+        row_out[i + 3] = w3 / Wd(2);
+      }
+      for (; i < nx; ++i) {
+        Wd w(0);
+        for (const S* q : source) w += Wd(q[i]);
+        row_out[i] = w / Wd(2);
+      }
+    }
+  }
+}
+
+}  // namespace brittle

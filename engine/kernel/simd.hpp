@@ -1,0 +1,165 @@
+#pragma once
+// Lanes for the fast kernel: a pack of W neighbouring nodes of one grid row, computed together.
+// With AVX-512 a pack is 8 doubles or 16 floats; otherwise (long double, float128, or a build
+// without AVX-512) it is one scalar. Only correctly rounded IEEE operations are used (add, sub,
+// mul, div, sqrt, compare, select, negate, abs, min as `a < b ? a : b`): no fused multiply-add,
+// no reciprocal or square-root approximations. Every lane therefore computes exactly what the
+// scalar code computes, and results do not depend on W (nor on BRITTLE_NATIVE).
+#include "core/scalar.hpp"
+#include "core/summation.hpp"
+
+#include <cstdint>
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define BRITTLE_SIMD_AVX512 1
+#endif
+
+namespace brittle::simd {
+
+// One lane (the generic case). Operators +, -, *, / of V are the scalar's own.
+template <class S> struct Pack {
+  static constexpr int width = 1;
+  using V = S;
+  using M = bool;                 // a predicate per lane
+  using Words = std::uint32_t;    // 32 bond bits per lane
+  static constexpr const char* isa = "scalar";
+
+  static V zero() { return S(0); }
+  static V broadcast(const S& x) { return x; }
+  static V load(const S* p) { return *p; }
+  // Lanes [lo, hi) read from p, the others zero (never read): for rows' ends.
+  static V load_lanes(const S* p, int lo, int hi) { return lo <= 0 && hi > 0 ? *p : S(0); }
+  static void store(S* p, const V& v) { *p = v; }
+  static void store_lanes(S* p, const V& v, int count) {
+    if (count > 0) *p = v;
+  }
+  static V square_root(const V& x) { return sqrt(x); }
+  static V magnitude(const V& x) { return abs(x); }
+  static V minimum(const V& a, const V& b) { return a < b ? a : b; }
+  static M greater(const V& a, const V& b) { return a > b; }
+  static M greater_equal(const V& a, const V& b) { return a >= b; }
+  static V select(M m, const V& a, const V& b) { return m ? a : b; }
+  static M none() { return false; }
+  static M both(M a, M b) { return a && b; }
+  static M but_not(M a, M b) { return a && !b; }
+  static bool any(M m) { return m; }
+  static unsigned lane_bits(M m) { return m ? 1u : 0u; }
+  static Words load_words(const std::uint32_t* p, int count) { return count > 0 ? *p : 0u; }
+  static M test_bit(const Words& w, int bit) { return (w >> bit) & 1u; }
+};
+
+#ifdef BRITTLE_SIMD_AVX512
+inline unsigned lane_range(int lo, int hi, int width) {
+  if (lo < 0) lo = 0;
+  if (hi > width) hi = width;
+  if (hi <= lo) return 0u;
+  return ((hi - lo == 32 ? 0u : (1u << (hi - lo))) - 1u) << lo;
+}
+
+template <> struct Pack<double> {
+  static constexpr int width = 8;
+  using V = __m512d;
+  using M = __mmask8;
+  using Words = __m256i;
+  static constexpr const char* isa = "avx512";
+
+  static V zero() { return _mm512_setzero_pd(); }
+  static V broadcast(double x) { return _mm512_set1_pd(x); }
+  static V load(const double* p) { return _mm512_loadu_pd(p); }
+  static V load_lanes(const double* p, int lo, int hi) {
+    if (lo <= 0 && hi >= width) return _mm512_loadu_pd(p);
+    return _mm512_maskz_loadu_pd(M(lane_range(lo, hi, width)), p);
+  }
+  static void store(double* p, V v) { _mm512_storeu_pd(p, v); }
+  static void store_lanes(double* p, V v, int count) {
+    if (count >= width) _mm512_storeu_pd(p, v);
+    else _mm512_mask_storeu_pd(p, M(lane_range(0, count, width)), v);
+  }
+  // The masked form with all lanes on is VSQRTPD itself; the unmasked intrinsic trips GCC 12's
+  // -Wmaybe-uninitialized on its internal _mm512_undefined_pd().
+  static V square_root(V x) { return _mm512_mask_sqrt_pd(x, M(0xFF), x); }
+  static V magnitude(V x) { return _mm512_abs_pd(x); }
+  static V minimum(V a, V b) { return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
+  static M greater(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+  static M greater_equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+  static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
+  static M none() { return 0; }
+  static M both(M a, M b) { return M(a & b); }
+  static M but_not(M a, M b) { return M(a & ~b); }
+  static bool any(M m) { return m != 0; }
+  static unsigned lane_bits(M m) { return m; }
+  static Words load_words(const std::uint32_t* p, int count) {
+    if (count >= width) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    return _mm256_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
+  }
+  static M test_bit(Words w, int bit) { return _mm256_test_epi32_mask(w, _mm256_set1_epi32(int(1u << bit))); }
+};
+
+template <> struct Pack<float> {
+  static constexpr int width = 16;
+  using V = __m512;
+  using M = __mmask16;
+  using Words = __m512i;
+  static constexpr const char* isa = "avx512";
+
+  static V zero() { return _mm512_setzero_ps(); }
+  static V broadcast(float x) { return _mm512_set1_ps(x); }
+  static V load(const float* p) { return _mm512_loadu_ps(p); }
+  static V load_lanes(const float* p, int lo, int hi) {
+    if (lo <= 0 && hi >= width) return _mm512_loadu_ps(p);
+    return _mm512_maskz_loadu_ps(M(lane_range(lo, hi, width)), p);
+  }
+  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
+  static void store_lanes(float* p, V v, int count) {
+    if (count >= width) _mm512_storeu_ps(p, v);
+    else _mm512_mask_storeu_ps(p, M(lane_range(0, count, width)), v);
+  }
+  static V square_root(V x) { return _mm512_mask_sqrt_ps(x, M(0xFFFF), x); }  // see Pack<double>
+  static V magnitude(V x) { return _mm512_abs_ps(x); }
+  static V minimum(V a, V b) { return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
+  static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static M greater_equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+  static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+  static M none() { return 0; }
+  static M both(M a, M b) { return M(a & b); }
+  static M but_not(M a, M b) { return M(a & ~b); }
+  static bool any(M m) { return m != 0; }
+  static unsigned lane_bits(M m) { return m; }
+  static Words load_words(const std::uint32_t* p, int count) {
+    if (count >= width) return _mm512_loadu_si512(p);
+    return _mm512_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
+  }
+  static M test_bit(Words w, int bit) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(1u << bit))); }
+};
+#endif
+
+// A node's force sum over a pack: the lane-wise twin of PlainSum / KahanSum (core/summation.hpp),
+// the same operations in the same order, so each lane holds exactly the scalar accumulator's bits.
+template <class P, AccumulatorKind kind> struct LaneSum;
+
+template <class P> struct LaneSum<P, AccumulatorKind::Plain> {
+  using V = typename P::V;
+  V sum = P::zero();
+  void add(const V& x) { sum = sum + x; }
+  // sum + (-x) and sum - x are the same IEEE operation.
+  void add_negated(const V& x) { sum = sum - x; }
+  V value() const { return sum; }
+};
+
+template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
+  using V = typename P::V;
+  V sum = P::zero();
+  V comp = P::zero();
+  void add(const V& x) {
+    const V t = sum + x;
+    // Both branches of KahanSum::add are computed and one is selected: the same bits as the branch.
+    const V lost = P::select(P::greater_equal(P::magnitude(sum), P::magnitude(x)), (sum - t) + x, (x - t) + sum);
+    comp = comp + lost;
+    sum = t;
+  }
+  void add_negated(const V& x) { add(-x); }
+  V value() const { return sum + comp; }
+};
+
+}  // namespace brittle::simd
