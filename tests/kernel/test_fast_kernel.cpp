@@ -1,0 +1,247 @@
+// The fast kernel must give the reference kernel's bits (issue 6): state, accelerations, bond
+// state, damage, broken-bond count and energy, and energy density, for every scalar type,
+// family order, accumulator, frame, fracture model and break convention; and the same bits
+// for any thread count.
+#include "run/engine.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace brittle {
+namespace {
+
+// Everything a kernel can be asked about after a run, as bytes (value bytes only, no padding).
+struct Outcome {
+  std::vector<std::uint8_t> u, v, a, bonds, damage, energy_density, broken_energy;
+  std::int64_t entries = 0, broken = 0;
+};
+
+template <class S> void append_all(std::vector<std::uint8_t>& out, const std::vector<S>& values) {
+  for (const S& x : values) append_value_bytes(out, x);
+}
+
+// `before_last_step` may change the state (the test that shows the comparison can fail).
+template <class S, class Acc>
+Outcome run_engine(const Scene& scene, int steps, void (*before_last_step)(State<S>&) = nullptr) {
+  Engine<S, Acc> engine(scene);
+  for (int k = 0; k < steps; ++k) {
+    if (k + 1 == steps && before_last_step) before_last_step(engine.mutable_state());
+    engine.step();
+  }
+  Outcome o;
+  const State<S>& st = engine.state();
+  append_all(o.u, st.ux), append_all(o.u, st.uy);
+  append_all(o.v, st.vx), append_all(o.v, st.vy);
+  append_all(o.a, st.ax), append_all(o.a, st.ay);
+  engine.kernel().append_bond_state(o.bonds);
+  std::vector<S> damage;
+  engine.kernel().damage(damage);
+  append_all(o.damage, damage);
+  std::vector<Wide<S>> density;
+  engine.kernel().energy_density(st.ux.data(), st.uy.data(), density);
+  append_all(o.energy_density, density);
+  append_value_bytes(o.broken_energy, engine.kernel().broken_bond_energy());
+  o.entries = engine.kernel().bond_entries();
+  o.broken = engine.kernel().broken_bonds();
+  return o;
+}
+
+// Index of the first differing byte, or -1.
+std::int64_t first_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  if (a.size() != b.size()) return std::int64_t(std::min(a.size(), b.size()));
+  for (size_t k = 0; k < a.size(); ++k)
+    if (a[k] != b[k]) return std::int64_t(k);
+  return -1;
+}
+
+void expect_same_bits(const Outcome& fast, const Outcome& reference, const std::string& what) {
+  EXPECT_EQ(fast.entries, reference.entries) << what;
+  EXPECT_EQ(fast.broken, reference.broken) << what;
+  const std::pair<const char*, std::pair<const std::vector<std::uint8_t>*, const std::vector<std::uint8_t>*>> fields[] = {
+      {"displacement", {&fast.u, &reference.u}},          {"velocity", {&fast.v, &reference.v}},
+      {"acceleration", {&fast.a, &reference.a}},          {"bond state", {&fast.bonds, &reference.bonds}},
+      {"damage", {&fast.damage, &reference.damage}},      {"energy density", {&fast.energy_density, &reference.energy_density}},
+      {"broken-bond energy", {&fast.broken_energy, &reference.broken_energy}}};
+  for (const auto& [name, pair] : fields)
+    EXPECT_EQ(first_difference(*pair.first, *pair.second), -1) << name << " differs (first byte shown), " << what;
+}
+
+// A fracture run per scalar type that breaks many bonds in few steps, and in which the
+// damage-dependent s_crit changes the outcome (its state differs from the constant model's).
+// The time step is the benchmark's 25 ns (schema default). The reference kernel dominates the
+// cost of these tests; the brief's larger 101x40 run is checked once, below.
+struct RunSize {
+  int nx, ny;
+  double traction;  // Pa
+  int steps;
+  double alpha, beta;  // eq. 11's parameters (the paper's 0.2, 0.2 unless said otherwise)
+};
+RunSize run_size(ScalarKind scalar) {
+  switch (scalar) {
+    // 61x24 at the benchmark's 12 MPa for 15 us: the crack leaves the notch, about 470 breaks;
+    // 61 columns are 8 double packs (last one partial) and 4 float packs (last one partial).
+    case ScalarKind::Float:
+    case ScalarKind::Double: return {61, 24, 12e6, 600, 0.2, 0.2};
+    // x87 arithmetic is several times slower: the test-support grid 41x16 for 10 us, about 1100 breaks.
+    case ScalarKind::LongDouble: return {41, 16, 12e6, 400, 0.2, 0.2};
+    // binary128 is software, ~100x slower than double: 41x16 at 60 MPa, so that about 570 bonds
+    // break within 40 steps (1 us). Breaks come too fast there for the paper's alpha = 0.2 to
+    // matter, so alpha = 0, beta = 1: any damage raises s_crit (the final state then differs
+    // from the constant model's).
+    case ScalarKind::Float128: return {41, 16, 60e6, 40, 0.0, 1.0};
+  }
+  return {};
+}
+
+nlohmann::json scene_json(ScalarKind scalar, AccumulatorKind acc, FractureModel model) {
+  const RunSize size = run_size(scalar);
+  nlohmann::json j = test::small_scene(size.nx, size.ny, "fast-vs-reference");
+  j["loading"]["traction"] = size.traction;
+  j["time"]["end"] = 1e-6;  // unused: the test steps the engine itself
+  j["numerics"]["scalar"] = scalar_name(scalar);
+  j["numerics"]["accumulator"] = accumulator_name(acc);
+  j["fracture"]["model"] = fracture_model_name(model);
+  j["fracture"]["alpha"] = size.alpha;
+  j["fracture"]["beta"] = size.beta;
+  return j;
+}
+
+template <class S, class Acc> void compare_all_configurations(FractureModel model) {
+  const ScalarKind scalar = ScalarTraits<S>::kind;
+  const RunSize size = run_size(scalar);
+  const nlohmann::json base = scene_json(scalar, Acc::kind, model);
+  const std::vector<bool> conventions = model == FractureModel::None ? std::vector<bool>{false} : std::vector<bool>{false, true};
+  for (const char* order : {"search", "mirrored"})
+    for (const char* frame : {"symmetric", "biased"})
+      for (bool break_first : conventions) {
+        Overrides set = {{"numerics.order", order},
+                         {"grid.frame", frame},
+                         {"fracture.break_before_force", break_first ? "true" : "false"}};
+        std::ostringstream what;
+        what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " order=" << order
+             << " frame=" << frame << " break_before_force=" << break_first;
+        // One thread: ctest runs two tests at once on this 2-core machine, and more threads than
+        // cores make every OpenMP barrier wait for a time slice. Threads are tested below.
+        omp_set_num_threads(1);
+        set.push_back({"numerics.kernel", "reference"});
+        const Outcome reference = run_engine<S, Acc>(test::load(base, set).scene, size.steps);
+        set.back().second = "fast";
+        const Outcome fast = run_engine<S, Acc>(test::load(base, set).scene, size.steps);
+        expect_same_bits(fast, reference, what.str());
+        // The comparison means something only if bonds broke: each run above was sized so that
+        // hundreds do (see run_size); 50 is a floor well below that.
+        if (model != FractureModel::None) {
+          EXPECT_GT(reference.broken, 50) << what.str();
+        }
+      }
+}
+
+using Case = std::tuple<ScalarKind, AccumulatorKind, FractureModel>;
+class FastKernelMatchesReference : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FastKernelMatchesReference, InEveryOrderFrameAndBreakConvention) {
+  const auto [scalar, acc, model] = GetParam();
+  auto dispatch = [&](auto tag) {
+    using S = decltype(tag);
+    if (acc == AccumulatorKind::Plain) compare_all_configurations<S, PlainSum<S>>(model);
+    else compare_all_configurations<S, KahanSum<S>>(model);
+  };
+  switch (scalar) {
+    case ScalarKind::Float: dispatch(float{}); break;
+    case ScalarKind::Double: dispatch(double{}); break;
+    case ScalarKind::LongDouble: dispatch(static_cast<long double>(0)); break;
+    case ScalarKind::Float128: dispatch(float128{}); break;
+  }
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  const auto [scalar, acc, model] = info.param;
+  std::string s = std::string(scalar_name(scalar)) + "_" + accumulator_name(acc) + "_" + fracture_model_name(model);
+  for (char& c : s)
+    if (c == ' ') c = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCombinations, FastKernelMatchesReference,
+                         ::testing::Combine(::testing::Values(ScalarKind::Float, ScalarKind::Double, ScalarKind::LongDouble,
+                                                              ScalarKind::Float128),
+                                            ::testing::Values(AccumulatorKind::Plain, AccumulatorKind::Kahan),
+                                            ::testing::Values(FractureModel::None, FractureModel::Constant,
+                                                              FractureModel::DamageDependent)),
+                         case_name);
+
+// The brief's small run through the branching stage: 101x40 at 12 MPa for 25 us (about 1650
+// bonds break), in Fig. 4a's configuration (double, plain, search order, symmetric frame,
+// constant s0, the bond still pulls when it breaks).
+TEST(FastKernel, MatchesReferenceOnTheBranchingStageRun) {
+  nlohmann::json base = test::small_scene(101, 40, "branching-stage");
+  base["time"]["end"] = 1e-6;  // unused: the test steps the engine itself
+  constexpr int steps = 1000;  // 25 us at 25 ns
+  omp_set_num_threads(1);
+  const Outcome reference = run_engine<double, PlainSum<double>>(test::load(base, {{"numerics.kernel", "reference"}}).scene, steps);
+  omp_set_num_threads(2);
+  const Outcome fast = run_engine<double, PlainSum<double>>(test::load(base, {{"numerics.kernel", "fast"}}).scene, steps);
+  expect_same_bits(fast, reference, "101x40, 25 us");
+  EXPECT_GT(reference.broken, 1000);  // about 1650 (see above)
+}
+
+// Thread counts change only which rows a thread owns and which bonds are evaluated from both
+// ends (the crossing bonds at band edges); the bits must not change. With 2 threads the band
+// edge of the 24- and 16-row grids lies on the crack line, so crossing bonds break too. Each
+// lane width (16 floats, 8 doubles, 1 long double) with several effects and both orders, and
+// 3 threads once (3 divides neither 24 nor 16 evenly).
+template <class S, class Acc> void compare_thread_counts(FractureModel model, const char* order, bool break_first,
+                                                         std::vector<int> thread_counts) {
+  const ScalarKind scalar = ScalarTraits<S>::kind;
+  const nlohmann::json base = scene_json(scalar, Acc::kind, model);
+  const Scene scene = test::load(base, {{"numerics.kernel", "fast"},
+                                        {"numerics.order", order},
+                                        {"fracture.break_before_force", break_first ? "true" : "false"}})
+                          .scene;
+  std::ostringstream what;
+  what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " " << order;
+  omp_set_num_threads(1);
+  const Outcome one = run_engine<S, Acc>(scene, run_size(scalar).steps);
+  if (model != FractureModel::None) {
+    EXPECT_GT(one.broken, 50) << what.str();  // see compare_all_configurations
+  }
+  for (int threads : thread_counts) {
+    omp_set_num_threads(threads);
+    expect_same_bits(run_engine<S, Acc>(scene, run_size(scalar).steps), one, what.str() + ", threads " + std::to_string(threads));
+  }
+  omp_set_num_threads(1);
+}
+
+TEST(FastKernel, SameBitsForAnyThreadCount) {
+  compare_thread_counts<double, PlainSum<double>>(FractureModel::Constant, "search", false, {2, 3});
+  compare_thread_counts<double, KahanSum<double>>(FractureModel::DamageDependent, "mirrored", true, {2});
+  compare_thread_counts<double, PlainSum<double>>(FractureModel::None, "mirrored", false, {2});
+  compare_thread_counts<float, KahanSum<float>>(FractureModel::Constant, "mirrored", false, {2});
+  compare_thread_counts<long double, PlainSum<long double>>(FractureModel::DamageDependent, "search", false, {2});
+}
+
+// The comparison above can fail: the same run with one displacement changed by a relative
+// 2^-20 before the last step (far above round-off, so its forces change too) differs in the
+// displacement, velocity and acceleration bytes.
+TEST(FastKernel, ComparisonDetectsASmallChange) {
+  const nlohmann::json base = scene_json(ScalarKind::Double, AccumulatorKind::Plain, FractureModel::Constant);
+  const Scene scene = test::load(base, {{"numerics.kernel", "fast"}}).scene;
+  constexpr int steps = 20;  // by then the load has moved the bottom (loaded) row
+  const Outcome plain = run_engine<double, PlainSum<double>>(scene, steps);
+  const Outcome nudged = run_engine<double, PlainSum<double>>(scene, steps, [](State<double>& st) {
+    st.uy[5] *= 1 + std::ldexp(1.0, -20);  // node 5: bottom row, away from the corners
+  });
+  EXPECT_NE(first_difference(plain.u, nudged.u), -1);
+  EXPECT_NE(first_difference(plain.v, nudged.v), -1);
+  EXPECT_NE(first_difference(plain.a, nudged.a), -1);
+}
+
+}  // namespace
+}  // namespace brittle
