@@ -172,7 +172,7 @@ std::vector<KeySpec> build_schema() {
   t.push_back(choice("numerics.accumulator", "plain", {"plain", "kahan"},
                      "force sums: plain += or compensated (Neumaier)",
                      [](Scene& s, const std::string& v) { parse_accumulator(v, s.numerics.accumulator); }));
-  t.push_back(choice("numerics.kernel", "reference", {"fast", "reference"},
+  t.push_back(choice("numerics.kernel", "fast", {"fast", "reference"},
                      "bond loop: fast (stencil kernel) or reference (straightforward gather); same bits",
                      [](Scene& s, const std::string& v) {
                        s.numerics.kernel = v == "reference" ? KernelKind::Reference : KernelKind::Fast;
