@@ -207,9 +207,16 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     S energy;
     bool operator<(const BreakEvent& o) const { return node != o.node ? node < o.node : position < o.position; }
   };
+  // Consecutive positions of one kind: the pack loop switches once per run, not per position,
+  // so the branches in front of the divider are loop branches the predictor learns.
+  struct Run {
+    Kind kind;
+    int begin, end;  // positions [begin, end) of Scratch::terms
+  };
   struct Scratch {
     AlignedVector<S> ring;     // per forward slot, dj + 1 rows of (x terms, y terms), each `pitch` long
     std::vector<RowTerm> terms, same_row;
+    std::vector<Run> runs;     // the row's positions in order, Skip positions left out
     std::vector<BreakEvent> events;
   };
   // A pack of nodes of one row: their lanes of u, x, s_crit and bond bits.
@@ -283,9 +290,16 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         t.ty = t.tx + geo_.pitch;
       }
     }
+    sc.runs.clear();
+    for (int p = 0; p < K; ++p) {
+      const Kind kind = sc.terms[p].kind;
+      if (kind == Kind::Skip) continue;
+      if (!sc.runs.empty() && sc.runs.back().kind == kind && sc.runs.back().end == p) ++sc.runs.back().end;
+      else sc.runs.push_back({kind, p, p + 1});
+    }
   }
 
-  NodePack load_nodes(int j, int block, const S* ux, const S* uy, bool need_critical) const {
+  BRITTLE_ALWAYS_INLINE NodePack load_nodes(int j, int block, const S* ux, const S* uy, bool need_critical) const {
     NodePack np;
     const int nx = geo_.nx;
     np.i0 = block * W;
@@ -307,7 +321,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   struct Stretch {
     V rx, ry, length, xi_length, s;
   };
-  Stretch stretch(const NodePack& np, const RowTerm& t) const {
+  BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
     Stretch b;
     const int c0 = np.i0 + t.column;
     const int lo = -c0, hi = geo_.nx - c0;  // lanes whose partner column is on the grid
@@ -324,7 +338,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
   // The reference's entry: force term, and whether the bond breaks in this evaluation.
   template <class Effect, bool BreakFirst>
-  Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits) const {
+  BRITTLE_ALWAYS_INLINE Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits) const {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const Stretch st = stretch(np, t);
     const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
@@ -346,19 +360,22 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
 
   // Rare: bonds of this pack broke. Clear the bits this thread owns and record the energies.
-  void record_breaks(Scratch& sc, int j, int j1, const NodePack& np, const RowTerm& t, const Bond& b) {
+  // (Arguments by value: a reference to the Bond would make the compiler keep every bond's
+  // values in memory, which costs 80-bit stores in every long double bond.)
+  __attribute__((noinline)) void record_breaks(Scratch& sc, int j, int j1, int i0, const RowTerm& t, M broke, V s_lanes,
+                                               V length_lanes) {
     const int nx = geo_.nx, F = geo_.half;
     S s[W], length[W];
-    P::store(s, b.s);
-    P::store(length, b.length);
-    const unsigned lanes = P::lane_bits(b.broke);
+    P::store(s, s_lanes);
+    P::store(length, length_lanes);
+    const unsigned lanes = P::lane_bits(broke);
     const std::size_t word = std::size_t(t.f / 32) * nodes_;
     const std::uint32_t bit = 1u << (t.f % 32);
     for (int l = 0; l < W; ++l) {
       if (!((lanes >> l) & 1u)) continue;
       // This end's half of the bond energy c s^2 |xi| / 2 V_i V_j, as the reference computes it.
       const S energy = law_.c_volume * law_.volume * s[l] * s[l] * length[l] / S(4);
-      const std::int64_t n = std::int64_t(j) * nx + np.i0 + l;
+      const std::int64_t n = std::int64_t(j) * nx + i0 + l;
       if (t.kind == Kind::CrossCompute) {
         backward_bits_[word + n] &= ~bit;
         sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F - 1 - t.f]), energy});
@@ -367,7 +384,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       forward_bits_[word + n] &= ~bit;
       sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F + t.f]), energy});
       if (t.partner_row < j1) {  // otherwise the partner's thread evaluates this bond itself
-        const std::int64_t m = std::int64_t(t.partner_row) * nx + np.i0 + l + t.column;
+        const std::int64_t m = std::int64_t(t.partner_row) * nx + i0 + l + t.column;
         backward_bits_[word + m] &= ~bit;
         sc.events.push_back({m, std::int32_t(position_[order_of_row(t.partner_row)][F - 1 - t.f]), energy});
       }
@@ -389,7 +406,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         P::store(t.wx + np.i0, b.fx);
         P::store(t.wy + np.i0, b.fy);
         if constexpr (fracture)
-          if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+          if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, b.broke, b.s, b.length);
       }
     };
     for (int j = j0; j < j1; ++j) {
@@ -399,35 +416,43 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         if (block + 1 < geo_.blocks) same_row_ahead(j, block + 1);
         const NodePack np = load_nodes(j, block, ux, uy, damage_dependent);
         Sum sx, sy;
-        for (const RowTerm& t : sc.terms) {
-          switch (t.kind) {
+        for (const Run& run : sc.runs) {
+          const RowTerm* t = sc.terms.data() + run.begin;
+          const RowTerm* const end = sc.terms.data() + run.end;
+          switch (run.kind) {
             case Kind::Skip: break;
             case Kind::OwnLoad:
-              sx.add(P::load(t.tx + np.i0));
-              sy.add(P::load(t.ty + np.i0));
+              for (; t != end; ++t) {
+                sx.add(P::load(t->tx + np.i0));
+                sy.add(P::load(t->ty + np.i0));
+              }
               break;
             case Kind::PartnerLoad:
-              sx.add_negated(P::load(t.tx + np.i0));
-              sy.add_negated(P::load(t.ty + np.i0));
+              for (; t != end; ++t) {
+                sx.add_negated(P::load(t->tx + np.i0));
+                sy.add_negated(P::load(t->ty + np.i0));
+              }
               break;
-            case Kind::OwnCompute: {
-              const Bond b = evaluate<Effect, BreakFirst>(np, t, np.forward[t.f / 32]);
-              P::store(t.wx + np.i0, b.fx);
-              P::store(t.wy + np.i0, b.fy);
-              sx.add(b.fx);
-              sy.add(b.fy);
-              if constexpr (fracture)
-                if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+            case Kind::OwnCompute:
+              for (; t != end; ++t) {
+                const Bond b = evaluate<Effect, BreakFirst>(np, *t, np.forward[t->f / 32]);
+                P::store(t->wx + np.i0, b.fx);
+                P::store(t->wy + np.i0, b.fy);
+                sx.add(b.fx);
+                sy.add(b.fy);
+                if constexpr (fracture)
+                  if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+              }
               break;
-            }
-            case Kind::CrossCompute: {
-              const Bond b = evaluate<Effect, BreakFirst>(np, t, np.backward[t.f / 32]);
-              sx.add(b.fx);
-              sy.add(b.fy);
-              if constexpr (fracture)
-                if (P::any(b.broke)) record_breaks(sc, j, j1, np, t, b);
+            case Kind::CrossCompute:
+              for (; t != end; ++t) {
+                const Bond b = evaluate<Effect, BreakFirst>(np, *t, np.backward[t->f / 32]);
+                sx.add(b.fx);
+                sy.add(b.fy);
+                if constexpr (fracture)
+                  if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+              }
               break;
-            }
           }
         }
         const std::int64_t n0 = std::int64_t(j) * nx + np.i0;

@@ -15,6 +15,9 @@
 #define BRITTLE_SIMD_AVX512 1
 #endif
 
+// Keeps the per-bond arithmetic inside the pack loop (GCC otherwise outlines some of it).
+#define BRITTLE_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace brittle::simd {
 
 // One lane (the generic case). Operators +, -, *, / of V are the scalar's own.

@@ -1,0 +1,135 @@
+// One Velocity-Verlet step of the Fig. 4a scene (404x162, 12 MPa), timed for every scalar x
+// family order x accumulator, with and without fracture, on 1 and 2 threads; also the reference
+// kernel (the baseline) and the snapshot diagnostics (energy density, damage). Counters:
+//   ns_per_bond_update           wall time per step / family entries (each bond at both ends,
+//                                like LAMMPS's partner entries; the summary's definition)
+//   ns_per_bond_update_per_core  the same times the thread count (core time per entry)
+// The timed state is the one of a double run at 10 us (crack started, stresses everywhere),
+// converted to the benchmark's scalar, so that timings do not flatter the all-zero start.
+#include "run/engine.hpp"
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace brittle {
+namespace {
+
+const char* kScene = BRITTLE_SOURCE_DIR "/studies/scenes/fig4a.json";
+constexpr int kWarmSteps = 400;  // 10 us at 25 ns: the crack has left the notch (BENCHMARK.md's 5-9 us)
+
+Scene scene_with(const Overrides& overrides) { return load_scene_file(kScene, overrides).scene; }
+
+// u and v of the fig4a double run at 10 us, computed once.
+const State<double>& warm_state() {
+  static const State<double> state = [] {
+    Engine<double, PlainSum<double>> engine(scene_with({}));
+    for (int k = 0; k < kWarmSteps; ++k) engine.step();
+    return engine.state();
+  }();
+  return state;
+}
+
+template <class S, class Acc> void load_warm_state(Engine<S, Acc>& engine) {
+  const State<double>& warm = warm_state();
+  State<S>& st = engine.mutable_state();
+  for (std::int64_t n = 0; n < st.nodes(); ++n) {
+    st.ux[n] = S(warm.ux[n]), st.uy[n] = S(warm.uy[n]);
+    st.vx[n] = S(warm.vx[n]), st.vy[n] = S(warm.vy[n]);
+  }
+  // Bonds of the warm state's crack are intact here: this first evaluation breaks them (a burst
+  // of events that real runs spread over 400 steps), untimed.
+  engine.evaluate_accelerations();
+}
+
+void set_counters(benchmark::State& state, std::int64_t entries, int threads) {
+  const double updates = double(entries) * double(state.iterations());
+  state.counters["ns_per_bond_update"] = benchmark::Counter(updates / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_bond_update_per_core"] =
+      benchmark::Counter(updates / 1e9 / threads, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["threads"] = threads;
+  state.counters["entries"] = double(entries);
+}
+
+template <class S, class Acc> void step(benchmark::State& state, Overrides overrides, int threads) {
+  omp_set_num_threads(threads);
+  overrides.push_back({"numerics.scalar", ScalarTraits<S>::name});
+  overrides.push_back({"numerics.accumulator", Acc::name});
+  Engine<S, Acc> engine(scene_with(overrides));
+  load_warm_state(engine);
+  for (auto _ : state) engine.step();
+  set_counters(state, engine.bond_entries(), threads);
+}
+
+// Energy density (one bond pass, Wide sums) plus damage: what a snapshot's diagnostics cost.
+template <class S, class Acc> void diagnostics(benchmark::State& state, Overrides overrides, int threads) {
+  omp_set_num_threads(threads);
+  overrides.push_back({"numerics.scalar", ScalarTraits<S>::name});
+  overrides.push_back({"numerics.accumulator", Acc::name});
+  Engine<S, Acc> engine(scene_with(overrides));
+  load_warm_state(engine);
+  std::vector<Wide<S>> density;
+  std::vector<S> damage;
+  for (auto _ : state) {
+    engine.kernel().energy_density(engine.state().ux.data(), engine.state().uy.data(), density);
+    engine.kernel().damage(damage);
+    benchmark::DoNotOptimize(density.data());
+    benchmark::DoNotOptimize(damage.data());
+  }
+  set_counters(state, engine.bond_entries(), threads);
+}
+
+template <class S, class Acc> void register_scalar(const std::string& scalar) {
+  const std::string acc = Acc::name;
+  for (const char* order : {"search", "mirrored"})
+    for (const char* fracture : {"constant", "none"})
+      for (int threads : {1, 2}) {
+        const std::string name = std::string("step/") + scalar + "/" + acc + "/" + order + "/" + fracture + "/fast/threads:" +
+                                 std::to_string(threads);
+        const Overrides o = {{"numerics.order", order}, {"fracture.model", fracture}, {"numerics.kernel", "fast"}};
+        benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<S, Acc>(st, o, threads); })
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
+  for (int threads : {1, 2}) {
+    const std::string name = std::string("diagnostics/") + scalar + "/" + acc + "/search/constant/fast/threads:" + std::to_string(threads);
+    const Overrides o = {{"numerics.kernel", "fast"}};
+    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { diagnostics<S, Acc>(st, o, threads); })
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+void register_all() {
+  register_scalar<float, PlainSum<float>>("float");
+  register_scalar<float, KahanSum<float>>("float");
+  register_scalar<double, PlainSum<double>>("double");
+  register_scalar<double, KahanSum<double>>("double");
+  register_scalar<long double, PlainSum<long double>>("long_double");
+  register_scalar<long double, KahanSum<long double>>("long_double");
+  register_scalar<float128, PlainSum<float128>>("float128");
+  register_scalar<float128, KahanSum<float128>>("float128");
+  // The baseline: the reference kernel in Fig. 4a's configuration.
+  for (int threads : {1, 2}) {
+    const std::string name = "step/double/plain/search/constant/reference/threads:" + std::to_string(threads);
+    const Overrides o = {{"numerics.kernel", "reference"}};
+    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<double, PlainSum<double>>(st, o, threads); })
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+}  // namespace brittle
+
+int main(int argc, char** argv) {
+  brittle::register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

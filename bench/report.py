@@ -1,0 +1,302 @@
+#!/usr/bin/env python3
+"""reports/performance.md from bench/results/ (written by run_bench.py and peer.py).
+
+Tables of ns per bond update for every configuration, the thread speed-up, whole runs,
+cost per step against grid size (gnuplot pngcairo plot with its CSV beside it), the LAMMPS
+ratio, the targets, the machine; bench/notes.md (the profile: where the time goes) is
+included as written. Standard library only.
+"""
+import argparse
+import csv
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCALARS = ["float", "double", "long_double", "float128"]
+
+
+def load_micro(path):
+    """{(kind, scalar, acc, order, fracture, kernel, threads): counters of the median run}."""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        data = json.load(f)
+    out = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        parts = b["name"].split("/")
+        kind, scalar, acc, order, fracture, kernel, threads = parts[:7]
+        key = (kind, scalar, acc, order, fracture, kernel, int(threads.split(":")[1]))
+        ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+        out[key] = {"ms": ms, "ns": b["ns_per_bond_update"], "ns_core": b["ns_per_bond_update_per_core"]}
+    return out
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def med(values):
+    values = list(values)
+    return statistics.median(values) if values else float("nan")
+
+
+def fmt(x, digits=3):
+    return "–" if x != x else f"{x:.{digits}f}"
+
+
+def micro_tables(micro):
+    lines = []
+    lines.append("| scalar | accumulator | order | fracture | 1 thread | 2 threads | 2 threads, per core | speed-up |")
+    lines.append("|---|---|---|---|---:|---:|---:|---:|")
+    for scalar in SCALARS:
+        for acc in ("plain", "kahan"):
+            for order in ("search", "mirrored"):
+                for fracture in ("constant", "none"):
+                    one = micro.get(("step", scalar, acc, order, fracture, "fast", 1))
+                    two = micro.get(("step", scalar, acc, order, fracture, "fast", 2))
+                    if not one and not two:
+                        continue
+                    n1 = one["ns"] if one else float("nan")
+                    n2 = two["ns"] if two else float("nan")
+                    n2c = two["ns_core"] if two else float("nan")
+                    lines.append(f"| {scalar.replace('_', ' ')} | {acc} | {order} | {fracture} | {fmt(n1)} | {fmt(n2)} | "
+                                 f"{fmt(n2c)} | {fmt(n1 / n2, 2)} |")
+    for threads in (1, 2):
+        ref = micro.get(("step", "double", "plain", "search", "constant", "reference", threads))
+        fast = micro.get(("step", "double", "plain", "search", "constant", "fast", threads))
+        if ref:
+            lines.append(f"| double (reference kernel, {threads} thread{'s' if threads > 1 else ''}) | plain | search | "
+                         f"constant | {fmt(ref['ns']) if threads == 1 else ''} | {fmt(ref['ns']) if threads == 2 else ''} | "
+                         f"{fmt(ref['ns_core']) if threads == 2 else ''} | fast is {fmt(ref['ns'] / fast['ns'], 1) if fast else '–'}x faster |")
+    return lines
+
+
+def diagnostics_lines(micro, runs):
+    lines = []
+    for threads in (1, 2):
+        d = micro.get(("diagnostics", "double", "plain", "search", "constant", "fast", threads))
+        s = micro.get(("step", "double", "plain", "search", "constant", "fast", threads))
+        if not d or not s:
+            continue
+        loop = med(float(r["loop_seconds"]) for r in runs if int(r["threads"]) == threads)
+        steps = med(int(r["steps"]) for r in runs if int(r["threads"]) == threads) if runs else 1840
+        run_ms = loop * 1e3 if loop == loop else s["ms"] * steps
+        # Fig. 4a: energies every 1 us (47 samples with t = 0), damage for the crack every 0.5 us
+        # (92 samples), one snapshot at 46 us (damage and displacement fields).
+        energy_ms = d["ms"]  # energy density + damage; damage alone is a per-node pass, ~1% of it
+        lines.append(f"| {threads} | {fmt(s['ms'])} | {fmt(energy_ms)} | {fmt(energy_ms / s['ms'], 2)} | "
+                     f"{fmt(100 * energy_ms / run_ms, 2)} % | {fmt(100 * 47 * energy_ms / run_ms, 1)} % |")
+    if lines:
+        lines = ["| threads | one step, ms | energy density + damage, ms | in steps | one snapshot's diagnostics, share of the Fig. 4a run | the 1-us energy series (47 samples), share |",
+                 "|---:|---:|---:|---:|---:|---:|"] + lines
+    return lines
+
+
+def runs_lines(runs):
+    if not runs:
+        return []
+    lines = ["| threads | loop s (median, min..max) | wall s | ns per bond update | ns per bond update per core | peak RSS MB | speed-up |",
+             "|---:|---:|---:|---:|---:|---:|---:|"]
+    base = None
+    for threads in (1, 2):
+        sel = [r for r in runs if int(r["threads"]) == threads]
+        if not sel:
+            continue
+        loops = [float(r["loop_seconds"]) for r in sel]
+        loop = med(loops)
+        base = base or loop
+        ns = med(float(r["ns_per_bond_update"]) for r in sel)
+        lines.append(f"| {threads} | {fmt(loop, 2)} ({fmt(min(loops), 2)}..{fmt(max(loops), 2)}) | "
+                     f"{fmt(med(float(r['wall_seconds']) for r in sel), 2)} | {fmt(ns)} | {fmt(ns * threads)} | "
+                     f"{fmt(med(int(r['max_rss_kb']) for r in sel) / 1024, 0)} | {fmt(base / loop, 2)} |")
+    hashes = {r["state_sha256"] for r in runs}
+    lines.append("")
+    lines.append(f"Final state hash of every run: {'`' + hashes.pop()[:16] + '…` (identical for 1 and 2 threads)' if len(hashes) == 1 else 'DIFFERENT: ' + ', '.join(sorted(hashes))}.")
+    return lines
+
+
+def scaling(scal, out_dir):
+    if not scal:
+        return [], None
+    rows = []
+    for nx, ny in sorted({(int(r["nx"]), int(r["ny"])) for r in scal}):
+        sel = [r for r in scal if int(r["nx"]) == nx and int(r["ny"]) == ny]
+        row = {"nx": nx, "ny": ny, "nodes": nx * ny, "bonds": int(sel[0]["bonds"])}
+        for t in (1, 2):
+            st = [r for r in sel if int(r["threads"]) == t]
+            row[f"ms{t}"] = med(float(r["ms_per_step"]) for r in st)
+            row[f"ns{t}"] = med(float(r["ns_per_bond_update"]) for r in st)
+            row[f"rss{t}"] = med(int(r["max_rss_kb"]) for r in st) / 1024
+        rows.append(row)
+    csv_path = os.path.join(out_dir, "performance_scaling.csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["nx", "ny", "nodes", "bond_entries", "ms_per_step_1_thread", "ms_per_step_2_threads",
+                    "ns_per_bond_update_1_thread", "ns_per_bond_update_2_threads", "peak_rss_mb"])
+        for r in rows:
+            w.writerow([r["nx"], r["ny"], r["nodes"], r["bonds"], f"{r['ms1']:.4f}", f"{r['ms2']:.4f}",
+                        f"{r['ns1']:.4f}", f"{r['ns2']:.4f}", f"{max(r['rss1'], r['rss2']):.1f}"])
+    lines = ["| grid | nodes | bond entries | ms per step, 1 thread | ms per step, 2 threads | ns per bond update, 1 / 2 threads | speed-up | peak RSS MB | RSS per node, bytes |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        rss = max(r["rss1"], r["rss2"])
+        lines.append(f"| {r['nx']}x{r['ny']} | {r['nodes']:,} | {r['bonds']:,} | {fmt(r['ms1'])} | {fmt(r['ms2'])} | "
+                     f"{fmt(r['ns1'])} / {fmt(r['ns2'])} | {fmt(r['ms1'] / r['ms2'], 2)} | {fmt(rss, 0)} | {fmt(rss * 2**20 / r['nodes'], 0)} |")
+    if len(rows) >= 2:
+        a, b = rows[-2], rows[-1]
+        slope = (max(b["rss1"], b["rss2"]) - max(a["rss1"], a["rss2"])) * 2**20 / (b["nodes"] - a["nodes"])
+        lines.append("")
+        lines.append(f"Marginal memory between the two largest grids: {slope:.0f} bytes per node (the rest is the "
+                     "program, its libraries and fixed buffers).")
+    png = None
+    if shutil.which("gnuplot"):
+        png = os.path.join(out_dir, "performance_scaling.png")
+        script = f"""
+set terminal pngcairo size 900,560 font ",11"
+set output '{png}'
+set datafile separator ','
+set key top left
+set logscale xy
+set grid
+set xlabel 'nodes'
+set ylabel 'ms per step'
+set title 'brittle fast kernel: cost per Velocity-Verlet step (fig4a scene, 400 steps)'
+plot '{csv_path}' every ::1 using 3:5 with linespoints lw 2 pt 7 title '1 thread', \\
+     '' every ::1 using 3:6 with linespoints lw 2 pt 5 title '2 threads', \\
+     '' every ::1 using 3:($3*{rows[0]['ms1'] / rows[0]['nodes']}) with lines dt 2 title 'proportional to nodes (from the smallest grid, 1 thread)'
+"""
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    return lines, png
+
+
+def peer_lines(peer):
+    if not peer:
+        return ["Not measured yet: run `make bench-peer`."]
+    lines = [f"Case: {peer['case']}; deck `{peer['peer_dir']}`; medians of {peer['reps']} back-to-back pairs.", "",
+             "| cores | LAMMPS loop s | brittle loop s | brittle faster (loop) | LAMMPS wall s | brittle wall s | brittle faster (wall) | LAMMPS ns per partner entry | brittle ns per bond update | peak RSS MB LAMMPS / brittle |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for cores, m in sorted(peer["by_cores"].items()):
+        l, b = m["lammps"], m["brittle"]
+        ns_l = l["loop_seconds"] * 1e9 / (1840 * l["entries"])
+        ns_b = b["loop_seconds"] * 1e9 / (1840 * b["entries"])
+        lines.append(f"| {cores} | {fmt(l['loop_seconds'], 2)} | {fmt(b['loop_seconds'], 2)} | **{fmt(m['loop_ratio'], 1)}x** | "
+                     f"{fmt(l['wall_seconds'], 2)} | {fmt(b['wall_seconds'], 2)} | {fmt(m['wall_ratio'], 1)}x | {fmt(ns_l, 2)} | "
+                     f"{fmt(ns_b, 3)} | {fmt(l['max_rss_mb'], 0)} / {fmt(b['max_rss_mb'], 0)} |")
+    return lines
+
+
+def targets_lines(micro, runs, peer):
+    def g(*key):
+        return micro.get(key, {}).get("ns", float("nan"))
+
+    def gc(*key):
+        return micro.get(key, {}).get("ns_core", float("nan"))
+
+    d1, d2c = g("step", "double", "plain", "search", "constant", "fast", 1), gc("step", "double", "plain", "search", "constant", "fast", 2)
+    f1, f2c = g("step", "float", "plain", "search", "constant", "fast", 1), gc("step", "float", "plain", "search", "constant", "fast", 2)
+    kahan = [g("step", s, "kahan", o, "constant", "fast", 1) / g("step", s, "plain", o, "constant", "fast", 1)
+             for s in ("float", "double") for o in ("search", "mirrored")]
+    mirrored = [g("step", s, a, "mirrored", "constant", "fast", 1) / g("step", s, a, "search", "constant", "fast", 1)
+                for s in ("float", "double") for a in ("plain", "kahan")]
+    loops = {t: med(float(r["loop_seconds"]) for r in runs if int(r["threads"]) == t) for t in (1, 2)}
+    speedup = loops[1] / loops[2] if runs else float("nan")
+    rows = [("double, plain, search: ns per bond update per core", "≤ 0.5", f"{fmt(d1)} (1 thread), {fmt(d2c)} (2 threads)", max(d1, d2c) <= 0.5),
+            ("float, plain, search: ns per bond update per core", "≤ 0.3", f"{fmt(f1)} (1 thread), {fmt(f2c)} (2 threads)", max(f1, f2c) <= 0.3),
+            ("Kahan / plain (float, double; both orders; 1 thread)", "≤ 1.3", f"{fmt(min(kahan), 2)}..{fmt(max(kahan), 2)}", max(kahan) <= 1.3),
+            ("mirrored / search (float, double; both accumulators)", "≤ 1 (no slower)", f"{fmt(min(mirrored), 3)}..{fmt(max(mirrored), 3)}", max(mirrored) <= 1.02),
+            ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8", fmt(speedup, 2), speedup >= 1.8)]
+    if peer:
+        for cores, m in sorted(peer["by_cores"].items()):
+            rows.append((f"faster than LAMMPS PERI, {cores} core(s), loop time", "≥ 20", f"{fmt(m['loop_ratio'], 1)}x", m["loop_ratio"] >= 20))
+    lines = ["| target | wanted | measured | met |", "|---|---|---|---|"]
+    for name, want, got, ok in rows:
+        lines.append(f"| {name} | {want} | {got} | {'yes' if ok else '**no**'} |")
+    lines.append("")
+    lines.append("(\"No slower\" allows 2 % for timing noise on this shared machine.)")
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--results", default=os.path.join(REPO, "bench", "results"))
+    ap.add_argument("--out", default=os.path.join(REPO, "reports", "performance.md"))
+    args = ap.parse_args()
+    out_dir = os.path.dirname(args.out)
+    os.makedirs(out_dir, exist_ok=True)
+    micro = load_micro(os.path.join(args.results, "micro.json"))
+    runs = read_csv(os.path.join(args.results, "runs.csv"))
+    scal = read_csv(os.path.join(args.results, "scaling.csv"))
+    peer = None
+    if os.path.exists(os.path.join(args.results, "peer.json")):
+        with open(os.path.join(args.results, "peer.json")) as f:
+            peer = json.load(f)
+    machine = {}
+    if os.path.exists(os.path.join(args.results, "machine.json")):
+        with open(os.path.join(args.results, "machine.json")) as f:
+            machine = json.load(f)
+    prov = machine.get("provenance", {})
+
+    md = ["# Performance of the fast kernel",
+          "",
+          "Generated by `bench/report.py` from `bench/results/` (`make bench`, `make bench-peer`); do not edit by hand.",
+          "",
+          "## Machine",
+          "",
+          f"- CPU: {machine.get('cpu', '?')}, {machine.get('cores', '?')} cores visible "
+          f"(AVX-512: {'yes' if machine.get('avx512f') else 'no'}); caches: "
+          f"{', '.join(f'{k} {v}' for k, v in machine.get('caches', {}).items()) or '?'}",
+          f"- Measured: {machine.get('date', '?')}; {machine.get('platform', '')}",
+          f"- Build: {prov.get('compiler', '?')}, `{prov.get('flags', '?')}`, commit `{str(prov.get('commit', '?'))[:12]}`"
+          f"{' (dirty)' if prov.get('dirty') else ''}",
+          "- The 2 cores are shared with other work: every timing is a median of repetitions that alternate "
+          "between the configurations compared.",
+          "",
+          "ns per bond update = wall time of a step / family entries (each bond counted at both ends, like "
+          "LAMMPS's partner entries; 3,080,216 for 404x162). Per core = that times the thread count.",
+          "",
+          "## Targets (404x162, Fig. 4a scene)",
+          ""]
+    md += targets_lines(micro, runs, peer)
+    md += ["", "## One step, every configuration (ns per bond update, 404x162, median of repetitions)", "",
+           "Google Benchmark `bench/bench_step.cpp`: `Engine::step()` (kick, drift, bond loop, kick) from the state "
+           "of a double run at 10 us; `fracture = none` is the elastic loop (no stretch tests, no bookkeeping).", ""]
+    md += micro_tables(micro)
+    md += ["", "## Diagnostics (energy density and damage)", "",
+           "What one snapshot's diagnostics cost (`ForceKernel::energy_density` + `damage`, double), against a step and "
+           "against the whole Fig. 4a run of the next section.", ""]
+    md += diagnostics_lines(micro, runs)
+    md += ["", "## Whole run: Fig. 4a (404x162, 12 MPa, constant s0, 1840 steps)", "",
+           "`brittle run studies/scenes/fig4a.json --threads N` (its outputs included: energies every 1 us, crack "
+           "every 0.5 us, one snapshot); loop = the time-step loop with those outputs.", ""]
+    md += runs_lines(runs)
+    sl, png = scaling(scal, out_dir)
+    md += ["", "## Cost per step against grid size", "",
+           "Fig. 4a's plate at 203x82, 404x162, 803x322 and 1603x642 (same aspect), 400 steps, no energy series. "
+           "Peak RSS from `/usr/bin/time -v` (the larger of the 1- and 2-thread runs).", ""]
+    md += sl
+    if png:
+        md += ["", f"![cost per step against nodes]({os.path.basename(png)})",
+               "", f"Data: [`{os.path.basename(png).replace('.png', '.csv')}`]({os.path.basename(png).replace('.png', '.csv')})."]
+    md += ["", "## Against LAMMPS PERI (the peer)", ""]
+    md += peer_lines(peer)
+    notes = os.path.join(REPO, "bench", "notes.md")
+    if os.path.exists(notes):
+        with open(notes) as f:
+            md += ["", f.read().rstrip()]
+    with open(args.out, "w") as f:
+        f.write("\n".join(md) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

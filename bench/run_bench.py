@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""`make bench`: every measurement behind reports/performance.md, written to bench/results/.
+
+  micro.json      Google Benchmark: one step for each scalar x order x accumulator, fracture
+                  on/off, 1 and 2 threads, the reference kernel, snapshot diagnostics
+  runs.csv        whole runs of the Fig. 4a scene (404x162, 46 us) at 1 and 2 threads
+  scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
+  machine.json    CPU, cores, date, compiler flags, commit
+
+Runs alternate between configurations (1, 2, 1, 2 threads ...), so that a slow spell on this
+shared machine hits all of them alike; the report takes medians. Standard library only.
+"""
+import argparse
+import csv
+import datetime
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FIG4A = os.path.join(REPO, "studies", "scenes", "fig4a.json")
+# The benchmark's grids (BENCHMARK.md) and one finer, all with the 0.1 x 0.04 m aspect.
+GRIDS = [(203, 82), (404, 162), (803, 322), (1603, 642)]
+SCALING_END_TIME = 1e-5  # 400 steps: long enough to time, the crack has started (5-9 us)
+
+
+def timed_run(brittle, overrides, threads, workdir):
+    """One `brittle run` of Fig. 4a under /usr/bin/time -v; the summary plus peak RSS."""
+    out = os.path.join(workdir, "run")
+    time_file = os.path.join(workdir, "time.txt")
+    cmd = ["/usr/bin/time", "-v", "-o", time_file, brittle, "run", FIG4A, "--out", out,
+           "--threads", str(threads), "--force", "--quiet"]
+    for key, value in overrides:
+        cmd += ["--set", f"{key}={value}"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "fig4a.summary.json")) as f:
+        summary = json.load(f)
+    with open(time_file) as f:
+        rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", f.read()).group(1))
+    return summary, rss_kb
+
+
+def machine_info(brittle):
+    info = {"date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+            "cores": os.cpu_count(), "platform": platform.platform()}
+    try:
+        lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+        info["cpu"] = re.search(r"Model name:\s*(.*)", lscpu).group(1).strip()
+    except (OSError, AttributeError):
+        info["cpu"] = platform.processor()
+    caches = {}  # as the C library reports them (this VM's lscpu and sysfs list none)
+    for name, var in (("L1d", "LEVEL1_DCACHE_SIZE"), ("L2", "LEVEL2_CACHE_SIZE"), ("L3", "LEVEL3_CACHE_SIZE")):
+        try:
+            size = int(subprocess.run(["getconf", var], capture_output=True, text=True).stdout.strip() or 0)
+        except (OSError, ValueError):
+            size = 0
+        if size:
+            caches[name] = f"{size // 1024} KiB" if size < 2**20 else f"{size // 2**20} MiB"
+    info["caches"] = caches
+    with open("/proc/cpuinfo") as f:
+        flags = re.search(r"^flags\s*:(.*)$", f.read(), re.M)
+    info["avx512f"] = bool(flags and " avx512f" in flags.group(1))
+    with tempfile.TemporaryDirectory() as tmp:  # provenance of the build under test
+        summary, _ = timed_run(brittle, [("time.end", "2.5e-7"), ("outputs.snapshots", "[]")], 1, tmp)
+    info["provenance"] = summary["provenance"]
+    return info
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(REPO, "build"))
+    ap.add_argument("--out", default=os.path.join(REPO, "bench", "results"))
+    ap.add_argument("--reps", type=int, default=3, help="repetitions of every timing (medians reported)")
+    ap.add_argument("--skip-micro", action="store_true")
+    ap.add_argument("--skip-runs", action="store_true")
+    ap.add_argument("--skip-scaling", action="store_true")
+    ap.add_argument("--micro-filter", default="", help="--benchmark_filter for the micro-benchmarks")
+    args = ap.parse_args()
+    brittle = os.path.join(args.build, "bin", "brittle")
+    bench = os.path.join(args.build, "bin", "brittle_bench_step")
+    os.makedirs(args.out, exist_ok=True)
+
+    with open(os.path.join(args.out, "machine.json"), "w") as f:
+        json.dump(machine_info(brittle), f, indent=2)
+
+    if not args.skip_micro:
+        print("micro-benchmarks (one step per configuration) ...", flush=True)
+        cmd = [bench, "--benchmark_min_time=0.3", f"--benchmark_repetitions={args.reps}",
+               "--benchmark_report_aggregates_only=true", "--benchmark_out_format=json",
+               "--benchmark_out=" + os.path.join(args.out, "micro.json")]
+        if args.micro_filter:
+            cmd.append("--benchmark_filter=" + args.micro_filter)
+        subprocess.run(cmd, check=True)
+
+    if not args.skip_runs:
+        print("whole runs of fig4a at 1 and 2 threads ...", flush=True)
+        with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["rep", "threads", "steps", "bonds", "broken_bonds", "loop_seconds", "wall_seconds",
+                        "ns_per_bond_update", "max_rss_kb", "state_sha256"])
+            for rep in range(args.reps):
+                for threads in (1, 2):
+                    with tempfile.TemporaryDirectory() as tmp:
+                        s, rss = timed_run(brittle, [], threads, tmp)
+                    w.writerow([rep, threads, s["steps"], s["bonds"], s["broken_bonds"], s["loop_seconds"],
+                                s["wall_seconds"], s["ns_per_bond_update"], rss, s["state_sha256"]])
+                    f.flush()
+                    print(f"  rep {rep} threads {threads}: {s['loop_seconds']:.2f} s loop, "
+                          f"{s['ns_per_bond_update']:.3f} ns/bond update", flush=True)
+
+    if not args.skip_scaling:
+        print("cost per step against grid size ...", flush=True)
+        with open(os.path.join(args.out, "scaling.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["rep", "nx", "ny", "nodes", "threads", "steps", "bonds", "loop_seconds",
+                        "ms_per_step", "ns_per_bond_update", "max_rss_kb"])
+            for rep in range(args.reps):
+                for nx, ny in GRIDS:
+                    for threads in (1, 2):
+                        overrides = [("grid.nx", nx), ("grid.ny", ny), ("time.end", SCALING_END_TIME),
+                                     ("outputs.energies.every", 0), ("outputs.snapshots", "[]")]
+                        with tempfile.TemporaryDirectory() as tmp:
+                            s, rss = timed_run(brittle, overrides, threads, tmp)
+                        w.writerow([rep, nx, ny, nx * ny, threads, s["steps"], s["bonds"], s["loop_seconds"],
+                                    1e3 * s["loop_seconds"] / s["steps"], s["ns_per_bond_update"], rss])
+                        f.flush()
+                        print(f"  rep {rep} {nx}x{ny} threads {threads}: "
+                              f"{1e3 * s['loop_seconds'] / s['steps']:.3f} ms/step, {rss / 1024:.0f} MB", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
