@@ -524,10 +524,12 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
     sc.ring.assign(ring_size(), S(0));
     AlignedVector<S> cross(std::size_t(K) * pitch, S(0));
     std::vector<const S*> source;
-    const V c_volume = P::broadcast(law_.c_volume);
+    const V c_volume = P::broadcast(law_.c_volume), half = P::broadcast(S(0.5));
     auto term = [&](const NodePack& np, const RowTerm& rt, const Words& bits) {
       const Stretch st = stretch(np, rt);
-      const V e = c_volume * st.s * st.s * st.xi_length / P::broadcast(S(2));
+      // The reference's c s s |xi| / 2: x / 2 and x * 0.5 are the same real number, so their
+      // correctly rounded results are the same bits (subnormals included); one division less.
+      const V e = c_volume * st.s * st.s * st.xi_length * half;
       return P::select(P::test_bit(bits, rt.f % 32), e, P::zero());
     };
     for (int j = j0; j < j1; ++j) {
@@ -563,15 +565,15 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
           w2 += Wd(q[i + 2]);
           w3 += Wd(q[i + 3]);
         }
-        row_out[i] = w0 / Wd(2);
-        row_out[i + 1] = w1 / Wd(2);
-        row_out[i + 2] = w2 / Wd(2);
-        row_out[i + 3] = w3 / Wd(2);
+        row_out[i] = w0 * Wd(0.5);  // = w / 2 bit for bit, as above
+        row_out[i + 1] = w1 * Wd(0.5);
+        row_out[i + 2] = w2 * Wd(0.5);
+        row_out[i + 3] = w3 * Wd(0.5);
       }
       for (; i < nx; ++i) {
         Wd w(0);
         for (const S* q : source) w += Wd(q[i]);
-        row_out[i] = w / Wd(2);
+        row_out[i] = w * Wd(0.5);
       }
     }
   }
