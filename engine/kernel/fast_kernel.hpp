@@ -321,12 +321,16 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   struct Stretch {
     V rx, ry, length, xi_length, s;
   };
-  BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
+  // Interior packs (every partner column of every lane on the grid) load without lane masks.
+  template <bool Interior> BRITTLE_ALWAYS_INLINE V partner_lanes(const S* row, int c0) const {
+    if constexpr (Interior) return P::load(row + c0);
+    else return P::load_lanes(row + c0, -c0, geo_.nx - c0);  // lanes whose partner column is on the grid
+  }
+  template <bool Interior = false> BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
     Stretch b;
     const int c0 = np.i0 + t.column;
-    const int lo = -c0, hi = geo_.nx - c0;  // lanes whose partner column is on the grid
-    const V ex = P::load_lanes(t.ux + c0, lo, hi) - np.ux;
-    const V ey = P::load_lanes(t.uy + c0, lo, hi) - np.uy;
+    const V ex = partner_lanes<Interior>(t.ux, c0) - np.ux;
+    const V ey = partner_lanes<Interior>(t.uy, c0) - np.uy;
     const V xi_x = P::load(geo_.x() + c0) - np.x;
     b.rx = xi_x + ex;
     b.ry = P::broadcast(t.xi_y) + ey;
@@ -336,25 +340,32 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     return b;
   }
 
+  // The law's constants as packs, held in registers through a row (loaded once: a store of the
+  // terms could alias law_ for all the compiler knows, so it would reload them per bond).
+  struct PackConstants {
+    V c_volume, s0, density;
+  };
+  PackConstants pack_constants() const {
+    return {P::broadcast(law_.c_volume), P::broadcast(law_.s0), P::broadcast(law_.density)};
+  }
+
   // The reference's entry: force term, and whether the bond breaks in this evaluation.
-  template <class Effect, bool BreakFirst>
-  BRITTLE_ALWAYS_INLINE Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits) const {
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits, const PackConstants& k) const {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
-    const Stretch st = stretch(np, t);
+    const Stretch st = stretch<Interior>(np, t);
     const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
     const M exists = P::test_bit(bits, t.f % 32);
     M keep = exists, broke = P::none();
     if constexpr (fracture) {
-      V critical = P::broadcast(law_.s0);
-      if constexpr (std::is_same_v<Effect, DamageDependentCritical>) {
-        const int c0 = np.i0 + t.column;
-        critical = P::minimum(np.critical, P::load_lanes(t.critical + c0, -c0, geo_.nx - c0));
-      }
+      V critical = k.s0;
+      if constexpr (std::is_same_v<Effect, DamageDependentCritical>)
+        critical = P::minimum(np.critical, partner_lanes<Interior>(t.critical, np.i0 + t.column));
       const M over = P::greater(s, critical);
       broke = P::both(exists, over);
       if constexpr (BreakFirst) keep = P::but_not(exists, over);
     }
-    const V coefficient = (P::broadcast(law_.c_volume) * s) / length;
+    const V coefficient = (k.c_volume * s) / length;
     return {P::select(keep, coefficient * rx, P::zero()), P::select(keep, coefficient * ry, P::zero()), s, xi_length,
             broke};
   }
@@ -391,73 +402,93 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     }
   }
 
+  // Same-row bonds (dj = 0) of pack `block` are evaluated one pack ahead of the sums: the pack
+  // before needs the terms of the bonds its nodes' left neighbours own, which lie in this pack.
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE void same_row_ahead(Scratch& sc, int j, int j1, int block, const S* ux, const S* uy,
+                                            const PackConstants& k) {
+    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
+    const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
+    for (const RowTerm& t : sc.same_row) {
+      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[t.f / 32], k);
+      P::store(t.wx + np.i0, b.fx);
+      P::store(t.wy + np.i0, b.fy);
+      if constexpr (fracture)
+        if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, b.broke, b.s, b.length);
+    }
+  }
+
+  // One pack of row j: every node's force sum in its family order, then a = F / rho.
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE void sum_pack(Scratch& sc, int j, int j1, int block, const S* ux, const S* uy, const S* by,
+                                      S* ax, S* ay, const PackConstants& k) {
+    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
+    const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
+    const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
+    Sum sx, sy;
+    for (const Run& run : sc.runs) {
+      const RowTerm* t = sc.terms.data() + run.begin;
+      const RowTerm* const end = sc.terms.data() + run.end;
+      switch (run.kind) {
+        case Kind::Skip: break;
+        case Kind::OwnLoad:
+          for (; t != end; ++t) {
+            sx.add(P::load(t->tx + np.i0));
+            sy.add(P::load(t->tx + y_offset + np.i0));
+          }
+          break;
+        case Kind::PartnerLoad:
+          for (; t != end; ++t) {
+            sx.add_negated(P::load(t->tx + np.i0));
+            sy.add_negated(P::load(t->tx + y_offset + np.i0));
+          }
+          break;
+        case Kind::OwnCompute:
+          for (; t != end; ++t) {
+            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.forward[t->f / 32], k);
+            P::store(t->wx + np.i0, b.fx);
+            P::store(t->wx + y_offset + np.i0, b.fy);
+            sx.add(b.fx);
+            sy.add(b.fy);
+            if constexpr (fracture)
+              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+          }
+          break;
+        case Kind::CrossCompute:
+          for (; t != end; ++t) {
+            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.backward[t->f / 32], k);
+            sx.add(b.fx);
+            sy.add(b.fy);
+            if constexpr (fracture)
+              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+          }
+          break;
+      }
+    }
+    const std::int64_t n0 = std::int64_t(j) * geo_.nx + np.i0;
+    P::store_lanes(ax + n0, sx.value() / k.density, np.count);
+    P::store_lanes(ay + n0, (sy.value() + P::load_lanes(by + n0, 0, np.count)) / k.density, np.count);
+  }
+
+  bool interior_pack(int block) const {
+    const int i0 = block * W;
+    return i0 >= geo_.radius && i0 + W + geo_.radius <= geo_.nx;
+  }
+
   template <class Effect, bool BreakFirst>
   void run_band(Scratch& sc, int j0, int j1, const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
-    constexpr bool damage_dependent = std::is_same_v<Effect, DamageDependentCritical>;
-    const int nx = geo_.nx;
-    const V density = P::broadcast(law_.density);
-    // Same-row bonds (dj = 0) of pack b + 1 are evaluated before pack b sums: pack b needs the
-    // terms of the bonds its nodes' left neighbours own, and those may lie in pack b.
-    auto same_row_ahead = [&](int j, int block) {
-      const NodePack np = load_nodes(j, block, ux, uy, damage_dependent);
-      for (const RowTerm& t : sc.same_row) {
-        const Bond b = evaluate<Effect, BreakFirst>(np, t, np.forward[t.f / 32]);
-        P::store(t.wx + np.i0, b.fx);
-        P::store(t.wy + np.i0, b.fy);
-        if constexpr (fracture)
-          if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, b.broke, b.s, b.length);
-      }
-    };
+    const PackConstants k = pack_constants();
     for (int j = j0; j < j1; ++j) {
       plan_row(sc, j, j0, ux, uy);
-      same_row_ahead(j, 0);
+      if (interior_pack(0)) same_row_ahead<Effect, BreakFirst, true>(sc, j, j1, 0, ux, uy, k);
+      else same_row_ahead<Effect, BreakFirst, false>(sc, j, j1, 0, ux, uy, k);
       for (int block = 0; block < geo_.blocks; ++block) {
-        if (block + 1 < geo_.blocks) same_row_ahead(j, block + 1);
-        const NodePack np = load_nodes(j, block, ux, uy, damage_dependent);
-        Sum sx, sy;
-        for (const Run& run : sc.runs) {
-          const RowTerm* t = sc.terms.data() + run.begin;
-          const RowTerm* const end = sc.terms.data() + run.end;
-          switch (run.kind) {
-            case Kind::Skip: break;
-            case Kind::OwnLoad:
-              for (; t != end; ++t) {
-                sx.add(P::load(t->tx + np.i0));
-                sy.add(P::load(t->ty + np.i0));
-              }
-              break;
-            case Kind::PartnerLoad:
-              for (; t != end; ++t) {
-                sx.add_negated(P::load(t->tx + np.i0));
-                sy.add_negated(P::load(t->ty + np.i0));
-              }
-              break;
-            case Kind::OwnCompute:
-              for (; t != end; ++t) {
-                const Bond b = evaluate<Effect, BreakFirst>(np, *t, np.forward[t->f / 32]);
-                P::store(t->wx + np.i0, b.fx);
-                P::store(t->wy + np.i0, b.fy);
-                sx.add(b.fx);
-                sy.add(b.fy);
-                if constexpr (fracture)
-                  if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
-              }
-              break;
-            case Kind::CrossCompute:
-              for (; t != end; ++t) {
-                const Bond b = evaluate<Effect, BreakFirst>(np, *t, np.backward[t->f / 32]);
-                sx.add(b.fx);
-                sy.add(b.fy);
-                if constexpr (fracture)
-                  if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
-              }
-              break;
-          }
+        if (block + 1 < geo_.blocks) {
+          if (interior_pack(block + 1)) same_row_ahead<Effect, BreakFirst, true>(sc, j, j1, block + 1, ux, uy, k);
+          else same_row_ahead<Effect, BreakFirst, false>(sc, j, j1, block + 1, ux, uy, k);
         }
-        const std::int64_t n0 = std::int64_t(j) * nx + np.i0;
-        P::store_lanes(ax + n0, sx.value() / density, np.count);
-        P::store_lanes(ay + n0, (sy.value() + P::load_lanes(by + n0, 0, np.count)) / density, np.count);
+        if (interior_pack(block)) sum_pack<Effect, BreakFirst, true>(sc, j, j1, block, ux, uy, by, ax, ay, k);
+        else sum_pack<Effect, BreakFirst, false>(sc, j, j1, block, ux, uy, by, ax, ay, k);
       }
     }
   }
