@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
 #include <immintrin.h>
 #define BRITTLE_SIMD_AVX512 1
 #endif
@@ -42,6 +42,9 @@ template <class S> struct Pack {
   static V minimum(const V& a, const V& b) { return a < b ? a : b; }
   static M greater(const V& a, const V& b) { return a > b; }
   static M greater_equal(const V& a, const V& b) { return a >= b; }
+  static M equal(const V& a, const V& b) { return a == b; }
+  // The operand of larger magnitude (either one when the magnitudes are equal).
+  static V larger_magnitude(const V& a, const V& b) { return abs(a) >= abs(b) ? a : b; }
   static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
@@ -86,6 +89,10 @@ template <> struct Pack<double> {
   static V minimum(V a, V b) { return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
   static M greater_equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+  static M equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
+  // VRANGEPD, "max absolute value" with the chosen operand's own sign (imm 0b0111): an exact
+  // selection, no arithmetic.
+  static V larger_magnitude(V a, V b) { return _mm512_range_pd(a, b, 7); }
   static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -123,6 +130,8 @@ template <> struct Pack<float> {
   static V minimum(V a, V b) { return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
   static M greater_equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+  static M equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
+  static V larger_magnitude(V a, V b) { return _mm512_range_ps(a, b, 7); }  // see Pack<double>
   static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -154,11 +163,19 @@ template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
   using V = typename P::V;
   V sum = P::zero();
   V comp = P::zero();
+  // KahanSum::add is comp += |sum| >= |x| ? (sum - t) + x : (x - t) + sum, i.e. (big - t) + small
+  // with big the operand of larger magnitude (sum on a tie). Here big = larger_magnitude(sum, x)
+  // and small = the other one (x if big == sum, else sum), in fewer instructions. On a tie the
+  // choice may differ from KahanSum's, but the increment does not: if x == sum, small = x as
+  // there and big has sum's value (the increment can differ only in the sign of a zero); if
+  // x == -sum != 0, t = +0 and both choices give big + small = +0. A zero's sign is invisible in
+  // comp + (+-0), because comp starts at +0 and so is never -0. (Only NaN payloads may differ,
+  // in a run that is stopped as non-finite anyway.) A test compares every lane with KahanSum.
   void add(const V& x) {
     const V t = sum + x;
-    // Both branches of KahanSum::add are computed and one is selected: the same bits as the branch.
-    const V lost = P::select(P::greater_equal(P::magnitude(sum), P::magnitude(x)), (sum - t) + x, (x - t) + sum);
-    comp = comp + lost;
+    const V big = P::larger_magnitude(sum, x);
+    const V small = P::select(P::equal(big, sum), x, sum);
+    comp = comp + ((big - t) + small);
     sum = t;
   }
   void add_negated(const V& x) { add(-x); }

@@ -14,10 +14,10 @@ namespace brittle {
 namespace {
 
 // Terms like a node's force components: mixed signs and magnitudes, exact cancellations
-// (x then -x, so the running sum returns to +0) and +-0 terms. Seeded: the same terms every run.
+// (x then -x, so the running sum returns to +0), magnitude ties and +-0 terms. Seeded: the same terms every run.
 template <class S> std::vector<S> terms(std::mt19937_64& rng, int count) {
   std::uniform_real_distribution<double> mantissa(-1, 1);
-  std::uniform_int_distribution<int> exponent(-30, 30), kind(0, 9);
+  std::uniform_int_distribution<int> exponent(-30, 30), kind(0, 11);
   std::vector<S> out;
   while (int(out.size()) < count) {
     const S x = S(std::ldexp(mantissa(rng), exponent(rng)));
@@ -25,6 +25,9 @@ template <class S> std::vector<S> terms(std::mt19937_64& rng, int count) {
       case 0: out.push_back(S(0)); break;
       case 1: out.push_back(-S(0)); break;
       case 2: out.push_back(x), out.push_back(-x); break;
+      // Ties |sum| == |x| (the accumulators' branch condition): after x, add x or -x again.
+      case 3: out.push_back(x), out.push_back(x); break;
+      case 4: out.push_back(-x), out.push_back(x), out.push_back(x), out.push_back(-x); break;
       default: out.push_back(x);
     }
   }
