@@ -69,18 +69,21 @@ def main():
     rows = []
     with open(os.path.join(args.out, "peer.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["rep", "cores", "code", "loop_seconds", "wall_seconds", "max_rss_mb", "entries"])
+        w.writerow(["rep", "cores", "code", "loop_seconds", "wall_seconds", "max_rss_mb", "entries", "load_before"])
         for rep in range(args.reps):
             for cores in cores_list:
                 for code in ("lammps", "brittle"):
+                    load = os.getloadavg()[0]  # > ~2.2: something else competed for the 2 cores
                     with tempfile.TemporaryDirectory() as tmp:
                         r = run_lammps(peer_dir, cores, tmp) if code == "lammps" else run_brittle(brittle, cores, tmp)
-                    rows.append(dict(r, rep=rep, cores=cores, code=code))
-                    w.writerow([rep, cores, code, r["loop_seconds"], r["wall_seconds"], r["max_rss_mb"], r["entries"]])
+                    rows.append(dict(r, rep=rep, cores=cores, code=code, load=load))
+                    w.writerow([rep, cores, code, r["loop_seconds"], r["wall_seconds"], r["max_rss_mb"], r["entries"],
+                                f"{load:.2f}"])
                     f.flush()
                     print(f"rep {rep} cores {cores} {code:8s} loop {r['loop_seconds']:8.2f} s  wall {r['wall_seconds']:8.2f} s",
                           flush=True)
-    summary = {"case": f"{NX}x{NY}, {STEPS} steps, MODE=paper", "peer_dir": peer_dir, "reps": args.reps, "by_cores": {}}
+    summary = {"case": f"{NX}x{NY}, {STEPS} steps, MODE=paper", "peer_dir": peer_dir, "reps": args.reps,
+               "max_load_before": max(r["load"] for r in rows), "by_cores": {}}
     for cores in cores_list:
         med = {}
         for code in ("lammps", "brittle"):

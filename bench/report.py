@@ -225,6 +225,23 @@ def targets_lines(micro, runs, peer):
     return lines
 
 
+def load_note(results, runs, scal, peer):
+    """The 1-minute load averages seen during the measurements (above ~2.2: competition)."""
+    parts = []
+    path = os.path.join(results, "loads.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            loads = json.load(f)
+        parts.append("micro-benchmarks started at load " + fmt(loads.get("start", float("nan")), 2))
+    for name, rows in (("whole runs", runs), ("scaling runs", scal)):
+        values = [float(r["load_before"]) for r in rows if r.get("load_before")]
+        if values:
+            parts.append(f"{name} {fmt(min(values), 2)}..{fmt(max(values), 2)}")
+    if peer and "max_load_before" in peer:
+        parts.append(f"peer runs up to {fmt(peer['max_load_before'], 2)}")
+    return ("1-minute load average (2 = both cores busy with this benchmark alone): " + "; ".join(parts) + ".") if parts else ""
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--results", default=os.path.join(REPO, "bench", "results"))
@@ -258,7 +275,7 @@ def main():
           f"- Build: {prov.get('compiler', '?')}, `{prov.get('flags', '?')}`, commit `{str(prov.get('commit', '?'))[:12]}`"
           f"{' (dirty)' if prov.get('dirty') else ''}",
           "- The 2 cores are shared with other work: every timing is a median of repetitions that alternate "
-          "between the configurations compared.",
+          "between the configurations compared. " + load_note(args.results, runs, scal, peer),
           "",
           "ns per bond update = wall time of a step / family entries (each bond counted at both ends, like "
           "LAMMPS's partner entries; 3,080,216 for 404x162). Per core = that times the thread count.",

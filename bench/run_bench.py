@@ -87,6 +87,7 @@ def main():
     with open(os.path.join(args.out, "machine.json"), "w") as f:
         json.dump(machine_info(brittle), f, indent=2)
 
+    loads = {"start": os.getloadavg()[0]}
     if not args.skip_micro:
         print("micro-benchmarks (one step per configuration) ...", flush=True)
         cmd = [bench, "--benchmark_min_time=0.3", f"--benchmark_repetitions={args.reps}",
@@ -95,19 +96,21 @@ def main():
         if args.micro_filter:
             cmd.append("--benchmark_filter=" + args.micro_filter)
         subprocess.run(cmd, check=True)
+        loads["after_micro"] = os.getloadavg()[0]
 
     if not args.skip_runs:
         print("whole runs of fig4a at 1 and 2 threads ...", flush=True)
         with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(["rep", "threads", "steps", "bonds", "broken_bonds", "loop_seconds", "wall_seconds",
-                        "ns_per_bond_update", "max_rss_kb", "state_sha256"])
+                        "ns_per_bond_update", "max_rss_kb", "state_sha256", "load_before"])
             for rep in range(args.reps):
                 for threads in (1, 2):
+                    load = os.getloadavg()[0]
                     with tempfile.TemporaryDirectory() as tmp:
                         s, rss = timed_run(brittle, [], threads, tmp)
                     w.writerow([rep, threads, s["steps"], s["bonds"], s["broken_bonds"], s["loop_seconds"],
-                                s["wall_seconds"], s["ns_per_bond_update"], rss, s["state_sha256"]])
+                                s["wall_seconds"], s["ns_per_bond_update"], rss, s["state_sha256"], f"{load:.2f}"])
                     f.flush()
                     print(f"  rep {rep} threads {threads}: {s['loop_seconds']:.2f} s loop, "
                           f"{s['ns_per_bond_update']:.3f} ns/bond update", flush=True)
@@ -117,19 +120,25 @@ def main():
         with open(os.path.join(args.out, "scaling.csv"), "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(["rep", "nx", "ny", "nodes", "threads", "steps", "bonds", "loop_seconds",
-                        "ms_per_step", "ns_per_bond_update", "max_rss_kb"])
+                        "ms_per_step", "ns_per_bond_update", "max_rss_kb", "load_before"])
             for rep in range(args.reps):
                 for nx, ny in GRIDS:
                     for threads in (1, 2):
                         overrides = [("grid.nx", nx), ("grid.ny", ny), ("time.end", SCALING_END_TIME),
                                      ("outputs.energies.every", 0), ("outputs.snapshots", "[]")]
+                        load = os.getloadavg()[0]
                         with tempfile.TemporaryDirectory() as tmp:
                             s, rss = timed_run(brittle, overrides, threads, tmp)
                         w.writerow([rep, nx, ny, nx * ny, threads, s["steps"], s["bonds"], s["loop_seconds"],
-                                    1e3 * s["loop_seconds"] / s["steps"], s["ns_per_bond_update"], rss])
+                                    1e3 * s["loop_seconds"] / s["steps"], s["ns_per_bond_update"], rss, f"{load:.2f}"])
                         f.flush()
                         print(f"  rep {rep} {nx}x{ny} threads {threads}: "
                               f"{1e3 * s['loop_seconds'] / s['steps']:.3f} ms/step, {rss / 1024:.0f} MB", flush=True)
+    loads["end"] = os.getloadavg()[0]
+    # 1-minute load averages: this machine's 2 cores are shared, a load above ~2.2 during a
+    # measurement means another program competed for the cores (the report shows these).
+    with open(os.path.join(args.out, "loads.json"), "w") as f:
+        json.dump(loads, f, indent=2)
     return 0
 
 

@@ -191,15 +191,17 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     int f = 0;                 // forward slot of the bond
     int column = 0;            // partner column - this column
     int partner_row = 0;
-    const S* ux = nullptr;     // partner row of u, element [i] is column i
+    unsigned word = 0;         // the bond's bit: word f / 32 of the node's bits, mask 1 << f % 32
+    std::uint32_t bit = 0;
+    // Compute kinds: element [i] belongs to the partner of (or the bond of) column i.
+    const S* ux = nullptr;     // partner's u
     const S* uy = nullptr;
+    const S* x = nullptr;      // partner's x
     const S* critical = nullptr;
-    const S* length = nullptr; // |xi| of this node's bond, element [i] is column i
+    const S* length = nullptr; // the bond's |xi|
     S xi_y{0};
-    const S* tx = nullptr;     // loads: the term for column i at tx[i]
-    const S* ty = nullptr;
-    S* wx = nullptr;           // OwnCompute: where the term waits for the partner row
-    S* wy = nullptr;
+    const S* tx = nullptr;     // loads: the x term for column i at tx[i], the y term `pitch` later
+    S* wx = nullptr;           // OwnCompute: where the term waits for the partner row (y: `pitch` later)
   };
   struct BreakEvent {
     std::int64_t node;
@@ -269,17 +271,19 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         t.kind = Kind::Skip;
         continue;
       }
-      t.ux = ux + std::int64_t(t.partner_row) * nx;
-      t.uy = uy + std::int64_t(t.partner_row) * nx;
-      t.critical = node_critical_.empty() ? nullptr : node_critical_.data() + std::int64_t(t.partner_row) * nx;
+      t.word = unsigned(t.f) / 32;
+      t.bit = 1u << (unsigned(t.f) % 32);
+      const std::int64_t partner0 = std::int64_t(t.partner_row) * nx + t.column;  // partner of column 0
+      t.ux = ux + partner0;
+      t.uy = uy + partner0;
+      t.x = geo_.x() + t.column;
+      t.critical = node_critical_.empty() ? nullptr : node_critical_.data() + partner0;
       t.xi_y = geo_.xi_y(j, t.partner_row - j);
       if (own) {
         t.kind = o.dj == 0 ? Kind::OwnLoad : Kind::OwnCompute;
         t.length = geo_.length(t.f, j);
         t.wx = ring_x(sc, t.f, j);
-        t.wy = t.wx + geo_.pitch;
         t.tx = t.wx;
-        t.ty = t.wy;
         if (o.dj == 0) sc.same_row.push_back(t);
       } else if (t.partner_row < j0) {
         t.kind = Kind::CrossCompute;
@@ -287,7 +291,6 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       } else {
         t.kind = Kind::PartnerLoad;
         t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
-        t.ty = t.tx + geo_.pitch;
       }
     }
     sc.runs.clear();
@@ -321,17 +324,17 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   struct Stretch {
     V rx, ry, length, xi_length, s;
   };
+  // A partner quantity for the pack's lanes: element [i] of `at` belongs to column i's partner.
   // Interior packs (every partner column of every lane on the grid) load without lane masks.
-  template <bool Interior> BRITTLE_ALWAYS_INLINE V partner_lanes(const S* row, int c0) const {
-    if constexpr (Interior) return P::load(row + c0);
-    else return P::load_lanes(row + c0, -c0, geo_.nx - c0);  // lanes whose partner column is on the grid
+  template <bool Interior> BRITTLE_ALWAYS_INLINE V partner_lanes(const S* at, int i0, int column) const {
+    if constexpr (Interior) return P::load(at + i0);
+    else return P::load_lanes(at + i0, -(i0 + column), geo_.nx - (i0 + column));  // partners on the grid
   }
   template <bool Interior = false> BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
     Stretch b;
-    const int c0 = np.i0 + t.column;
-    const V ex = partner_lanes<Interior>(t.ux, c0) - np.ux;
-    const V ey = partner_lanes<Interior>(t.uy, c0) - np.uy;
-    const V xi_x = P::load(geo_.x() + c0) - np.x;
+    const V ex = partner_lanes<Interior>(t.ux, np.i0, t.column) - np.ux;
+    const V ey = partner_lanes<Interior>(t.uy, np.i0, t.column) - np.uy;
+    const V xi_x = P::load(t.x + np.i0) - np.x;
     b.rx = xi_x + ex;
     b.ry = P::broadcast(t.xi_y) + ey;
     b.length = P::square_root(b.rx * b.rx + b.ry * b.ry);
@@ -355,12 +358,12 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const Stretch st = stretch<Interior>(np, t);
     const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
-    const M exists = P::test_bit(bits, t.f % 32);
+    const M exists = P::test_mask(bits, t.bit);
     M keep = exists, broke = P::none();
     if constexpr (fracture) {
       V critical = k.s0;
       if constexpr (std::is_same_v<Effect, DamageDependentCritical>)
-        critical = P::minimum(np.critical, partner_lanes<Interior>(t.critical, np.i0 + t.column));
+        critical = P::minimum(np.critical, partner_lanes<Interior>(t.critical, np.i0, t.column));
       const M over = P::greater(s, critical);
       broke = P::both(exists, over);
       if constexpr (BreakFirst) keep = P::but_not(exists, over);
@@ -380,8 +383,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     P::store(s, s_lanes);
     P::store(length, length_lanes);
     const unsigned lanes = P::lane_bits(broke);
-    const std::size_t word = std::size_t(t.f / 32) * nodes_;
-    const std::uint32_t bit = 1u << (t.f % 32);
+    const std::size_t word = std::size_t(t.word) * nodes_;
+    const std::uint32_t bit = t.bit;
     for (int l = 0; l < W; ++l) {
       if (!((lanes >> l) & 1u)) continue;
       // This end's half of the bond energy c s^2 |xi| / 2 V_i V_j, as the reference computes it.
@@ -410,9 +413,9 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
     for (const RowTerm& t : sc.same_row) {
-      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[t.f / 32], k);
+      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[t.word], k);
       P::store(t.wx + np.i0, b.fx);
-      P::store(t.wy + np.i0, b.fy);
+      P::store(t.wx + geo_.pitch + np.i0, b.fy);
       if constexpr (fracture)
         if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, b.broke, b.s, b.length);
     }
@@ -445,7 +448,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
           break;
         case Kind::OwnCompute:
           for (; t != end; ++t) {
-            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.forward[t->f / 32], k);
+            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.forward[t->word], k);
             P::store(t->wx + np.i0, b.fx);
             P::store(t->wx + y_offset + np.i0, b.fy);
             sx.add(b.fx);
@@ -456,7 +459,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
           break;
         case Kind::CrossCompute:
           for (; t != end; ++t) {
-            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.backward[t->f / 32], k);
+            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, np.backward[t->word], k);
             sx.add(b.fx);
             sy.add(b.fy);
             if constexpr (fracture)
@@ -561,7 +564,7 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
       // The reference's c s s |xi| / 2: x / 2 and x * 0.5 are the same real number, so their
       // correctly rounded results are the same bits (subnormals included); one division less.
       const V e = c_volume * st.s * st.s * st.xi_length * half;
-      return P::select(P::test_bit(bits, rt.f % 32), e, P::zero());
+      return P::select(P::test_mask(bits, rt.bit), e, P::zero());
     };
     for (int j = j0; j < j1; ++j) {
       plan_row(sc, j, j0, ux, uy);
@@ -570,9 +573,9 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
         for (int p = 0; p < K; ++p) {
           const RowTerm& rt = sc.terms[p];
           if (rt.kind == Kind::OwnCompute || rt.kind == Kind::OwnLoad)
-            P::store(rt.wx + np.i0, term(np, rt, np.forward[rt.f / 32]));
+            P::store(rt.wx + np.i0, term(np, rt, np.forward[rt.word]));
           else if (rt.kind == Kind::CrossCompute)
-            P::store(cross.data() + std::size_t(p) * pitch + geo_.lead + np.i0, term(np, rt, np.backward[rt.f / 32]));
+            P::store(cross.data() + std::size_t(p) * pitch + geo_.lead + np.i0, term(np, rt, np.backward[rt.word]));
         }
       }
       source.clear();

@@ -53,6 +53,7 @@ template <class S> struct Pack {
   static unsigned lane_bits(M m) { return m ? 1u : 0u; }
   static Words load_words(const std::uint32_t* p, int count) { return count > 0 ? *p : 0u; }
   static M test_bit(const Words& w, int bit) { return (w >> bit) & 1u; }
+  static M test_mask(const Words& w, std::uint32_t mask) { return (w & mask) != 0; }
 };
 
 #ifdef BRITTLE_SIMD_AVX512
@@ -104,6 +105,7 @@ template <> struct Pack<double> {
     return _mm256_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
   }
   static M test_bit(Words w, int bit) { return _mm256_test_epi32_mask(w, _mm256_set1_epi32(int(1u << bit))); }
+  static M test_mask(Words w, std::uint32_t mask) { return _mm256_test_epi32_mask(w, _mm256_set1_epi32(int(mask))); }
 };
 
 template <> struct Pack<float> {
@@ -143,6 +145,7 @@ template <> struct Pack<float> {
     return _mm512_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
   }
   static M test_bit(Words w, int bit) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(1u << bit))); }
+  static M test_mask(Words w, std::uint32_t mask) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(mask))); }
 };
 #endif
 

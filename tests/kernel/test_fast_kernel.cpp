@@ -192,6 +192,31 @@ TEST(FastKernel, MatchesReferenceOnTheBranchingStageRun) {
   EXPECT_GT(reference.broken, 1000);  // about 1650 (see above)
 }
 
+// Larger horizons: m = 6.01 has 112 lattice offsets (56 forward slots, two 32-bit words of bond
+// bits per node and end) and m = 8 (the schema's maximum) 196 (98 slots, four words); lanes at
+// the row ends reach 6 and 8 columns out. A 51x20 grid (the schema wants ny >= 2 floor(m) + 2 =
+// 18) at 12 MPa for 10 us (400 steps), double and float (two lane widths), both orders.
+TEST(FastKernel, MatchesReferenceAtLargerHorizons) {
+  omp_set_num_threads(1);  // see compare_all_configurations
+  for (const char* m : {"6.01", "8"})
+    for (const char* order : {"search", "mirrored"}) {
+      nlohmann::json base = test::small_scene(51, 20, "larger-horizon");
+      base["time"]["end"] = 1e-6;  // unused: the test steps the engine itself
+      const Overrides set = {{"grid.horizon_factor", m}, {"numerics.order", order}, {"fracture.break_before_force", "true"}};
+      auto with_kernel = [&](const char* kernel) {
+        Overrides o = set;
+        o.push_back({"numerics.kernel", kernel});
+        return test::load(base, o).scene;
+      };
+      const std::string what = std::string("m = ") + m + " " + order;
+      const Outcome ref_d = run_engine<double, KahanSum<double>>(with_kernel("reference"), 400);
+      expect_same_bits(run_engine<double, KahanSum<double>>(with_kernel("fast"), 400), ref_d, what + " double");
+      EXPECT_GT(ref_d.broken, 50) << what;  // see compare_all_configurations
+      const Outcome ref_f = run_engine<float, PlainSum<float>>(with_kernel("reference"), 400);
+      expect_same_bits(run_engine<float, PlainSum<float>>(with_kernel("fast"), 400), ref_f, what + " float");
+    }
+}
+
 // Thread counts change only which rows a thread owns and which bonds are evaluated from both
 // ends (the crossing bonds at band edges); the bits must not change. With 2 threads the band
 // edge of the 24- and 16-row grids lies on the crack line, so crossing bonds break too. Each
