@@ -215,11 +215,20 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     Kind kind;
     int begin, end;  // positions [begin, end) of Scratch::terms
   };
-  struct Scratch {
-    AlignedVector<S> ring;     // per forward slot, dj + 1 rows of (x terms, y terms), each `pitch` long
+  // A row's family order resolved into pointers (plan_row).
+  struct RowPlan {
     std::vector<RowTerm> terms, same_row;
     std::vector<Run> runs;     // the row's positions in order, Skip positions left out
+  };
+  struct Scratch {
+    AlignedVector<S> ring;     // per forward slot, dj + 1 rows of (x terms, y terms), each `pitch` long
     std::vector<BreakEvent> events;
+    // The band's row plans, reused from step to step while the band and the arrays stay the same.
+    std::vector<RowPlan> plans;
+    int plans_j0 = -1, plans_j1 = -1;
+    const S* plans_ux = nullptr;
+    const S* plans_uy = nullptr;
+    const S* plans_ring = nullptr;
   };
   // A pack of nodes of one row: their lanes of u, x, s_crit and bond bits.
   struct NodePack {
@@ -254,14 +263,14 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
 
   // The row's family order resolved into pointers: band [j0, j1) is this thread's.
-  void plan_row(Scratch& sc, int j, int j0, const S* ux, const S* uy) const {
+  void plan_row(RowPlan& plan, Scratch& sc, int j, int j0, const S* ux, const S* uy) const {
     const int K = geo_.slots, F = geo_.half, nx = geo_.nx, ny = geo_.ny;
     const auto& order = order_[order_of_row(j)];
-    sc.terms.resize(K);
-    sc.same_row.clear();
+    plan.terms.resize(K);
+    plan.same_row.clear();
     for (int p = 0; p < K; ++p) {
       const int s = order[p];
-      RowTerm& t = sc.terms[p];
+      RowTerm& t = plan.terms[p];
       const bool own = s >= F;
       t.f = own ? s - F : F - 1 - s;
       const Offset o = geo_.forward[t.f];
@@ -284,7 +293,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         t.length = geo_.length(t.f, j);
         t.wx = ring_x(sc, t.f, j);
         t.tx = t.wx;
-        if (o.dj == 0) sc.same_row.push_back(t);
+        if (o.dj == 0) plan.same_row.push_back(t);
       } else if (t.partner_row < j0) {
         t.kind = Kind::CrossCompute;
         t.length = geo_.length(t.f, t.partner_row) - o.di;
@@ -293,12 +302,12 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
       }
     }
-    sc.runs.clear();
+    plan.runs.clear();
     for (int p = 0; p < K; ++p) {
-      const Kind kind = sc.terms[p].kind;
+      const Kind kind = plan.terms[p].kind;
       if (kind == Kind::Skip) continue;
-      if (!sc.runs.empty() && sc.runs.back().kind == kind && sc.runs.back().end == p) ++sc.runs.back().end;
-      else sc.runs.push_back({kind, p, p + 1});
+      if (!plan.runs.empty() && plan.runs.back().kind == kind && plan.runs.back().end == p) ++plan.runs.back().end;
+      else plan.runs.push_back({kind, p, p + 1});
     }
   }
 
@@ -408,11 +417,11 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   // Same-row bonds (dj = 0) of pack `block` are evaluated one pack ahead of the sums: the pack
   // before needs the terms of the bonds its nodes' left neighbours own, which lie in this pack.
   template <class Effect, bool BreakFirst, bool Interior>
-  BRITTLE_ALWAYS_INLINE void same_row_ahead(Scratch& sc, int j, int j1, int block, const S* ux, const S* uy,
-                                            const PackConstants& k) {
+  BRITTLE_ALWAYS_INLINE void same_row_ahead(Scratch& sc, const RowPlan& plan, int j, int j1, int block, const S* ux,
+                                            const S* uy, const PackConstants& k) {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
-    for (const RowTerm& t : sc.same_row) {
+    for (const RowTerm& t : plan.same_row) {
       const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[t.word], k);
       P::store(t.wx + np.i0, b.fx);
       P::store(t.wx + geo_.pitch + np.i0, b.fy);
@@ -423,15 +432,15 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
   // One pack of row j: every node's force sum in its family order, then a = F / rho.
   template <class Effect, bool BreakFirst, bool Interior>
-  BRITTLE_ALWAYS_INLINE void sum_pack(Scratch& sc, int j, int j1, int block, const S* ux, const S* uy, const S* by,
-                                      S* ax, S* ay, const PackConstants& k) {
+  BRITTLE_ALWAYS_INLINE void sum_pack(Scratch& sc, const RowPlan& plan, int j, int j1, int block, const S* ux,
+                                      const S* uy, const S* by, S* ax, S* ay, const PackConstants& k) {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     Sum sx, sy;
-    for (const Run& run : sc.runs) {
-      const RowTerm* t = sc.terms.data() + run.begin;
-      const RowTerm* const end = sc.terms.data() + run.end;
+    for (const Run& run : plan.runs) {
+      const RowTerm* t = plan.terms.data() + run.begin;
+      const RowTerm* const end = plan.terms.data() + run.end;
       switch (run.kind) {
         case Kind::Skip: break;
         case Kind::OwnLoad:
@@ -481,17 +490,22 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   template <class Effect, bool BreakFirst>
   void run_band(Scratch& sc, int j0, int j1, const S* ux, const S* uy, const S* by, S* ax, S* ay) {
     const PackConstants k = pack_constants();
+    if (sc.plans_j0 != j0 || sc.plans_j1 != j1 || sc.plans_ux != ux || sc.plans_uy != uy || sc.plans_ring != sc.ring.data()) {
+      sc.plans.resize(j1 - j0);
+      for (int j = j0; j < j1; ++j) plan_row(sc.plans[j - j0], sc, j, j0, ux, uy);
+      sc.plans_j0 = j0, sc.plans_j1 = j1, sc.plans_ux = ux, sc.plans_uy = uy, sc.plans_ring = sc.ring.data();
+    }
     for (int j = j0; j < j1; ++j) {
-      plan_row(sc, j, j0, ux, uy);
-      if (interior_pack(0)) same_row_ahead<Effect, BreakFirst, true>(sc, j, j1, 0, ux, uy, k);
-      else same_row_ahead<Effect, BreakFirst, false>(sc, j, j1, 0, ux, uy, k);
+      const RowPlan& plan = sc.plans[j - j0];
+      if (interior_pack(0)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, 0, ux, uy, k);
+      else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, 0, ux, uy, k);
       for (int block = 0; block < geo_.blocks; ++block) {
         if (block + 1 < geo_.blocks) {
-          if (interior_pack(block + 1)) same_row_ahead<Effect, BreakFirst, true>(sc, j, j1, block + 1, ux, uy, k);
-          else same_row_ahead<Effect, BreakFirst, false>(sc, j, j1, block + 1, ux, uy, k);
+          if (interior_pack(block + 1)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, block + 1, ux, uy, k);
+          else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, block + 1, ux, uy, k);
         }
-        if (interior_pack(block)) sum_pack<Effect, BreakFirst, true>(sc, j, j1, block, ux, uy, by, ax, ay, k);
-        else sum_pack<Effect, BreakFirst, false>(sc, j, j1, block, ux, uy, by, ax, ay, k);
+        if (interior_pack(block)) sum_pack<Effect, BreakFirst, true>(sc, plan, j, j1, block, ux, uy, by, ax, ay, k);
+        else sum_pack<Effect, BreakFirst, false>(sc, plan, j, j1, block, ux, uy, by, ax, ay, k);
       }
     }
   }
@@ -555,6 +569,7 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int j0 = int(std::int64_t(ny) * t / nt), j1 = int(std::int64_t(ny) * (t + 1) / nt);
     Scratch sc;
+    RowPlan plan;
     sc.ring.assign(ring_size(), S(0));
     AlignedVector<S> cross(std::size_t(K) * pitch, S(0));
     std::vector<const S*> source;
@@ -567,11 +582,11 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
       return P::select(P::test_mask(bits, rt.bit), e, P::zero());
     };
     for (int j = j0; j < j1; ++j) {
-      plan_row(sc, j, j0, ux, uy);
+      plan_row(plan, sc, j, j0, ux, uy);
       for (int block = 0; block < geo_.blocks; ++block) {
         const NodePack np = load_nodes(j, block, ux, uy, false);
         for (int p = 0; p < K; ++p) {
-          const RowTerm& rt = sc.terms[p];
+          const RowTerm& rt = plan.terms[p];
           if (rt.kind == Kind::OwnCompute || rt.kind == Kind::OwnLoad)
             P::store(rt.wx + np.i0, term(np, rt, np.forward[rt.word]));
           else if (rt.kind == Kind::CrossCompute)
@@ -580,7 +595,7 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
       }
       source.clear();
       for (int p = 0; p < K; ++p) {
-        const RowTerm& rt = sc.terms[p];
+        const RowTerm& rt = plan.terms[p];
         switch (rt.kind) {
           case Kind::Skip: break;
           case Kind::OwnCompute:
