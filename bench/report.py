@@ -181,16 +181,22 @@ plot '{csv_path}' every ::1 using 3:5 with linespoints lw 2 pt 7 title '1 thread
 def peer_lines(peer):
     if not peer:
         return ["Not measured yet: run `make bench-peer`."]
-    lines = [f"Case: {peer['case']}; deck `{peer['peer_dir']}`; medians of {peer['reps']} back-to-back pairs.", "",
-             "| cores | LAMMPS loop s | brittle loop s | brittle faster (loop) | LAMMPS wall s | brittle wall s | brittle faster (wall) | LAMMPS ns per partner entry | brittle ns per bond update | peak RSS MB LAMMPS / brittle |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [f"Case: {peer['case']}; deck `{peer['peer_dir']}`; medians of {peer['reps']} back-to-back repetitions "
+             "(LAMMPS, brittle, brittle-lean at 1 core, then at 2). brittle = `fig4a.json` as written (energy "
+             "series every 1 us, mirror probe and crack every 0.5 us, one snapshot); brittle-lean = the same without "
+             "the energy series (the deck prints kinetic energy and damage every 230 steps).", "",
+             "| cores | code | loop s | wall s | LAMMPS / this, loop | LAMMPS / this, wall | ns per entry per step (loop) | peak RSS MB |",
+             "|---:|---|---:|---:|---:|---:|---:|---:|"]
     for cores, m in sorted(peer["by_cores"].items()):
-        l, b = m["lammps"], m["brittle"]
-        ns_l = l["loop_seconds"] * 1e9 / (1840 * l["entries"])
-        ns_b = b["loop_seconds"] * 1e9 / (1840 * b["entries"])
-        lines.append(f"| {cores} | {fmt(l['loop_seconds'], 2)} | {fmt(b['loop_seconds'], 2)} | **{fmt(m['loop_ratio'], 1)}x** | "
-                     f"{fmt(l['wall_seconds'], 2)} | {fmt(b['wall_seconds'], 2)} | {fmt(m['wall_ratio'], 1)}x | {fmt(ns_l, 2)} | "
-                     f"{fmt(ns_b, 3)} | {fmt(l['max_rss_mb'], 0)} / {fmt(b['max_rss_mb'], 0)} |")
+        for code in ("lammps", "brittle", "brittle-lean"):
+            if code not in m:
+                continue
+            r = m[code]
+            ns = r["loop_seconds"] * 1e9 / (1840 * r["entries"])
+            ratio = f"**{fmt(r['loop_ratio'], 1)}x**" if "loop_ratio" in r else ""
+            wall = f"{fmt(r['wall_ratio'], 1)}x" if "wall_ratio" in r else ""
+            lines.append(f"| {cores} | {code} | {fmt(r['loop_seconds'], 2)} | {fmt(r['wall_seconds'], 2)} | {ratio} | {wall} | "
+                         f"{fmt(ns, 3)} | {fmt(r['max_rss_mb'], 0)} |")
     return lines
 
 
@@ -216,7 +222,9 @@ def targets_lines(micro, runs, peer):
             ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8", fmt(speedup, 2), speedup >= 1.8)]
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
-            rows.append((f"faster than LAMMPS PERI, {cores} core(s), loop time", "≥ 20", f"{fmt(m['loop_ratio'], 1)}x", m["loop_ratio"] >= 20))
+            full, lean = m["brittle"]["loop_ratio"], m["brittle-lean"]["loop_ratio"]
+            rows.append((f"faster than LAMMPS PERI, {cores} core(s), loop time (fig4a as written / lean)", "≥ 20",
+                         f"{fmt(full, 1)}x / {fmt(lean, 1)}x", min(full, lean) >= 20))
     lines = ["| target | wanted | measured | met |", "|---|---|---|---|"]
     for name, want, got, ok in rows:
         lines.append(f"| {name} | {want} | {got} | {'yes' if ok else '**no**'} |")
@@ -297,7 +305,7 @@ def main():
     md += runs_lines(runs)
     sl, png = scaling(scal, out_dir)
     md += ["", "## Cost per step against grid size", "",
-           "Fig. 4a's plate at 203x82, 404x162, 803x322 and 1603x642 (same aspect), 400 steps, no energy series. "
+           "Fig. 4a's plate at 203x82, 404x162, 803x322 and 1603x642 (same aspect), 400 steps of 12.5 ns (the finest grid's stability bound is 17 ns), no energy series. "
            "Peak RSS from `/usr/bin/time -v` (the larger of the 1- and 2-thread runs).", ""]
     md += sl
     if png:

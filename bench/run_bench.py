@@ -25,7 +25,10 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIG4A = os.path.join(REPO, "studies", "scenes", "fig4a.json")
 # The benchmark's grids (BENCHMARK.md) and one finer, all with the 0.1 x 0.04 m aspect.
 GRIDS = [(203, 82), (404, 162), (803, 322), (1603, 642)]
-SCALING_END_TIME = 1e-5  # 400 steps: long enough to time, the crack has started (5-9 us)
+# 400 steps of 12.5 ns (half the benchmark's dt: the 1603-wide grid's stability bound is 17 ns;
+# a step costs the same whatever dt is): long enough to time, loads everywhere, the first breaks.
+SCALING_TIME_STEP = 1.25e-8
+SCALING_END_TIME = 400 * SCALING_TIME_STEP
 
 
 def timed_run(brittle, overrides, threads, workdir):
@@ -74,7 +77,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(REPO, "build"))
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results"))
-    ap.add_argument("--reps", type=int, default=3, help="repetitions of every timing (medians reported)")
+    ap.add_argument("--reps", type=int, default=5, help="repetitions of every timing (medians reported)")
     ap.add_argument("--skip-micro", action="store_true")
     ap.add_argument("--skip-runs", action="store_true")
     ap.add_argument("--skip-scaling", action="store_true")
@@ -90,7 +93,10 @@ def main():
     loads = {"start": os.getloadavg()[0]}
     if not args.skip_micro:
         print("micro-benchmarks (one step per configuration) ...", flush=True)
+        # Repetitions randomly interleaved across the benchmarks, so a slow spell of the shared
+        # machine hits many configurations a little rather than one a lot.
         cmd = [bench, "--benchmark_min_time=0.3", f"--benchmark_repetitions={args.reps}",
+               "--benchmark_enable_random_interleaving=true",
                "--benchmark_report_aggregates_only=true", "--benchmark_out_format=json",
                "--benchmark_out=" + os.path.join(args.out, "micro.json")]
         if args.micro_filter:
@@ -124,7 +130,8 @@ def main():
             for rep in range(args.reps):
                 for nx, ny in GRIDS:
                     for threads in (1, 2):
-                        overrides = [("grid.nx", nx), ("grid.ny", ny), ("time.end", SCALING_END_TIME),
+                        overrides = [("grid.nx", nx), ("grid.ny", ny), ("numerics.time_step", SCALING_TIME_STEP),
+                                     ("time.end", SCALING_END_TIME),
                                      ("outputs.energies.every", 0), ("outputs.snapshots", "[]")]
                         load = os.getloadavg()[0]
                         with tempfile.TemporaryDirectory() as tmp:
