@@ -43,8 +43,10 @@ template <class S> struct Pack {
   static M greater(const V& a, const V& b) { return a > b; }
   static M greater_equal(const V& a, const V& b) { return a >= b; }
   static M equal(const V& a, const V& b) { return a == b; }
-  // The operand of larger magnitude (either one when the magnitudes are equal).
+  // The operand of larger magnitude (either one when the magnitudes are equal), and given one of
+  // the two operands, the other one.
   static V larger_magnitude(const V& a, const V& b) { return abs(a) >= abs(b) ? a : b; }
+  static V other_of(const V& a, const V& b, const V& one) { return one == a ? b : a; }
   static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
@@ -94,6 +96,12 @@ template <> struct Pack<double> {
   // VRANGEPD, "max absolute value" with the chosen operand's own sign (imm 0b0111): an exact
   // selection, no arithmetic.
   static V larger_magnitude(V a, V b) { return _mm512_range_pd(a, b, 7); }
+  // `one` is a or b bit for bit (larger_magnitude returns an operand unchanged), so a ^ b ^ one is
+  // the other one: a single VPTERNLOGQ (truth table 0x96, three-way exclusive or).
+  static V other_of(V a, V b, V one) {
+    return _mm512_castsi512_pd(_mm512_ternarylogic_epi64(_mm512_castpd_si512(a), _mm512_castpd_si512(b),
+                                                         _mm512_castpd_si512(one), 0x96));
+  }
   static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -134,6 +142,10 @@ template <> struct Pack<float> {
   static M greater_equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
   static M equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
   static V larger_magnitude(V a, V b) { return _mm512_range_ps(a, b, 7); }  // see Pack<double>
+  static V other_of(V a, V b, V one) {  // see Pack<double>
+    return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(_mm512_castps_si512(a), _mm512_castps_si512(b),
+                                                         _mm512_castps_si512(one), 0x96));
+  }
   static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -167,17 +179,16 @@ template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
   V sum = P::zero();
   V comp = P::zero();
   // KahanSum::add is comp += |sum| >= |x| ? (sum - t) + x : (x - t) + sum, i.e. (big - t) + small
-  // with big the operand of larger magnitude (sum on a tie). Here big = larger_magnitude(sum, x)
-  // and small = the other one (x if big == sum, else sum), in fewer instructions. On a tie the
-  // choice may differ from KahanSum's, but the increment does not: if x == sum, small = x as
-  // there and big has sum's value (the increment can differ only in the sign of a zero); if
-  // x == -sum != 0, t = +0 and both choices give big + small = +0. A zero's sign is invisible in
-  // comp + (+-0), because comp starts at +0 and so is never -0. (Only NaN payloads may differ,
-  // in a run that is stopped as non-finite anyway.) A test compares every lane with KahanSum.
+  // with big the operand of larger magnitude (sum on a tie) and small the other. Here
+  // big = larger_magnitude(sum, x) and small = other_of(sum, x, big), in fewer instructions. On a
+  // tie |sum| == |x| the choice may differ from KahanSum's, but not the increment: if x and sum
+  // are the same bits, so are both choices; if x == sum == +-0 with opposite signs, or
+  // x == -sum != 0, then t = +0 and both choices give +0. (Only NaN payloads may differ, in a run
+  // that is stopped as non-finite anyway.) A test compares every lane with KahanSum, ties included.
   void add(const V& x) {
     const V t = sum + x;
     const V big = P::larger_magnitude(sum, x);
-    const V small = P::select(P::equal(big, sum), x, sum);
+    const V small = P::other_of(sum, x, big);
     comp = comp + ((big - t) + small);
     sum = t;
   }
