@@ -145,7 +145,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
   void damage(std::vector<S>& out) const override {
     out.resize(nodes_);
-    for (std::int64_t n = 0; n < nodes_; ++n) out[n] = node_damage(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t n = 0; n < nodes_; ++n) out[n] = node_damage(n);  // each node on its own: no reduction
   }
 
   std::int64_t bond_entries() const override { return entries_; }
@@ -552,6 +553,13 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   std::vector<S> node_critical_;  // per node, damage-dependent model only
   std::vector<Scratch> scratch_;  // per thread
   std::vector<BreakEvent> events_;
+  struct EnergyScratch {
+    Scratch sc;
+    RowPlan plan;
+    AlignedVector<S> cross;  // per position, terms of crossing bonds
+    std::vector<const S*> source;
+  };
+  mutable std::vector<EnergyScratch> energy_scratch_;  // per thread, for energy_density (const)
 };
 
 // W_i = 1/2 sum_j Wide(c s^2 |xi| / 2 V) over the intact entries in i's family order, as the
@@ -564,15 +572,20 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
   const int K = geo_.slots, nx = geo_.nx, ny = geo_.ny, pitch = geo_.pitch;
   out.assign(nodes_, Wd(0));
   const int threads = std::max(1, std::min(omp_get_max_threads(), ny));
+  if (int(energy_scratch_.size()) < threads) energy_scratch_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int j0 = int(std::int64_t(ny) * t / nt), j1 = int(std::int64_t(ny) * (t + 1) / nt);
-    Scratch sc;
-    RowPlan plan;
-    sc.ring.assign(ring_size(), S(0));
-    AlignedVector<S> cross(std::size_t(K) * pitch, S(0));
-    std::vector<const S*> source;
+    // Buffers kept from call to call (every row region is rewritten before it is read; the
+    // padding stays zero), so that an energy sample does not pay for fresh pages.
+    EnergyScratch& es = energy_scratch_[t];
+    Scratch& sc = es.sc;
+    RowPlan& plan = es.plan;
+    if (sc.ring.size() != ring_size()) sc.ring.assign(ring_size(), S(0));
+    AlignedVector<S>& cross = es.cross;
+    if (cross.size() != std::size_t(K) * pitch) cross.assign(std::size_t(K) * pitch, S(0));
+    std::vector<const S*>& source = es.source;
     const V c_volume = P::broadcast(law_.c_volume), half = P::broadcast(S(0.5));
     auto term = [&](const NodePack& np, const RowTerm& rt, const Words& bits) {
       const Stretch st = stretch(np, rt);
