@@ -6,6 +6,8 @@
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
 # threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).
+#   make bench       benchmarks of the bond loop and whole runs -> reports/performance.md
+#   make bench-peer  the same case in LAMMPS PERI and brittle, alternating -> the speed ratio
 BUILD   ?= build
 JOBS    ?= $(shell nproc)
 BRITTLE := $(BUILD)/bin/brittle
@@ -17,7 +19,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test reproduce quick report-html clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test reproduce quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -61,6 +63,20 @@ report-html:
 	done
 	cp scripts/report-style.css $(REPORTS)-html/style.css
 	@echo "open $(REPORTS)-html/index.html"
+
+# Benchmarks: never part of `make test`. Results in bench/results/, the report from them.
+bench: build
+	@scripts/install-deps.sh core bench
+	cmake -S . -B $(BUILD) > /dev/null  # finds Google Benchmark if it was just installed
+	cmake --build $(BUILD) --target bench_programs -j $(JOBS)
+	python3 bench/run_bench.py --build $(BUILD)
+	python3 bench/report.py
+
+# The LAMMPS deck is not part of this repository: PEER_DIR (default ../shared/peers/lammps).
+bench-peer: build
+	@scripts/install-deps.sh core peer
+	python3 bench/peer.py --build $(BUILD)
+	python3 bench/report.py
 
 clean:
 	rm -rf $(BUILD)
