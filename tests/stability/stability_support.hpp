@@ -27,28 +27,46 @@ struct EnergyAudit {
   double max_correction = 0;   // max over the samples t > 0 of (h^2/8) sum m |a|^2
   double scale = 0;            // max |work of the loads|
   double final_broken = 0;
+  double worst_shadow_drift = 0;  // max |(E - C)(t) - (E - C)(0)|, C(t) = (h^2/8) sum m|a|^2
+  double worst_shadow_excess = 0; // the same against its own bound: <= 0 when it holds
   bool finite = true;
 };
 
-// Steps `steps` times, sampling every `every` steps. bound(t) = C(0) + max_{s<=t} C(s), C = (h^2/8) sum m|a|^2
-// (truncation, all types) + kappa * broken(t) (bond removal: see test_energy.cpp) + roundoff.
-// The shadow energy E - C is conserved, so E(t) - E(0) = C(t) - C(0), bounded by C(0) + C(t):
-// under a sudden traction C(0) (the whole load on the edge rows) is often the largest term.
+// Steps `steps` times, sampling every `every` steps, and checks |E(t) - E(0)| (E = kinetic +
+// elastic + broken - work) against
+//   bound(t) = C(0) + max_{s<=t} C(s)                 truncation, C = (h^2/8) sum m|a|^2
+//            + 10 (sigma / E) max(C)                   nonlinearity
+//            + kappa * broken(t)                       bond removal (see test_energy.cpp)
+//            + roundoff_factor eps sqrt(k) scale       round-off, independent signs.
+// Truncation: for a linear system Velocity-Verlet conserves the shadow energy E - C exactly, so
+// E(t) - E(0) = C(t) - C(0), at most C(0) + C(t); under a sudden traction C(0) (the whole load
+// on the edge rows) is the largest term. Nonlinearity: the PMB force is linear in the stretch
+// but not in the displacement (it acts along the deformed bond); the departure is of the size
+// of the strain, sigma / E (1.8e-4 at 12 MPa), so the shadow energy drifts by that fraction of
+// C at most (10x margin). The shadow drift itself is recorded and checked against the last two
+// terms, a bound 10^3 times tighter than the one on E.
 template <class S, class Acc>
 EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double kappa, double roundoff_factor) {
   EnergyAudit a;
   const double eps = double(std::numeric_limits<S>::epsilon());
+  const double strain = engine.scene().loading.traction / engine.scene().material.youngs_modulus;
   const double initial_correction = verlet_correction(engine);
   for (int k = 1; k <= steps; ++k) {
     engine.step();
     if (k % every && k != steps) continue;
     const EnergySample e = sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
     a.finite = a.finite && std::isfinite(e.balance) && std::isfinite(e.kinetic);
-    a.max_correction = std::max(a.max_correction, verlet_correction(engine));
+    const double correction = verlet_correction(engine);
+    a.max_correction = std::max(a.max_correction, correction);
     a.scale = std::max({a.scale, std::abs(e.external_work), e.kinetic + e.elastic});
-    const double bound = initial_correction + a.max_correction + kappa * e.broken + roundoff_factor * eps * std::sqrt(double(k)) * a.scale;
+    const double nonlinear = 10 * strain * std::max(initial_correction, a.max_correction);
+    const double removal_and_roundoff = kappa * e.broken + roundoff_factor * eps * std::sqrt(double(k)) * a.scale;
+    const double bound = initial_correction + a.max_correction + nonlinear + removal_and_roundoff;
     a.worst_balance = std::max(a.worst_balance, std::abs(e.balance));
     a.worst_excess = std::max(a.worst_excess, std::abs(e.balance) - bound);
+    const double shadow_drift = std::abs(e.balance - correction + initial_correction);
+    a.worst_shadow_drift = std::max(a.worst_shadow_drift, shadow_drift);
+    a.worst_shadow_excess = std::max(a.worst_shadow_excess, shadow_drift - (nonlinear + removal_and_roundoff));
     a.final_broken = e.broken;
   }
   return a;
