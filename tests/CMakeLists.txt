@@ -18,10 +18,11 @@ gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60
 # libFuzzer drivers (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DBRITTLE_FUZZ=ON; `make fuzz`.
 if(BRITTLE_FUZZ)
   add_custom_target(fuzz_targets)
-  foreach(target scene checkpoint)
+  foreach(target scene checkpoint study)
     add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
     target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(fuzz_${target} PRIVATE BRITTLE_FUZZ_TARGET="${target}")
+    target_compile_definitions(fuzz_${target} PRIVATE BRITTLE_FUZZ_TARGET="${target}"
+      BRITTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_libraries(fuzz_${target} PRIVATE brittle_engine)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     add_dependencies(fuzz_targets fuzz_${target})

@@ -67,9 +67,19 @@ Derived derive(const Scene& scene) {
   d.precrack_bonds /= 2;  // seen from both ends
   d.steps = step_of(scene.time.end, scene.numerics.time_step);
   const std::int64_t s = scalar_bytes(scene.numerics.scalar);
-  // Per node: u, v, a (2 each), coordinates, body force, damage; per family entry the reference
-  // kernel keeps partner index, xi, |xi| and a state byte.
-  d.memory_bytes = d.nodes * (10 * s + 16) + d.bonds * (4 + 3 * s + 1);
+  // Per node: u, v, a (2 each), coordinates, body force, damage. The reference kernel keeps per
+  // family entry a partner index, xi, |xi| and a state byte; the fast kernel per node and end
+  // one 32-bit word of bond bits per 32 forward slots (and a copy of the initial ones), two
+  // counters, the broken-bond energy and s_crit, plus per thread (assume 2) ring buffers of
+  // about 2 rows per forward slot, two components, of a padded row.
+  const std::int64_t node_state = d.nodes * (10 * s + 16);
+  if (scene.numerics.kernel == KernelKind::Reference) {
+    d.memory_bytes = node_state + d.bonds * (4 + 3 * s + 1);
+  } else {
+    const std::int64_t forward_slots = d.stencil_size / 2, words = (forward_slots + 31) / 32;
+    const std::int64_t ring = forward_slots * 2 * 2 * (nx + 32) * s;
+    d.memory_bytes = node_state + d.nodes * (16 * words + 8 + 2 * s) + 2 * ring;
+  }
   return d;
 }
 

@@ -31,6 +31,8 @@ json read_json(const std::string& path, const std::string& key) {
     size_t line = 1;
     for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) line += text[i] == '\n';
     throw InputError(key, "malformed JSON in '" + path + "' near line " + std::to_string(line) + ": " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e999); found by the study fuzzer
+    throw InputError(key, "invalid JSON in '" + path + "': " + e.what());
   }
 }
 

@@ -4,12 +4,14 @@
 #include "io/checkpoint.hpp"
 #include "scene/derived.hpp"
 #include "scene/scene.hpp"
+#include "study/study_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -78,9 +80,35 @@ int checkpoint_target(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
+int study_target(const std::uint8_t* data, std::size_t size) {
+  namespace fs = std::filesystem;
+  // A private copy of the repository's layout: TMP/studies/fuzz.json beside links to the real
+  // studies/scenes and reference/, so the study's relative paths resolve as in studies/.
+  static const fs::path study_path = [] {
+    char name[] = "/tmp/brittle-fuzz-study-XXXXXX";
+    const fs::path root = mkdtemp(name) ? fs::path(name) : fs::temp_directory_path() / "brittle-fuzz-study";
+    const fs::path source(BRITTLE_SOURCE_DIR);
+    std::error_code ignored;
+    fs::create_directories(root / "studies", ignored);
+    fs::create_directory_symlink(source / "studies" / "scenes", root / "studies" / "scenes", ignored);
+    fs::create_directory_symlink(source / "reference", root / "reference", ignored);
+    return root / "studies" / "fuzz.json";
+  }();
+  {
+    std::ofstream out(study_path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  }
+  try {
+    (void)load_study(study_path.string(), {});
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
 Target target_by_name(const std::string& name) {
   if (name == "scene") return scene_target;
   if (name == "checkpoint") return checkpoint_target;
+  if (name == "study") return study_target;
   return nullptr;
 }
 

@@ -18,6 +18,10 @@ int scene_target(const std::uint8_t* data, std::size_t size);
 int checkpoint_target(const std::uint8_t* data, std::size_t size);
 extern const char* const kCheckpointScene;
 
+// A study file, placed in a directory laid out like studies/ (its scenes and the paper file
+// resolve to the repository's own). Loading validates it completely, as `brittle study` does.
+int study_target(const std::uint8_t* data, std::size_t size);
+
 // Names of the targets, for the replay test and the libFuzzer drivers.
 using Target = int (*)(const std::uint8_t*, std::size_t);
 Target target_by_name(const std::string& name);

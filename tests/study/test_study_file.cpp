@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace brittle {
 namespace {
@@ -78,6 +79,19 @@ TEST(StudyFile, DuplicateRunNamesAreRefused) {
   f.study["runs"][1]["name"] = "a";
   const std::string e = f.error();
   EXPECT_NE(e.find("runs[1].name: duplicate run name 'a' (also runs[0].name)"), std::string::npos) << e;
+}
+
+// Found by the study fuzzer: a number too large for a double parses as an out_of_range
+// exception, not a parse error, and escaped as an internal error.
+TEST(StudyFile, NumberTooLargeForADoubleIsAnInputError) {
+  Fixture f;
+  std::ofstream(f.dir.file("study.json")) << R"({"name": "tiny", "order": 1e999, "runs": []})";
+  try {
+    load_study(f.dir.file("study.json"), {});
+    FAIL() << "a study with 1e999 loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("number overflow"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StudyFile, MissingSceneNamesTheKey) {
