@@ -17,7 +17,17 @@ struct MirrorSample {
   double uy_a = 0, uy_b = 0;  // for plotting; the measures below come from the full values
   double divergence = 0;      // |d_y(a) + d_y(b)| / |d_y(a)|; NaN while d_y(a) = 0
   double whole_field = 0;     // max over pairs of |u_y(a)+u_y(b)|, |u_x(a)-u_x(b)|, over max |u|
+  bool damage_mirrored = true;  // D(i, j) == D(i, ny-1-j) exactly for every node
 };
+
+// Whether the damage field is mirror-symmetric about the crack line, bit for bit. Damage is a
+// ratio of bond counts, so mirror nodes with the same intact bonds have the same bits: any
+// difference means a bond broke on one side and not on the other.
+template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage) {
+  for (int n = 0; n < g.nodes(); ++n)
+    if (g.below_crack_line(n) && !(damage[n] == damage[g.mirror(n)])) return false;
+  return true;
+}
 
 template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
   using W = Wide<S>;
@@ -42,8 +52,10 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
   return largest == W(0) ? 0.0 : to_double(W(worst / largest));
 }
 
-template <class S> MirrorSample sample_mirror(double time, int a, int b, const GridShape& g, const State<S>& st) {
+template <class S>
+MirrorSample sample_mirror(double time, int a, int b, const GridShape& g, const State<S>& st, const std::vector<S>& damage) {
   MirrorSample out;
+  out.damage_mirrored = damage_is_mirrored(g, damage);
   out.time = time;
   out.uy_a = to_double(st.uy[a]);
   out.uy_b = to_double(st.uy[b]);

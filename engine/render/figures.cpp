@@ -101,4 +101,17 @@ void draw_curves(const std::string& directory, const std::string& output, const 
   run_gnuplot(gp.str(), directory, output);
 }
 
+void draw_scatter(const std::string& directory, const std::string& output, const ScatterPanel& p) {
+  std::ostringstream gp;
+  preamble(gp, 1100, 760);
+  gp << "set grid lc rgb '#dddddd'\nset tics out nomirror\nset key off\nset offsets graph 0.05, graph 0.25, graph 0.08, graph 0.08\n"
+     << "set title " << gp_quote(p.title) << "\n"
+     << "set xlabel " << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n"
+     << (p.log_x ? "set logscale x\nset format x '1e%T'\n" : "set format x '%g'\n")
+     << (p.log_y ? "set logscale y\nset format y '%g'\n" : "set format y '%g'\n")
+     << "plot " << gp_quote(p.data) << " using 2:3 skip 1 with points pt 7 ps 1.4 lc rgb '#0072B2', \\\n     "
+     << gp_quote(p.data) << " using 2:3:1 skip 1 with labels left offset 0.8,0.3 font 'DejaVu Sans,8' tc rgb '#333333'\n";
+  run_gnuplot(gp.str(), directory, output);
+}
+
 }  // namespace brittle

@@ -43,4 +43,13 @@ struct CurvePanel {
 void draw_curves(const std::string& directory, const std::string& output, const std::vector<CurvePanel>& panels,
                  int columns);
 
+// One labelled point per row of a CSV file with columns run,x,y (a header row first).
+struct ScatterPanel {
+  std::string title, xlabel, ylabel;
+  bool log_x = false, log_y = false;
+  std::string data;             // CSV file, relative to the figure's directory
+};
+
+void draw_scatter(const std::string& directory, const std::string& output, const ScatterPanel& panel);
+
 }  // namespace brittle

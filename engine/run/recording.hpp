@@ -63,7 +63,10 @@ template <class S, class Acc> class Recorder {
     const double t = double(step) * scene_.numerics.time_step;
     const GridShape& g = engine_.grid().shape;
     const auto& st = engine_.state();
-    if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st));
+    if (schedule_.mirror(step)) {
+      engine_.kernel().damage(damage_);  // per node, no reduction: cheap beside a step
+      rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage_));
+    }
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel()));
     if (schedule_.crack(step)) {

@@ -53,6 +53,8 @@ nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, c
   s["scene"] = loaded.resolved;
   s["provenance"] = build_provenance();
   s["mirror_pair"] = mirror_json(rec.series, g, recorder.probe_a(), recorder.probe_b());
+  const auto first = mirror_damage_first_difference(rec.series);
+  s["mirror_damage_first_difference"] = first ? nlohmann::json(*first) : nlohmann::json(nullptr);
   if (scene.has_fracture()) s["crack"] = crack_json(rec.series, scene.outputs.crack, 2 * derived.delta);
   if (recorder.schedule().energy_every) s["energies"] = energies_json(rec.series);
   return s;

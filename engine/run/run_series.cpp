@@ -29,7 +29,9 @@ nlohmann::json mirror_json(const RunSeries& series, const GridShape& g, int a, i
   j["node_b"] = {{"index", b}, {"x", g.sym_x(g.column(b))}, {"y", g.sym_y(g.row(b))}};
   j["definition"] = "|d_y(a) + d_y(b)| / |d_y(a)|, computed in the run's scalar type or wider";
   std::vector<double> times, divergence, whole, uy_a, uy_b;
+  std::vector<bool> damage_mirrored;
   for (const auto& s : series.mirror) {
+    damage_mirrored.push_back(s.damage_mirrored);
     times.push_back(s.time);
     divergence.push_back(s.divergence);
     whole.push_back(s.whole_field);
@@ -41,7 +43,14 @@ nlohmann::json mirror_json(const RunSeries& series, const GridShape& g, int a, i
   j["whole_field"] = whole;
   j["uy_a"] = uy_a;
   j["uy_b"] = uy_b;
+  j["damage_mirrored"] = damage_mirrored;
   return j;
+}
+
+std::optional<double> mirror_damage_first_difference(const RunSeries& series) {
+  for (const auto& s : series.mirror)
+    if (!s.damage_mirrored) return s.time;
+  return std::nullopt;
 }
 
 nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& options, double radius) {
@@ -134,6 +143,9 @@ void write_series(H5File& file, const RunSeries& series) {
   put("/series/mirror_pair/uy_b", column(series.mirror, &MirrorSample::uy_b));
   put("/series/mirror_pair/divergence", column(series.mirror, &MirrorSample::divergence));
   put("/series/mirror_pair/whole_field", column(series.mirror, &MirrorSample::whole_field));
+  std::vector<double> mirrored;
+  for (const auto& m : series.mirror) mirrored.push_back(m.damage_mirrored ? 1.0 : 0.0);
+  put("/series/mirror_pair/damage_mirrored", mirrored);
   put("/series/energies/time", column(series.energies, &EnergySample::time));
   put("/series/energies/kinetic", column(series.energies, &EnergySample::kinetic));
   put("/series/energies/elastic", column(series.energies, &EnergySample::elastic));
@@ -176,7 +188,7 @@ std::vector<CrackBranchPoint> points_from(const nlohmann::json& j) {
 
 nlohmann::json series_to_json(const RunSeries& series) {
   nlohmann::json mirror = nlohmann::json::array(), energies = nlohmann::json::array(), crack = nlohmann::json::array();
-  for (const auto& m : series.mirror) mirror.push_back({m.time, m.uy_a, m.uy_b, m.divergence, m.whole_field});
+  for (const auto& m : series.mirror) mirror.push_back({m.time, m.uy_a, m.uy_b, m.divergence, m.whole_field, m.damage_mirrored});
   for (const auto& e : series.energies)
     energies.push_back({e.time, e.kinetic, e.elastic, e.external_work, e.broken, e.balance});
   for (const auto& c : series.crack)
@@ -195,7 +207,7 @@ RunSeries series_from_json(const nlohmann::json& j) {
   // NaN divergences are stored as null by the JSON writer.
   auto number = [](const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
   for (const auto& m : j.at("mirror"))
-    s.mirror.push_back({number(m.at(0)), number(m.at(1)), number(m.at(2)), number(m.at(3)), number(m.at(4))});
+    s.mirror.push_back({number(m.at(0)), number(m.at(1)), number(m.at(2)), number(m.at(3)), number(m.at(4)), m.at(5).get<bool>()});
   for (const auto& e : j.at("energies"))
     s.energies.push_back({number(e.at(0)), number(e.at(1)), number(e.at(2)), number(e.at(3)), number(e.at(4)), number(e.at(5))});
   for (const auto& c : j.at("crack")) {

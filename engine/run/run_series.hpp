@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace brittle {
@@ -25,6 +26,8 @@ struct RunSeries {
 };
 
 nlohmann::json mirror_json(const RunSeries& series, const GridShape& grid, int probe_a, int probe_b);
+// The first mirror-pair sample at which the damage fields of mirror nodes differ; none if never.
+std::optional<double> mirror_damage_first_difference(const RunSeries& series);
 // `persistence_radius`: a branch point counts from the first sample after which one lies
 // within this distance of it at every later sample.
 nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& options, double persistence_radius);

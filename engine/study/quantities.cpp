@@ -1,6 +1,7 @@
 #include "study/quantities.hpp"
 
 #include "core/errors.hpp"
+#include "study/reference_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +62,21 @@ std::vector<QuantityInfo> build() {
       {"energy_balance_error", "energy balance error", "", 1, T::None, false,
        "max |kinetic + elastic + broken - external work| over max |external work|"},
       {"wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
+      {"ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
+       "stepping time over (steps x bond entries): the cost of one bond's force, both ends counted"},
+      {"reference_error", "error vs float128", "", 1, T::Required, false,
+       "||u - u_ref||_2 / ||u_ref||_2 of the displacement snapshot against the run's reference (float128, same grid, "
+       "order and frame), both read in their own type and compared in float128; n/a for the reference itself"},
+      {"max_divergence", "max pair divergence", "", 1, T::None, false,
+       "largest mirror-pair divergence over every sample of the run (samples with d_y(a) = 0 skipped)"},
+      {"max_whole_field", "max whole-field divergence", "", 1, T::None, false,
+       "largest whole-field mirror divergence over every sample of the run; 0 = mirrored to the bit throughout"},
+      {"mirror_samples", "mirror samples", "", 1, T::None, false, "number of mirror-pair samples (every outputs.mirror_pair.every)"},
+      {"exact_mirror_samples", "exactly mirrored samples", "", 1, T::None, false,
+       "samples with whole-field divergence exactly 0: every mirror pair's displacement mirrored to the bit"},
+      {"mirror_damage_first_difference", "damage first asymmetric", "µs", 1e6, T::None, false,
+       "first mirror-pair sample at which D(i, j) != D(i, ny-1-j) for some node, exactly; never = mirrored at every sample",
+       "never"},
   };
 }
 
@@ -216,6 +232,23 @@ Value series_value(const RunOutputs& run, const char* section, const char* colum
   return number_or_null(values[*k]);
 }
 
+// Statistics over the whole mirror-pair series (JSON null: a divergence with d_y(a) = 0).
+Value mirror_series_statistic(const RunOutputs& run, const std::string& name) {
+  const auto& s = run.summary();
+  if (!s.contains("mirror_pair") || !s.at("mirror_pair").contains("times")) return std::nullopt;
+  const auto& m = s.at("mirror_pair");
+  if (name == "mirror_samples") return double(m.at("times").size());
+  if (name == "exact_mirror_samples") {
+    double count = 0;
+    for (const auto& v : m.at("whole_field")) count += v.is_number() && v.get<double>() == 0.0;
+    return count;
+  }
+  Value worst;
+  for (const auto& v : m.at(name == "max_divergence" ? "divergence" : "whole_field"))
+    if (v.is_number() && (!worst || v.get<double>() > *worst)) worst = v.get<double>();
+  return worst;
+}
+
 }  // namespace
 
 const std::vector<QuantityInfo>& quantities() {
@@ -256,7 +289,15 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
     if (!c || c->at("tip_path_lengths").empty()) return 0.0;
     return c->at("tip_path_lengths")[0].get<double>();
   }
-  if (!c && name != "energy_balance_error" && name != "wall_seconds") return std::nullopt;
+  if (name == "reference_error") {
+    if (!run.reference() || !run.snapshot_index(*time) || !run.reference()->snapshot_index(*time)) return std::nullopt;
+    return reference_error(run, *run.reference(), *time);
+  }
+  if (name == "max_divergence" || name == "max_whole_field" || name == "mirror_samples" || name == "exact_mirror_samples")
+    return mirror_series_statistic(run, name);
+  if (!c && name != "energy_balance_error" && name != "wall_seconds" && name != "ns_per_bond_update" &&
+      name != "mirror_damage_first_difference")
+    return std::nullopt;
   if (name == "side_branches") return double(c->at("branch_points").size());
   if (name == "attempts") return double(c->at("attempts").size());
   if (name == "mirror_symmetry") return c->contains("mirror_symmetry") ? number_or_null(c->at("mirror_symmetry")) : Value(1.0);
@@ -305,6 +346,9 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
   if (name == "energy_balance_error")
     return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
   if (name == "wall_seconds") return number_or_null(s.at("wall_seconds"));
+  if (name == "ns_per_bond_update") return number_or_null(s.at("ns_per_bond_update"));
+  if (name == "mirror_damage_first_difference")
+    return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
   throw std::logic_error("quantity " + name + " is listed but not measured");
 }
 
@@ -318,7 +362,7 @@ std::string display_number(double v) {
 }
 
 std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit) {
-  if (!value || !std::isfinite(*value)) return "n/a";
+  if (!value || !std::isfinite(*value)) return q.missing;
   const std::string number = display_number(*value * q.display_scale);
   return q.unit.empty() || !with_unit ? number : number + " " + q.unit;
 }

@@ -23,6 +23,7 @@ struct QuantityInfo {
   TimeUse time = TimeUse::None;
   bool from_snapshot = false;  // with a time: needs a damage snapshot at that time
   std::string doc;
+  std::string missing = "n/a";  // how a value the run does not have is shown
 };
 
 const std::vector<QuantityInfo>& quantities();

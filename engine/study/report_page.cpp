@@ -10,6 +10,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -99,20 +100,92 @@ void runs_section(std::ostringstream& md, const Study& s) {
   }
 }
 
+// One quantity at the paper's times on every listed run, beside the paper's number for the
+// run's frame, with ours / paper; then which runs are within the table's factor of the paper at
+// every time, and at the early times only, named from the values (nothing chosen by hand).
+void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable& t, const RunSet& runs) {
+  const QuantityInfo& q = *find_quantity(t.quantity);
+  std::map<std::string, std::vector<double>> paper;
+  for (const auto& [frame, path] : t.paper_by_frame) paper[frame] = paper_numbers(s.paper, path, "paper." + frame);
+  md << "| run | frame |";
+  for (double time : t.times) md << " " << micro(time) << " | ours / paper |";
+  md << " within " << display_number(t.factor) << "x at every time |\n|---|---|";
+  for (size_t k = 0; k < t.times.size(); ++k) md << "---|---|";
+  md << "---|\n";
+  for (const auto& [frame, values] : paper) {
+    md << "| **paper** | " << frame << " |";
+    for (double v : values) md << " " << display_number(v) << " | 1 |";
+    md << " |\n";
+  }
+  std::vector<std::string> all, early, none;
+  std::map<std::string, std::pair<double, double>> spans;  // run: smallest and largest ratio
+  for (const auto& name : t.runs) {
+    const std::string frame = frame_name(s.run(name)->scene.scene.grid.frame);
+    const auto& ref = paper.at(frame);
+    const RunOutputs* run = find_run(runs, name);
+    md << "| `" << name << "` | " << frame << " |";
+    int within = 0, within_early = 0, measured = 0;
+    double lo = INFINITY, hi = 0;
+    for (size_t k = 0; k < t.times.size(); ++k) {
+      const auto v = run ? measure(*run, t.quantity, t.times[k]) : std::nullopt;
+      const bool ok = v && std::isfinite(*v) && ref[k] != 0;
+      const double ratio = ok ? *v / ref[k] : NAN;
+      md << " " << cell(display(q, v, false)) << " | " << (ok ? display_number(ratio) : std::string("n/a")) << " |";
+      if (!ok) continue;
+      ++measured;
+      const bool in = ratio >= 1 / t.factor && ratio <= t.factor;
+      within += in;
+      if (k < 2) within_early += in;
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+    }
+    const bool every = measured == int(t.times.size()) && within == measured;
+    md << " " << (every ? "**yes**" : "no (" + std::to_string(within) + " of " + std::to_string(t.times.size()) + ")") << " |\n";
+    const std::string tag = "`" + name + "`";
+    if (every) all.push_back(tag);
+    else if (within_early == 2) early.push_back(tag);
+    else none.push_back(tag);
+    spans[name] = {lo, hi};
+  }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + v[k];
+    return out.empty() ? std::string("none") : out;
+  };
+  const std::string f = display_number(t.factor);
+  md << "\n*Criterion: ours / paper within [1/" << f << ", " << f << "] at a time.* "
+     << "Within " << f << "x of the paper at all " << t.times.size() << " times: " << list(all) << ". "
+     << "At the first two times (" << micro(t.times.at(0)) << ", " << micro(t.times.at(std::min<size_t>(1, t.times.size() - 1)))
+     << ") but not at all: " << list(early) << ". Not even there: " << list(none) << ".\n";
+}
+
 void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) {
   for (const auto& t : s.tables) {
     if (!t.title.empty()) md << "**" << cell(t.title) << "**\n\n";
-    if (t.kind == "runs") {
+    if (t.kind == "versus_paper") {
+      versus_paper_table(md, s, t, runs);
+    } else if (t.kind == "runs") {
+      const bool ratios = !t.baseline.empty();
       md << "| run |";
-      for (const auto& c : t.quantities) md << " " << cell(heading(*find_quantity(c.quantity), c.time, c.label)) << " |";
+      for (const auto& c : t.quantities) {
+        md << " " << cell(heading(*find_quantity(c.quantity), c.time, c.label)) << " |";
+        if (ratios) md << " / " << cell(t.baseline) << " |";
+      }
       md << "\n|---|";
-      for (size_t k = 0; k < t.quantities.size(); ++k) md << "---|";
+      for (size_t k = 0; k < t.quantities.size() * (ratios ? 2 : 1); ++k) md << "---|";
       md << "\n";
+      const RunOutputs* base = ratios ? find_run(runs, t.baseline) : nullptr;
       for (const auto& name : t.runs) {
         md << "| `" << name << "` |";
         const RunOutputs* run = find_run(runs, name);
-        for (const auto& c : t.quantities)
-          md << " " << cell(run ? display(*find_quantity(c.quantity), measure(*run, c.quantity, c.time), false) : "n/a") << " |";
+        for (const auto& c : t.quantities) {
+          const QuantityInfo& q = *find_quantity(c.quantity);
+          const auto v = run ? measure(*run, c.quantity, c.time) : std::nullopt;
+          md << " " << cell(display(q, v, false)) << " |";
+          if (!ratios) continue;
+          const auto b = base ? measure(*base, c.quantity, c.time) : std::nullopt;
+          md << " " << (v && b && *b != 0 && std::isfinite(*v / *b) ? display_number(*v / *b) : std::string("n/a")) << " |";
+        }
         md << "\n";
       }
     } else {

@@ -35,10 +35,16 @@ class RunOutputs {
   // The crack tracker on the damage snapshot at `time` (computed once, then cached).
   const CrackState& crack_at(double time) const;
 
+  // The run this one is measured against (the study's "reference" key), or null. The study
+  // runner sets it once every run's outputs are loaded.
+  const RunOutputs* reference() const { return reference_; }
+  void set_reference(const RunOutputs* reference) { reference_ = reference; }
+
  private:
   std::string name_, h5_, summary_path_;
   nlohmann::json summary_;
   mutable std::map<double, CrackState> cracks_;
+  const RunOutputs* reference_ = nullptr;
 };
 
 }  // namespace brittle

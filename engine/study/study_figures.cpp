@@ -1,6 +1,7 @@
 #include "study/study_figures.hpp"
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "render/csv_table.hpp"
 #include "render/field_image.hpp"
 #include "render/figures.hpp"
@@ -89,6 +90,67 @@ const json& dig(const json& j, const std::string& dotted) {
   }
 }
 
+struct Picked {
+  std::string run;
+  std::optional<double> value;
+  int ties = 0;
+};
+
+// The run among spec.among with the smallest or largest spec.by; runs without a value are passed over.
+Picked pick_run(const MapPanelSpec& spec, const RunSet& runs) {
+  Picked best;
+  for (const auto& name : spec.among) {
+    const auto v = measure(run_of(runs, name), spec.by, spec.by_time);
+    if (!v || !std::isfinite(*v)) continue;
+    if (best.value && *v == *best.value) {
+      ++best.ties;
+      continue;
+    }
+    if (!best.value || (spec.pick == "min" ? *v < *best.value : *v > *best.value)) best = {name, v, 1};
+  }
+  if (!best.value) throw RunFailure("no run of the 'among' list has a value of " + spec.by + " to pick by");
+  return best;
+}
+
+std::string axis_label(const QuantityColumn& c) {
+  const QuantityInfo& q = *find_quantity(c.quantity);
+  std::string label = c.label.empty() ? q.label : c.label;
+  if (c.time) label += " at " + micro(*c.time);
+  if (!q.unit.empty()) label += " (" + q.unit + ")";
+  return label;
+}
+
+// One point per run, labelled with the run's name; runs without both values (or with a value a
+// log axis cannot show) are listed in the caption instead.
+RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, const RunSet& runs, const std::string& dir) {
+  RenderedFigure out{fig.name, fig.name + ".png", {fig.name + ".csv"}, fig.caption};
+  const QuantityInfo &qx = *find_quantity(fig.x.quantity), &qy = *find_quantity(fig.y.quantity);
+  std::string csv = "run,x,y\n";  // run names are letters, digits, '-', '_', '.': no quoting needed
+  std::vector<std::string> left_out;
+  for (const auto& name : fig.runs) {
+    const RunOutputs& run = run_of(runs, name);
+    const auto x = measure(run, fig.x.quantity, fig.x.time), y = measure(run, fig.y.quantity, fig.y.time);
+    const bool shown = x && y && std::isfinite(*x) && std::isfinite(*y) && (!fig.log_x || *x > 0) && (!fig.log_y || *y > 0);
+    if (!shown) {
+      left_out.push_back(name + " (" + display(qx, x) + ", " + display(qy, y) + ")");
+      continue;
+    }
+    char row[160];
+    std::snprintf(row, sizeof row, "%s,%.9g,%.9g\n", name.c_str(), *x * qx.display_scale, *y * qy.display_scale);
+    csv += row;
+  }
+  write_file_atomically((fs::path(dir) / (fig.name + ".csv")).string(), csv);
+  ScatterPanel panel{fig.title.empty() ? study.title : fig.title, axis_label(fig.x), axis_label(fig.y), fig.log_x, fig.log_y,
+                     fig.name + ".csv"};
+  draw_scatter(dir, out.image, panel);
+  if (!left_out.empty()) {
+    std::string list;
+    for (size_t k = 0; k < left_out.size(); ++k) list += (k ? "; " : "") + left_out[k];
+    out.caption += (out.caption.empty() ? "" : " ") + std::string("Not drawn (no value, or zero on a log axis): ") + list + ".";
+  }
+  return out;
+}
+
 RenderedFigure draw_maps_figure(const Study& study, const StudyFigure& fig, const RunSet& runs, const std::string& dir) {
   RenderedFigure out{fig.name, fig.name + ".png", {}, fig.caption};
   fs::create_directories(fs::path(dir) / "maps");
@@ -96,7 +158,18 @@ RenderedFigure draw_maps_figure(const Study& study, const StudyFigure& fig, cons
   const int columns = fig.columns > 0 ? fig.columns : int(fig.panels.size());
   bool has_energy = false;
   for (size_t k = 0; k < fig.panels.size(); ++k) {
-    const MapPanelSpec& spec = fig.panels[k];
+    MapPanelSpec spec = fig.panels[k];
+    if (!spec.pick.empty()) {
+      const Picked p = pick_run(spec, runs);
+      spec.run = p.run;
+      const QuantityInfo& q = *find_quantity(spec.by);
+      const std::string what = q.label + (spec.by_time ? " at " + micro(*spec.by_time) : "") + " = " + display(q, p.value);
+      spec.label = (spec.label.empty() ? "" : spec.label + " ") + "(" + (spec.pick == "min" ? "least " : "largest ") + what + ")";
+      out.caption += (out.caption.empty() ? "" : " ") + std::string("Panel ") + std::to_string(k + 1) + ": `" + p.run +
+                     "`, the run with the " + (spec.pick == "min" ? "smallest " : "largest ") + what + " among " +
+                     std::to_string(spec.among.size()) + " runs" +
+                     (p.ties > 1 ? " (" + std::to_string(p.ties) + " tie; the first listed is drawn)" : "") + ".";
+    }
     const RunOutputs& run = run_of(runs, spec.run);
     const GridShape g = run.grid();
     const bool energy = spec.field == "energy_density";
@@ -241,6 +314,7 @@ RenderedFigure draw_figure(const Study& study, const StudyFigure& fig, const Run
   if (fig.kind == "maps") return draw_maps_figure(study, fig, runs, dir);
   if (fig.kind == "curves") return draw_curves_figure(study, fig, runs, dir);
   if (fig.kind == "energies") return draw_energies_figure(study, fig, runs, dir);
+  if (fig.kind == "scatter") return draw_scatter_figure(study, fig, runs, dir);
   return draw_function_figure(study, fig, dir);
 }
 

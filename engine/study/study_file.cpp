@@ -122,13 +122,24 @@ class Loader {
       throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
                                 display_number(r.scene.scene.time.end) + "] s, in " + where_);
     if (time && q->from_snapshot) check_snapshot(r, *time, key);
+    if (quantity == "reference_error") {
+      if (r.reference.empty()) {
+        if (r.scene.scene.numerics.scalar == ScalarKind::Float128) return;  // the reference itself: shown as n/a
+        throw InputError(key, "quantity 'reference_error' needs run '" + run + "' to name a \"reference\" run, in " + where_);
+      }
+      for (const StudyRun* x : {&r, &run_named(r.reference, key)}) {
+        check_snapshot(*x, *time, key);
+        if (!x->scene.scene.wants_field(Field::Displacement))
+          throw InputError(key, "run '" + x->name + "' does not write 'displacement' (add it to its outputs.fields), in " + where_);
+      }
+    }
   }
 
   void load_runs(const JsonFields& top) {
     const json& runs = top.array_or_empty("runs");
     for (size_t i = 0; i < runs.size(); ++i) {
       const std::string path = element_path("runs", i);
-      const JsonFields f(runs[i], path, {"name", "scene", "set", "label"}, where_);
+      const JsonFields f(runs[i], path, {"name", "scene", "set", "label", "reference"}, where_);
       StudyRun r;
       r.name = f.text("name");
       check_name(r.name, f.path("name"), where_);
@@ -137,6 +148,7 @@ class Loader {
           f.fail("name", "duplicate run name '" + r.name + "' (also runs[" + std::to_string(k) +
                              "].name); run names name the output files and must be unique");
       r.label = f.text_or("label", r.name);
+      r.reference = f.text_or("reference", "");
       r.scene_file = relative(f.text("scene"));
       if (!fs::is_regular_file(r.scene_file))
         f.fail("scene", "scene file '" + r.scene_file + "' does not exist (scene paths are relative to the study file)");
@@ -157,6 +169,28 @@ class Loader {
       r.scene_sha256 = sha256_hex(r.scene.resolved.dump());  // as run/runner_impl.hpp records it
       s_.runs.push_back(std::move(r));
     }
+    for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], element_path("runs", i) + ".reference");
+  }
+
+  // A reference is another run of this study, in float128, on the same grid, order and frame:
+  // the same computation in a wider type, so the difference is the run's round-off.
+  void check_reference(const StudyRun& r, const std::string& key) const {
+    if (r.reference.empty()) return;
+    if (r.reference == r.name) throw InputError(key, "run '" + r.name + "' cannot be its own reference, in " + where_);
+    const StudyRun& ref = run_named(r.reference, key);
+    const Scene &a = r.scene.scene, &b = ref.scene.scene;
+    if (b.numerics.scalar != ScalarKind::Float128)
+      throw InputError(key, "reference '" + ref.name + "' computes in " + scalar_name(b.numerics.scalar) +
+                                "; a reference must be a float128 run, in " + where_);
+    if (a.numerics.scalar == ScalarKind::Float128)
+      throw InputError(key, "run '" + r.name + "' is itself float128; there is no wider reference, in " + where_);
+    std::string differs;
+    if (a.grid.nx != b.grid.nx || a.grid.ny != b.grid.ny) differs = "grid";
+    else if (a.grid.frame != b.grid.frame) differs = "grid.frame";
+    else if (a.numerics.order != b.numerics.order) differs = "numerics.order";
+    if (!differs.empty())
+      throw InputError(key, "reference '" + ref.name + "' differs from run '" + r.name + "' in " + differs +
+                                "; a reference must be the same scene in float128, in " + where_);
   }
 
   void load_figures(const JsonFields& top) {
@@ -165,14 +199,14 @@ class Loader {
       const std::string path = element_path("figures", i);
       const JsonFields f(figures[i], path,
                          {"name", "kind", "title", "caption", "columns", "panels", "field", "series", "runs", "log_y",
-                          "paper", "function", "parameters"},
+                          "paper", "function", "parameters", "x", "y", "log_x"},
                          where_);
       StudyFigure fig;
       fig.name = f.text("name");
       check_name(fig.name, f.path("name"), where_);
       if (s_.figure(fig.name)) f.fail("name", "duplicate figure name '" + fig.name + "' (it names the image file)");
       fig.kind = f.text("kind");
-      const std::vector<std::string> kinds = {"maps", "curves", "energies", "function"};
+      const std::vector<std::string> kinds = {"maps", "curves", "energies", "function", "scatter"};
       if (std::find(kinds.begin(), kinds.end(), fig.kind) == kinds.end())
         f.fail("kind", "unknown figure kind '" + fig.kind + "'; " + did_you_mean(fig.kind, kinds));
       fig.title = f.text_or("title", "");
@@ -184,10 +218,13 @@ class Loader {
           if (f.has(k) && fig.kind != kind) f.fail(k, "only '" + kind + "' figures take this key");
       };
       only_for({"panels", "field"}, "maps");
-      only_for({"series", "log_y", "paper"}, "curves");
+      only_for({"series", "paper"}, "curves");
+      only_for({"x", "y", "log_x"}, "scatter");
+      if (f.has("log_y") && fig.kind != "curves" && fig.kind != "scatter") f.fail("log_y", "only 'curves' and 'scatter' figures take this key");
       only_for({"function", "parameters"}, "function");
-      if (f.has("runs") && fig.kind != "curves" && fig.kind != "energies")
-        f.fail("runs", "only 'curves' and 'energies' figures take this key");
+      if (f.has("runs") && fig.kind != "curves" && fig.kind != "energies" && fig.kind != "scatter")
+        f.fail("runs", "only 'curves', 'energies' and 'scatter' figures take this key");
+      if (fig.kind == "scatter") load_scatter(f, fig);
       if (fig.kind == "maps") load_maps(f, fig);
       if (fig.kind == "curves" || fig.kind == "energies") load_curve_runs(f, fig);
       if (fig.kind == "function") load_function(f, fig);
@@ -201,18 +238,36 @@ class Loader {
     if (panels.empty()) f.fail("panels", "a maps figure needs at least one panel");
     for (size_t k = 0; k < panels.size(); ++k) {
       const std::string path = element_path(f.path("panels"), k);
-      const JsonFields p(panels[k], path, {"run", "time", "field", "label"}, where_);
+      const JsonFields p(panels[k], path, {"run", "time", "field", "label", "pick", "among", "by", "by_time"}, where_);
       MapPanelSpec spec;
-      spec.run = p.text("run");
-      const StudyRun& r = run_named(spec.run, p.path("run"));
       spec.time = p.number("time");
-      check_snapshot(r, spec.time, p.path("time"));
       spec.field = p.text_or("field", default_field);
       if (std::find(kMapFields.begin(), kMapFields.end(), spec.field) == kMapFields.end())
         p.fail("field", "cannot draw '" + spec.field + "'; " + did_you_mean(spec.field, kMapFields));
       const Field wanted = spec.field == "damage" ? Field::Damage : Field::EnergyDensity;
-      if (!r.scene.scene.wants_field(wanted))
-        p.fail("field", "run '" + r.name + "' does not write '" + spec.field + "' (add it to its outputs.fields)");
+      std::vector<std::string> candidates;
+      if (p.has("pick")) {
+        if (p.has("run")) p.fail("run", "give either 'run' or 'pick' (with 'among' and 'by'), not both");
+        spec.pick = p.text("pick");
+        if (spec.pick != "min" && spec.pick != "max") p.fail("pick", "allowed: min or max (of 'by' among the runs of 'among')");
+        spec.among = p.texts_or("among");
+        if (spec.among.empty()) p.fail("among", "expected a non-empty list of run names");
+        spec.by = p.text("by");
+        spec.by_time = p.number_if("by_time");
+        for (size_t c = 0; c < spec.among.size(); ++c) check_quantity(spec.among[c], spec.by, spec.by_time, element_path(p.path("among"), c));
+        candidates = spec.among;
+      } else {
+        for (const char* key : {"among", "by", "by_time"})
+          if (p.has(key)) p.fail(key, "only a panel with 'pick' takes this key");
+        spec.run = p.text("run");
+        candidates = {spec.run};
+      }
+      for (const auto& name : candidates) {
+        const StudyRun& r = run_named(name, p.path(spec.pick.empty() ? "run" : "among"));
+        check_snapshot(r, spec.time, p.path("time"));
+        if (!r.scene.scene.wants_field(wanted))
+          p.fail("field", "run '" + r.name + "' does not write '" + spec.field + "' (add it to its outputs.fields)");
+      }
       spec.label = p.text_or("label", "");
       fig.panels.push_back(spec);
     }
@@ -244,6 +299,24 @@ class Loader {
     }
   }
 
+  QuantityColumn axis_quantity(const JsonFields& f, const char* key) const {
+    const JsonFields a(f.at(key), f.path(key), {"quantity", "time", "label"}, where_);
+    return {a.text("quantity"), a.number_if("time"), a.text_or("label", "")};
+  }
+
+  void load_scatter(const JsonFields& f, StudyFigure& fig) {
+    fig.runs = f.texts_or("runs");
+    if (fig.runs.empty()) f.fail("runs", "expected a non-empty list of run names");
+    fig.x = axis_quantity(f, "x");
+    fig.y = axis_quantity(f, "y");
+    fig.log_x = f.flag_or("log_x", false);
+    fig.log_y = f.flag_or("log_y", false);
+    for (size_t k = 0; k < fig.runs.size(); ++k) {
+      check_quantity(fig.runs[k], fig.x.quantity, fig.x.time, f.path("x"));
+      check_quantity(fig.runs[k], fig.y.quantity, fig.y.time, f.path("y"));
+    }
+  }
+
   void load_function(const JsonFields& f, StudyFigure& fig) {
     fig.function = f.text("function");
     if (std::find(kFunctions.begin(), kFunctions.end(), fig.function) == kFunctions.end())
@@ -261,13 +334,21 @@ class Loader {
     const json& tables = top.array_or_empty("tables");
     for (size_t i = 0; i < tables.size(); ++i) {
       const std::string path = element_path("tables", i);
-      const JsonFields f(tables[i], path, {"kind", "title", "runs", "quantities", "times", "columns"}, where_);
+      const JsonFields f(tables[i], path,
+                         {"kind", "title", "runs", "quantities", "times", "columns", "baseline", "quantity", "paper", "factor"},
+                         where_);
       StudyTable t;
       t.kind = f.text("kind");
-      if (t.kind != "runs" && t.kind != "at_times")
-        f.fail("kind", "unknown table kind '" + t.kind + "'; " + did_you_mean(t.kind, {"runs", "at_times"}));
+      if (t.kind != "runs" && t.kind != "at_times" && t.kind != "versus_paper")
+        f.fail("kind", "unknown table kind '" + t.kind + "'; " + did_you_mean(t.kind, {"runs", "at_times", "versus_paper"}));
       t.title = f.text_or("title", "");
-      if (t.kind == "runs") {
+      if (t.kind != "runs" && f.has("baseline")) f.fail("baseline", "only 'runs' tables take this key");
+      if (t.kind != "versus_paper")
+        for (const char* k : {"quantity", "paper", "factor"})
+          if (f.has(k)) f.fail(k, "only 'versus_paper' tables take this key");
+      if (t.kind == "versus_paper") {
+        load_versus_paper(f, t);
+      } else if (t.kind == "runs") {
         t.runs = f.texts_or("runs");
         if (t.runs.empty())
           for (const auto& r : s_.runs) t.runs.push_back(r.name);
@@ -286,6 +367,8 @@ class Loader {
           for (const auto& run : t.runs) check_quantity(run, c.quantity, c.time, key);
           t.quantities.push_back(c);
         }
+        t.baseline = f.text_or("baseline", "");
+        if (!t.baseline.empty()) run_named(t.baseline, f.path("baseline"));
         if (f.has("times") || f.has("columns")) f.fail(f.has("times") ? "times" : "columns", "only 'at_times' tables take this key");
       } else {
         t.times = f.numbers("times");
@@ -303,6 +386,36 @@ class Loader {
       }
       s_.tables.push_back(std::move(t));
     }
+  }
+
+  void load_versus_paper(const JsonFields& f, StudyTable& t) {
+    t.quantity = f.text("quantity");
+    t.times = f.numbers("times");
+    t.runs = f.texts_or("runs");
+    if (t.runs.empty())
+      for (const auto& r : s_.runs) t.runs.push_back(r.name);
+    for (size_t k = 0; k < t.runs.size(); ++k)
+      for (double time : t.times) check_quantity(t.runs[k], t.quantity, time, element_path(f.path("runs"), k));
+    const json& paper = f.at("paper");
+    if (!paper.is_object() || paper.empty())
+      f.fail("paper", "expected an object from frame name (symmetric, biased) to a path into the paper section");
+    for (auto it = paper.begin(); it != paper.end(); ++it) {
+      if (it.key() != "symmetric" && it.key() != "biased")
+        throw InputError(f.path("paper") + "." + it.key(), "unknown frame; " + did_you_mean(it.key(), {"symmetric", "biased"}) +
+                                                            " in " + where_);
+      if (!it->is_string()) throw InputError(f.path("paper") + "." + it.key(), "expected a path such as \"data.divergence.symmetric\"");
+      t.paper_by_frame.push_back({it.key(), it->get<std::string>()});
+    }
+    for (size_t k = 0; k < t.runs.size(); ++k) {
+      const std::string frame = frame_name(s_.run(t.runs[k])->scene.scene.grid.frame);
+      bool found = false;
+      for (const auto& [fr, path] : t.paper_by_frame) found = found || fr == frame;
+      if (!found)
+        throw InputError(element_path(f.path("runs"), k), "run '" + t.runs[k] + "' is in the " + frame +
+                                                              " frame and the table's paper has no such column, in " + where_);
+    }
+    t.factor = f.has("factor") ? f.number("factor") : 10.0;
+    if (!(t.factor > 1)) f.fail("factor", "allowed: a number > 1");
   }
 
   void load_paper(const JsonFields& top) {
@@ -333,9 +446,13 @@ class Loader {
             throw InputError("", std::string(e.what()) + " (claim " + c.id + " in " + paper_where + ")");
           }
         }
-    for (const auto& t : s_.tables)
+    for (const auto& t : s_.tables) {
       for (const auto& col : t.columns)
         if (!col.paper.empty()) paper_numbers(s_.paper, col.paper, "tables: column '" + col.label + "'");
+      for (const auto& [frame, path] : t.paper_by_frame)
+        if (paper_numbers(s_.paper, path, "tables: paper." + frame).size() != t.times.size())
+          throw InputError("tables: paper." + frame, "'" + path + "' does not have one number per time of the table");
+    }
     for (const auto& fig : s_.figures)
       for (const auto& ps : fig.paper) {
         const auto times = paper_numbers(s_.paper, ps.times, "figures." + fig.name + ".paper.times");

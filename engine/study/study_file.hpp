@@ -36,6 +36,7 @@ struct StudyRun {
   std::vector<std::string> sets;  // the run's own KEY=VALUE overrides, as written
   LoadedScene scene;              // with name = run name, the run's sets, then the study-level sets
   std::string scene_sha256;       // of the resolved scene, as `brittle run` records it
+  std::string reference;          // a float128 run of this study on the same grid, order and frame (or "")
 };
 
 struct QuantityColumn {
@@ -45,10 +46,17 @@ struct QuantityColumn {
 };
 
 struct StudyTable {
-  std::string kind;   // "runs" or "at_times"
+  std::string kind;   // "runs", "at_times" or "versus_paper"
   std::string title;
-  std::vector<std::string> runs;         // runs: rows (default every run)
+  std::vector<std::string> runs;         // runs, versus_paper: rows (default every run)
   std::vector<QuantityColumn> quantities;  // runs: columns
+  std::string baseline;                  // runs: optional run; each column gets a "/ baseline" ratio beside it
+  // versus_paper: one quantity at `times` on every run beside the paper's numbers for the run's
+  // frame (paths into the paper section by frame name), with ours / paper at each time, and the
+  // runs within `factor` of the paper at every time named from the data.
+  std::string quantity;
+  std::vector<std::pair<std::string, std::string>> paper_by_frame;
+  double factor = 10;
   std::vector<double> times;             // at_times: rows
   struct Column {
     std::string label, run, quantity, paper;  // a quantity on a run, or paper numbers (a path in the section)
@@ -59,6 +67,12 @@ struct StudyTable {
 struct MapPanelSpec {
   std::string run, field, label;
   double time = 0;
+  // Instead of a fixed run: the run among `among` with the smallest ("min") or largest ("max")
+  // value of `by` (at `by_time`), chosen from the data when the figure is drawn; ties: the first listed.
+  std::string pick;
+  std::vector<std::string> among;
+  std::string by;
+  std::optional<double> by_time;
 };
 
 struct StudyFigure {
@@ -72,6 +86,8 @@ struct StudyFigure {
     std::string label, times, values;    // paths into the paper section
   };
   std::vector<PaperSeries> paper;        // curves: the paper's numbers as points
+  QuantityColumn x, y;                   // scatter: one point per run at (x, y)
+  bool log_x = false;                    // scatter
   std::string function;                  // function: critical_stretch_ratio
   double alpha = 0, beta = 0, gamma = 1; // its parameters (eq. 11)
 };

@@ -107,6 +107,9 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
 
   RunSet runs;
   for (const auto& run : study.runs) runs.emplace(run.name, RunOutputs(runs_dir, run.name));
+  // References are measured against once both runs exist (the study file checked they name runs).
+  for (const auto& run : study.runs)
+    if (!run.reference.empty()) runs.at(run.name).set_reference(&runs.at(run.reference));
   StudyReport report;
   report.study = &study;
   report.runs = &runs;
