@@ -1,7 +1,8 @@
 // Every study in studies/ runs end to end on a tiny grid (examples as tests, MFEM's idea):
 // the same `brittle study` code path as `make reproduce`, with every run shrunk to 41 x 16
 // nodes (delta ~ 10 mm: the physics is meaningless, the plumbing is not). Each study must
-// produce its page, its figures and a verdict for every claim.
+// produce its page, its figures and a verdict for every claim. The audit study (52 runs, float128
+// among them, in software) shrinks to 16 x 10 nodes, so that it too takes seconds.
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -27,14 +28,16 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   const std::string name = GetParam();
   test::TempDir dir;
   const std::string study = std::string(BRITTLE_SOURCE_DIR) + "/studies/" + name + ".json";
-  const auto r = test::run_brittle("study " + study + " --set grid.nx=41 --set grid.ny=16 --threads 1 --quiet --out " +
-                                   dir.file("runs") + " --reports " + dir.file("reports"));
+  const std::string nx = name == "audit" ? "16" : "41", ny = name == "audit" ? "10" : "16";
+  const auto r = test::run_brittle("study " + study + " --set grid.nx=" + nx + " --set grid.ny=" + ny +
+                                   " --threads 1 --quiet --out " + dir.file("runs") + " --reports " + dir.file("reports"));
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path reports(dir.file("reports"));
   const std::string page = read(reports / (name + ".md"));
   for (const char* section : {"## What the paper reports", "## Our figures", "## Our numbers", "## Verdicts", "## Provenance"})
     EXPECT_NE(page.find(section), std::string::npos) << section << " missing from " << name << ".md";
-  EXPECT_NE(page.find("`grid.nx=41` `grid.ny=16`"), std::string::npos) << "the page must say the grid was overridden";
+  EXPECT_NE(page.find("`grid.nx=" + nx + "` `grid.ny=" + ny + "`"), std::string::npos)
+      << "the page must say the grid was overridden";
 
   const json results = json::parse(read(reports / name / "results.json"));
   const json study_file = json::parse(read(study));
@@ -51,7 +54,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
-                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11"),
+                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit"),
                          [](const auto& info) { return info.param; });
 
 TEST(StudyExamples, EveryStudyFileIsCovered) {
@@ -59,7 +62,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
   std::set<std::string> found;
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
-  EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11"}));
+  EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit"}));
 }
 
 }  // namespace
