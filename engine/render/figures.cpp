@@ -103,14 +103,29 @@ void draw_curves(const std::string& directory, const std::string& output, const 
 
 void draw_scatter(const std::string& directory, const std::string& output, const ScatterPanel& p) {
   std::ostringstream gp;
-  preamble(gp, 1100, 760);
-  gp << "set grid lc rgb '#dddddd'\nset tics out nomirror\nset key off\nset offsets graph 0.05, graph 0.25, graph 0.08, graph 0.08\n"
+  preamble(gp, 1100, 800);
+  gp << "set grid lc rgb '#dddddd'\nset tics out nomirror\nset key outside right top vertical\n"
+     << "set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n"
      << "set title " << gp_quote(p.title) << "\n"
      << "set xlabel " << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n"
      << (p.log_x ? "set logscale x\nset format x '1e%T'\n" : "set format x '%g'\n")
-     << (p.log_y ? "set logscale y\nset format y '%g'\n" : "set format y '%g'\n")
-     << "plot " << gp_quote(p.data) << " using 2:3 skip 1 with points pt 7 ps 1.4 lc rgb '#0072B2', \\\n     "
-     << gp_quote(p.data) << " using 2:3:1 skip 1 with labels left offset 0.8,0.3 font 'DejaVu Sans,8' tc rgb '#333333'\n";
+     << (p.log_y ? "set logscale y\nset format y '%g'\n" : "set format y '%g'\n");
+  const int shapes[] = {7, 5, 9, 11, 13, 15, 4, 6};  // filled circle, square, triangles, diamond, pentagon, open ones
+  gp << "plot ";
+  bool first = true;
+  // One clause per (colour, shape) pair, titled only once per colour; then the shapes' legend.
+  for (size_t c = 0; c < p.colours.size(); ++c)
+    for (size_t k = 0; k < p.shapes.size(); ++k) {
+      gp << (first ? "" : ", \\\n     ") << gp_quote(p.data) << " using 2:(($4 == " << c << " && $5 == " << k
+         << ") ? $3 : NaN) skip 1 with points pt " << shapes[k % 8] << " ps 1.6 lt " << (c % 7) + 1 << " "
+         << (k == 0 ? "title " + gp_quote(p.colours[c]) : std::string("notitle"));
+      first = false;
+    }
+  for (size_t k = 0; k < p.shapes.size(); ++k)
+    gp << (first ? "" : ", \\\n     ") << "NaN with points pt " << shapes[k % 8] << " ps 1.6 lc rgb '#555555' title "
+       << gp_quote(p.shapes[k]), first = false;
+  if (first) gp << "NaN notitle";
+  gp << "\n";
   run_gnuplot(gp.str(), directory, output);
 }
 

@@ -43,11 +43,14 @@ struct CurvePanel {
 void draw_curves(const std::string& directory, const std::string& output, const std::vector<CurvePanel>& panels,
                  int columns);
 
-// One labelled point per row of a CSV file with columns run,x,y (a header row first).
+// Points from a CSV file with columns run,x,y,colour,shape (a header row first); colour and
+// shape are 0-based indices into the two legend lists.
 struct ScatterPanel {
   std::string title, xlabel, ylabel;
   bool log_x = false, log_y = false;
-  std::string data;             // CSV file, relative to the figure's directory
+  std::string data;                  // CSV file, relative to the figure's directory
+  std::vector<std::string> colours;  // legend of the colours
+  std::vector<std::string> shapes;   // legend of the shapes
 };
 
 void draw_scatter(const std::string& directory, const std::string& output, const ScatterPanel& panel);

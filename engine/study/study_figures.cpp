@@ -120,33 +120,48 @@ std::string axis_label(const QuantityColumn& c) {
   return label;
 }
 
-// One point per run, labelled with the run's name; runs without both values (or with a value a
-// log axis cannot show) are listed in the caption instead.
+// One point per run: its colour says the arithmetic (scalar and accumulator), its shape the
+// family order and frame, so that the runs of one arithmetic read as one cloud. Runs without
+// both values (or with a value a log axis cannot show) are listed in the caption instead.
 RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, const RunSet& runs, const std::string& dir) {
   RenderedFigure out{fig.name, fig.name + ".png", {fig.name + ".csv"}, fig.caption};
   const QuantityInfo &qx = *find_quantity(fig.x.quantity), &qy = *find_quantity(fig.y.quantity);
-  std::string csv = "run,x,y\n";  // run names are letters, digits, '-', '_', '.': no quoting needed
+  // run names are letters, digits, '-', '_', '.': no quoting needed
+  std::string csv = "run,x,y,colour,shape\n";
   std::vector<std::string> left_out;
+  ScatterPanel panel{fig.title.empty() ? study.title : fig.title, axis_label(fig.x), axis_label(fig.y), fig.log_x, fig.log_y,
+                     fig.name + ".csv", {}, {}};
+  auto index_of = [](std::vector<std::string>& list, const std::string& key) {
+    const auto it = std::find(list.begin(), list.end(), key);
+    if (it != list.end()) return int(it - list.begin());
+    list.push_back(key);
+    return int(list.size()) - 1;
+  };
   for (const auto& name : fig.runs) {
     const RunOutputs& run = run_of(runs, name);
     const auto x = measure(run, fig.x.quantity, fig.x.time), y = measure(run, fig.y.quantity, fig.y.time);
     const bool shown = x && y && std::isfinite(*x) && std::isfinite(*y) && (!fig.log_x || *x > 0) && (!fig.log_y || *y > 0);
     if (!shown) {
-      left_out.push_back(name + " (" + display(qx, x) + ", " + display(qy, y) + ")");
+      left_out.push_back("`" + name + "` (" + display(qx, x) + ", " + display(qy, y) + ")");
       continue;
     }
-    char row[160];
-    std::snprintf(row, sizeof row, "%s,%.9g,%.9g\n", name.c_str(), *x * qx.display_scale, *y * qy.display_scale);
+    const auto& sum = run.summary();
+    const int colour = index_of(panel.colours, sum.value("scalar", "?") + ", " + sum.value("accumulator", "?"));
+    const int shape = index_of(panel.shapes, sum.value("order", "?") + " order, " + sum.value("frame", "?") + " frame");
+    char row[200];
+    std::snprintf(row, sizeof row, "%s,%.9g,%.9g,%d,%d\n", name.c_str(), *x * qx.display_scale, *y * qy.display_scale, colour,
+                  shape);
     csv += row;
   }
   write_file_atomically((fs::path(dir) / (fig.name + ".csv")).string(), csv);
-  ScatterPanel panel{fig.title.empty() ? study.title : fig.title, axis_label(fig.x), axis_label(fig.y), fig.log_x, fig.log_y,
-                     fig.name + ".csv"};
   draw_scatter(dir, out.image, panel);
+  out.caption += (out.caption.empty() ? "" : " ") +
+                 std::string("One point per run (names and values in the CSV); colour: scalar and accumulator; shape: "
+                             "family order and frame.");
   if (!left_out.empty()) {
     std::string list;
     for (size_t k = 0; k < left_out.size(); ++k) list += (k ? "; " : "") + left_out[k];
-    out.caption += (out.caption.empty() ? "" : " ") + std::string("Not drawn (no value, or zero on a log axis): ") + list + ".";
+    out.caption += " Not drawn (no value, or zero on a log axis): " + list + ".";
   }
   return out;
 }
