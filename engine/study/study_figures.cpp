@@ -179,7 +179,7 @@ RenderedFigure draw_maps_figure(const Study& study, const StudyFigure& fig, cons
       spec.run = p.run;
       const QuantityInfo& q = *find_quantity(spec.by);
       const std::string what = q.label + (spec.by_time ? " at " + micro(*spec.by_time) : "") + " = " + display(q, p.value);
-      spec.label = (spec.label.empty() ? "" : spec.label + " ") + "(" + (spec.pick == "min" ? "least " : "largest ") + what + ")";
+      // The title keeps the panel's own label; what it was picked by goes in the caption (titles must fit a panel).
       out.caption += (out.caption.empty() ? "" : " ") + std::string("Panel ") + std::to_string(k + 1) + ": `" + p.run +
                      "`, the run with the " + (spec.pick == "min" ? "smallest " : "largest ") + what + " among " +
                      std::to_string(spec.among.size()) + " runs" +

@@ -1,0 +1,44 @@
+if (!exists('brittle_output')) brittle_output = 'cost-divergence.png'
+set encoding utf8
+set terminal pngcairo size 1100,800 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set grid lc rgb '#dddddd'
+set tics out nomirror
+set key outside right top vertical
+set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
+set title 'The price of symmetry (404 x 162): time per bond update against the whole-field mirror divergence at 40 us'
+set xlabel 'whole-field divergence at 40 µs'
+set ylabel 'ns per bond update (ns)'
+set logscale x
+set format x '1e%T'
+set logscale y
+set format y '%g'
+plot 'cost-divergence.csv' using 2:(($4 == 0 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 1 title 'float, plain', \
+     'cost-divergence.csv' using 2:(($4 == 0 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 1 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 0 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 1 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 1 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 2 title 'float, kahan', \
+     'cost-divergence.csv' using 2:(($4 == 1 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 2 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 1 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 2 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 2 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 3 title 'double, plain', \
+     'cost-divergence.csv' using 2:(($4 == 2 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 3 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 2 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 3 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 3 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 4 title 'double, kahan', \
+     'cost-divergence.csv' using 2:(($4 == 3 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 4 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 3 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 4 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 4 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 5 title 'long double, plain', \
+     'cost-divergence.csv' using 2:(($4 == 4 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 5 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 4 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 5 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 5 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 6 title 'long double, kahan', \
+     'cost-divergence.csv' using 2:(($4 == 5 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 6 notitle, \
+     'cost-divergence.csv' using 2:(($4 == 5 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 6 notitle, \
+     NaN with points pt 7 ps 1.6 lc rgb '#555555' title 'search order, symmetric frame', \
+     NaN with points pt 5 ps 1.6 lc rgb '#555555' title 'search order, biased frame', \
+     NaN with points pt 9 ps 1.6 lc rgb '#555555' title 'mirrored order, biased frame'
