@@ -346,7 +346,7 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
   if (name == "energy_balance_error")
     return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
   if (name == "wall_seconds") return number_or_null(s.at("wall_seconds"));
-  if (name == "ns_per_bond_update") return number_or_null(s.at("ns_per_bond_update"));
+  if (name == "ns_per_bond_update") return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
   if (name == "mirror_damage_first_difference")
     return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
   throw std::logic_error("quantity " + name + " is listed but not measured");

@@ -110,6 +110,17 @@ TEST(Quantities, Display) {
   EXPECT_EQ(display(x, std::nullopt), "n/a");
 }
 
+TEST(Quantities, MirrorSeriesStatistics) {
+  // The fixture's series: divergence 1.5e-15 then null (d_y(a) = 0), whole field 2e-15, 3e-15.
+  Fixture f;
+  EXPECT_EQ(f.m("max_divergence"), 1.5e-15) << "the null sample is skipped";
+  EXPECT_EQ(f.m("max_whole_field"), 3e-15);
+  EXPECT_EQ(f.m("mirror_samples"), 2.0);
+  EXPECT_EQ(f.m("exact_mirror_samples"), 0.0) << "neither sample is exactly 0";
+  EXPECT_FALSE(f.m("mirror_damage_first_difference")) << "absent from this summary: shown as 'never'";
+  EXPECT_EQ(display(*find_quantity("mirror_damage_first_difference"), std::nullopt), "never");
+}
+
 TEST(Quantities, EveryListedQuantityIsMeasured) {
   Fixture f;
   // A quantity in the table without code behind it would throw std::logic_error here.
