@@ -150,9 +150,9 @@ study = {
          "title": "Whole-field mirror divergence, mirrored order in the biased frame: what the coordinates alone contribute (404 x 162)",
          "runs": [n for n, s, o, a, f, e in medium if o == "mirrored" and f == "biased" and e >= 4.6e-5]},
         {"name": "damage-extremes", "kind": "maps", "columns": 2,
-         "caption": "Chosen from the data: the 404 x 162 runs with the smallest and the largest whole-field mirror divergence at 40 us.",
-         "panels": [{"pick": "min", "among": full_medium, "by": "whole_field", "by_time": 4e-5, "time": 4.6e-5, "label": "most symmetric"},
-                    {"pick": "max", "among": full_medium, "by": "whole_field", "by_time": 4e-5, "time": 4.6e-5, "label": "least symmetric"}]},
+         "caption": "Chosen from the data: the 404 x 162 runs with the smallest and the largest whole-field mirror divergence over the whole run.",
+         "panels": [{"pick": "min", "among": full_medium, "by": "max_whole_field", "time": 4.6e-5, "label": "most symmetric"},
+                    {"pick": "max", "among": full_medium, "by": "max_whole_field", "time": 4.6e-5, "label": "least symmetric"}]},
     ],
 }
 print(json.dumps(study, indent=2))
