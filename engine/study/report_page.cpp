@@ -184,7 +184,8 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) 
           md << " " << cell(display(q, v, false)) << " |";
           if (!ratios) continue;
           const auto b = base ? measure(*base, c.quantity, c.time) : std::nullopt;
-          md << " " << (v && b && *b != 0 && std::isfinite(*v / *b) ? display_number(*v / *b) : std::string("n/a")) << " |";
+          const double ratio = v && b && *b != 0 ? *v / *b : std::nan("");  // one read of each optional
+          md << " " << (std::isfinite(ratio) ? display_number(ratio) : std::string("n/a")) << " |";
         }
         md << "\n";
       }
