@@ -150,9 +150,10 @@ study = {
          "title": "Whole-field mirror divergence, mirrored order in the biased frame: what the coordinates alone contribute (404 x 162)",
          "runs": [n for n, s, o, a, f, e in medium if o == "mirrored" and f == "biased" and e >= 4.6e-5]},
         {"name": "damage-extremes", "kind": "maps", "columns": 2,
-         "caption": "Chosen from the data: the 404 x 162 runs with the smallest and the largest whole-field mirror divergence over the whole run.",
+         "caption": "Chosen from the data among the 404 x 162 runs: the most symmetric is the first with the smallest whole-field mirror divergence over the whole run (0 exactly: mirrored order, symmetric frame), the least symmetric the one whose damage at 46 us has the lowest mirror-symmetry score (the fraction of damaged nodes whose mirror node is damaged). The whole-field divergence is not used for the second: float runs whose cracks differ widely in symmetry reach similar maxima (see the mirror statistics table); the damage score measures the cracks themselves.",
          "panels": [{"pick": "min", "among": full_medium, "by": "max_whole_field", "time": 4.6e-5, "label": "most symmetric"},
-                    {"pick": "max", "among": full_medium, "by": "max_whole_field", "time": 4.6e-5, "label": "least symmetric"}]},
+                    {"pick": "min", "among": full_medium, "by": "mirror_symmetry", "by_time": 4.6e-5, "time": 4.6e-5,
+                     "label": "least symmetric"}]},
     ],
 }
 print(json.dumps(study, indent=2))

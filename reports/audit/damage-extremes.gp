@@ -31,8 +31,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/m-float-mirrored-plain-sym-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
 
-# least symmetric  m-float-mirrored-kahan-biased: float, mirrored, kahan, biased, t = 46 µs
-set title 'least symmetric  m-float-mirrored-kahan-biased: float, mirrored, kahan, biased, t = 46 µs'
+# least symmetric  m-float-search-plain-sym: float, search, plain, symmetric, t = 46 µs
+set title 'least symmetric  m-float-search-plain-sym: float, search, plain, symmetric, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.04950495:20.04950495]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -43,5 +43,5 @@ set cblabel 'damage D'
 set colorbox
 unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
-plot 'maps/m-float-mirrored-kahan-biased-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+plot 'maps/m-float-search-plain-sym-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
 unset multiplot
