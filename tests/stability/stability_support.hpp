@@ -43,8 +43,9 @@ struct EnergyAudit {
 // on the edge rows) is the largest term. Nonlinearity: the PMB force is linear in the stretch
 // but not in the displacement (it acts along the deformed bond); the departure is of the size
 // of the strain, sigma / E (1.8e-4 at 12 MPa), so the shadow energy drifts by that fraction of
-// C at most (10x margin). The shadow drift itself is recorded and checked against the last two
-// terms, a bound 10^3 times tighter than the one on E.
+// C at most (10x margin). The shadow drift itself is recorded and checked (elastic runs) against
+// the last three terms alone, without the truncation terms: about 500x tighter than the bound on
+// E in double.
 template <class S, class Acc>
 EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double kappa, double roundoff_factor) {
   EnergyAudit a;
