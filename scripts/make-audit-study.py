@@ -76,9 +76,10 @@ study = {
         "(the error at 5 and 10 us, before any crack can reach the probe), and, for the mirrored order in the symmetric "
         "frame, to 30 us, past the coarse grid's branching. So the error against float128 is measured on the coarse grid (every "
         "coarse run of float, double and long double has its reference), and the 404 x 162 runs give Table 1, the "
-        "divergences, the damage and the cost; the float128 Kahan configurations are not run. Timing caveat: the runs were timed on 2 cores shared with other "
-        "jobs (load average up to 7), so wall times and ns per bond update of runs of the same arithmetic vary by up to "
-        "10x from run to run; the fastest run of an arithmetic is the best estimate of its cost."),
+        "divergences, the damage and the cost; the float128 Kahan configurations are not run. Timing: wall times and ns per bond update "
+        "compare only when the 2 cores are otherwise idle (see each run's time in the provenance table); on a shared "
+        "machine runs of the same arithmetic were seen to vary by up to 10x, and then the fastest run of an arithmetic is "
+        "the best estimate of its cost."),
     "discussion": [
         "Which arithmetic the paper used is not known; the Table 1 comparison lets the data say which of ours have the "
         "paper's magnitudes. The early values (5, 10 us) are pure round-off carried by the elastic waves, so they "
