@@ -17,6 +17,7 @@
 #include "core/summation.hpp"
 #include "observers/energies.hpp"
 #include "run/engine.hpp"
+#include "stability/stability_support.hpp"  // verlet_correction: (h^2/8) sum_i m_i |a_i|^2
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -31,16 +32,6 @@ template <class S> class EnergyConservation : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double, float128>;
 TYPED_TEST_SUITE(EnergyConservation, Scalars);
 
-template <class S> double acceleration_term(const Engine<S, PlainSum<S>>& engine) {
-  // (h^2/8) sum_i m_i |a_i|^2 with m_i = rho V
-  using W = Wide<S>;
-  const auto& st = engine.state();
-  W sum(0);
-  for (std::int64_t n = 0; n < st.nodes(); ++n) sum += W(st.ax[n]) * W(st.ax[n]) + W(st.ay[n]) * W(st.ay[n]);
-  const W h(engine.time_step());
-  return to_double(W(h * h / W(8) * W(engine.law().density) * W(engine.law().volume) * sum));
-}
-
 TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
   using S = TypeParam;
   const int steps = 10000, every = 100;
@@ -51,13 +42,13 @@ TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
   auto energy = [&]() {
     return sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
   };
-  const double e0 = energy().balance, m0 = e0 - acceleration_term(engine);
-  double worst_plain = 0, worst_modified = 0, max_truncation = acceleration_term(engine), scale = 0;
+  const double e0 = energy().balance, m0 = e0 - test::verlet_correction(engine);
+  double worst_plain = 0, worst_modified = 0, max_truncation = test::verlet_correction(engine), scale = 0;
   for (int k = 1; k <= steps; ++k) {
     engine.step();
     if (k % every) continue;
     const EnergySample e = energy();
-    const double a_term = acceleration_term(engine);
+    const double a_term = test::verlet_correction(engine);
     worst_plain = std::max(worst_plain, std::abs(e.balance - e0));
     worst_modified = std::max(worst_modified, std::abs(e.balance - a_term - m0));
     max_truncation = std::max(max_truncation, a_term);
