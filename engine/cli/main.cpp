@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +16,13 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) should fail the write with EFBIG, which we report, rather
   // than kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // The observers allocate field-sized vectors at every sample (damage as double, the crack
+  // tracker's distances, ...). By default glibc hands blocks this large back to the kernel when
+  // they are freed, so every sample faults its pages in again, which under this VM's
+  // hypervisor made the serial sampling several times slower than its arithmetic (perf: page
+  // faults and zero fills in find_crack). Keep freed memory for reuse instead.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"brittle: deterministic bond-based peridynamics for the Ha & Bobaru crack-branching benchmark"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("brittle ") + build::version + " (commit " + build::commit +

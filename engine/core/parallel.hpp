@@ -1,11 +1,32 @@
 #pragma once
-// When a loop over nodes is worth a thread team. Below this a team's start-up and barrier
-// cost more than the work (and under an oversubscribed machine a spinning barrier can cost
-// milliseconds per step). Results do not depend on it: every node's update is independent.
+// When a loop over nodes is worth a thread team, and how to reduce over nodes in parallel
+// without giving up the bits.
 #include <cstdint>
+#include <vector>
 
 namespace brittle {
 
+// Below this a team's start-up and barrier cost more than the work (and under an
+// oversubscribed machine a spinning barrier can cost milliseconds per step). Results do not
+// depend on it: every node's update is independent.
 constexpr std::int64_t kParallelMinNodes = 4096;
+
+// Nodes per chunk of a chunked reduction: fixed, so the chunks (and every partial result) are
+// the same whatever the number of threads.
+constexpr std::int64_t kReductionChunk = 4096;
+
+// partial(begin, end) for the chunks [0, 4096), [4096, 8192), ... of [0, n), computed in
+// parallel, returned in chunk order. Combining them in that order gives the same bits for
+// any thread count (unlike an OpenMP reduction, whose order depends on the team).
+template <class T, class Partial> std::vector<T> chunk_partials(std::int64_t n, Partial partial) {
+  const std::int64_t chunks = (n + kReductionChunk - 1) / kReductionChunk;
+  std::vector<T> out(chunks);
+#pragma omp parallel for schedule(static) if (n >= kParallelMinNodes)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::int64_t begin = c * kReductionChunk, end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
+    out[c] = partial(begin, end);
+  }
+  return out;
+}
 
 }  // namespace brittle

@@ -18,25 +18,41 @@ template <class S> struct State {
   std::int64_t nodes() const { return std::int64_t(ux.size()); }
 };
 
-// v += dt/2 a, then u += dt v.
+// v += dt/2 a, then u += dt v. Raw restrict pointers and the step sizes in locals: through
+// the vectors the compiler must assume a store to vx may change ax or half_dt, and runs the
+// loop one scalar at a time, reloading everything (8 % of a step). Each element's operations
+// are the same either way, so the bits are too.
 template <class S> void kick_drift(State<S>& s, const S& half_dt, const S& dt) {
   const std::int64_t n_nodes = s.nodes();
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
+  const S h = half_dt, d = dt;
+  S* __restrict ux = s.ux.data();
+  S* __restrict uy = s.uy.data();
+  S* __restrict vx = s.vx.data();
+  S* __restrict vy = s.vy.data();
+  const S* __restrict ax = s.ax.data();
+  const S* __restrict ay = s.ay.data();
+#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes)
   for (std::int64_t n = 0; n < n_nodes; ++n) {
-    s.vx[n] += half_dt * s.ax[n];
-    s.vy[n] += half_dt * s.ay[n];
-    s.ux[n] += dt * s.vx[n];
-    s.uy[n] += dt * s.vy[n];
+    const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
+    vx[n] = wx;
+    vy[n] = wy;
+    ux[n] += d * wx;
+    uy[n] += d * wy;
   }
 }
 
-// v += dt/2 a with the new accelerations.
+// v += dt/2 a with the new accelerations (restrict pointers: see kick_drift).
 template <class S> void kick(State<S>& s, const S& half_dt) {
   const std::int64_t n_nodes = s.nodes();
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
+  const S h = half_dt;
+  S* __restrict vx = s.vx.data();
+  S* __restrict vy = s.vy.data();
+  const S* __restrict ax = s.ax.data();
+  const S* __restrict ay = s.ay.data();
+#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes)
   for (std::int64_t n = 0; n < n_nodes; ++n) {
-    s.vx[n] += half_dt * s.ax[n];
-    s.vy[n] += half_dt * s.ay[n];
+    vx[n] += h * ax[n];
+    vy[n] += h * ay[n];
   }
 }
 

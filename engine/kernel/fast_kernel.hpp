@@ -40,6 +40,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -529,6 +530,21 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     P::store_lanes(ay + n0, (sy.value() + P::load_lanes(by + n0, 0, np.count)) / k.density, np.count);
   }
 
+  // First row of thread t's band of nt. Every band but the lowest also evaluates the bonds that
+  // cross its lower edge (a bond of forward slot f crosses in dj_f rows), about
+  // sum_f dj_f / F rows' worth of bonds (1.67 at m = 4.01), so the lowest band gets that much
+  // more rows and all bands cost the same. The split never changes the bits (see the top).
+  int band_start(int t, int nt) const {
+    if (t <= 0) return 0;
+    if (t >= nt) return geo_.ny;
+    double crossing = 0;
+    for (const Offset& o : geo_.forward) crossing += o.dj;
+    crossing /= geo_.half;
+    const double cost = (geo_.ny + crossing * (nt - 1)) / nt;
+    const int start = int(std::lround(t * cost - (t - 1) * crossing));
+    return std::clamp(start, band_start(t - 1, nt), geo_.ny);
+  }
+
   bool interior_pack(int block) const {
     const int i0 = block * W;
     return i0 >= geo_.radius && i0 + W + geo_.radius <= geo_.nx;
@@ -566,7 +582,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       Scratch& sc = scratch_[t];
       if (sc.ring.size() != ring_size()) sc.ring.assign(ring_size(), S(0));  // padding stays zero
       sc.events.clear();
-      const int j0 = int(std::int64_t(geo_.ny) * t / nt), j1 = int(std::int64_t(geo_.ny) * (t + 1) / nt);
+      const int j0 = band_start(t, nt), j1 = band_start(t + 1, nt);
       run_band<Effect, BreakFirst>(sc, j0, j1, ux, uy, by, ax, ay);
     }
     if constexpr (!std::is_same_v<Effect, NoFracture>) apply_breaks();
@@ -617,13 +633,13 @@ template <class S, class Acc>
 void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const {
   using Wd = Wide<S>;
   const int K = geo_.slots, nx = geo_.nx, ny = geo_.ny, pitch = geo_.pitch;
-  out.assign(nodes_, Wd(0));
+  out.resize(nodes_);  // every element is written below
   const int threads = std::max(1, std::min(omp_get_max_threads(), ny));
   if (int(energy_scratch_.size()) < threads) energy_scratch_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const int j0 = int(std::int64_t(ny) * t / nt), j1 = int(std::int64_t(ny) * (t + 1) / nt);
+    const int j0 = band_start(t, nt), j1 = band_start(t + 1, nt);
     // Buffers kept from call to call (every row region is rewritten before it is read; the
     // padding stays zero), so that an energy sample does not pay for fresh pages.
     EnergyScratch& es = energy_scratch_[t];

@@ -21,11 +21,12 @@ struct EnergySample {
   double balance = 0;
 };
 
+// `density` is scratch for the energy density field, kept by the caller from sample to sample
+// (a fresh megabyte per sample costs its page faults every time).
 template <class S>
 EnergySample sample_energies(double time, const State<S>& st, const std::vector<S>& body_force_y,
-                             const LawConstants<S>& law, const ForceKernel<S>& kernel) {
+                             const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density) {
   using W = Wide<S>;
-  std::vector<W> density;
   kernel.energy_density(st.ux.data(), st.uy.data(), density);
   const W volume(law.volume), rho(law.density);
   W kinetic(0), elastic(0), work(0);
@@ -45,6 +46,13 @@ EnergySample sample_energies(double time, const State<S>& st, const std::vector<
   e.broken = to_double(broken);
   e.balance = to_double(W(kinetic + elastic + broken - work));
   return e;
+}
+
+template <class S>
+EnergySample sample_energies(double time, const State<S>& st, const std::vector<S>& body_force_y,
+                             const LawConstants<S>& law, const ForceKernel<S>& kernel) {
+  std::vector<Wide<S>> density;
+  return sample_energies(time, st, body_force_y, law, kernel, density);
 }
 
 }  // namespace brittle

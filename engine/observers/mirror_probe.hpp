@@ -2,6 +2,7 @@
 // The mirror-pair probe of Table 1 and the whole-field mirror measure. Both are computed in
 // the run's scalar type or wider (Wide<S>), never after rounding to a narrower type, and only
 // then converted to double for writing.
+#include "core/parallel.hpp"
 #include "core/scalar.hpp"
 #include "discretization/grid.hpp"
 #include "integrator/velocity_verlet.hpp"
@@ -22,10 +23,16 @@ struct MirrorSample {
 
 // Whether the damage field is mirror-symmetric about the crack line, bit for bit. Damage is a
 // ratio of bond counts, so mirror nodes with the same intact bonds have the same bits: any
-// difference means a bond broke on one side and not on the other.
+// difference means a bond broke on one side and not on the other. (Chunks in parallel: an
+// "and" does not depend on the order.)
 template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage) {
-  for (int n = 0; n < g.nodes(); ++n)
-    if (g.below_crack_line(n) && !(damage[n] == damage[g.mirror(n)])) return false;
+  const auto chunks = chunk_partials<char>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t n = begin; n < end; ++n)
+      if (g.below_crack_line(int(n)) && !(damage[n] == damage[g.mirror(int(n))])) return char(0);
+    return char(1);
+  });
+  for (char mirrored : chunks)
+    if (!mirrored) return false;
   return true;
 }
 
@@ -36,18 +43,31 @@ template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
   return to_double(W(abs(a + b) / abs(a)));
 }
 
+// Maxima over chunks of nodes, in parallel, then over the chunks: a maximum is exact whatever
+// the order, so the bits do not depend on the chunks or the threads.
 template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st) {
   using W = Wide<S>;
+  struct Maxima {
+    W worst{0}, largest{0};
+  };
+  const auto chunks = chunk_partials<Maxima>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
+    Maxima m;
+    for (std::int64_t n = begin; n < end; ++n) {
+      const W ux(st.ux[n]), uy(st.uy[n]);
+      const W size = sqrt(ux * ux + uy * uy);
+      if (size > m.largest) m.largest = size;
+      if (!g.below_crack_line(int(n))) continue;
+      const int mirror = g.mirror(int(n));
+      const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
+      if (dy > m.worst) m.worst = dy;
+      if (dx > m.worst) m.worst = dx;
+    }
+    return m;
+  });
   W worst(0), largest(0);
-  for (int n = 0; n < g.nodes(); ++n) {
-    const W ux(st.ux[n]), uy(st.uy[n]);
-    const W size = sqrt(ux * ux + uy * uy);
-    if (size > largest) largest = size;
-    if (!g.below_crack_line(n)) continue;
-    const int m = g.mirror(n);
-    const W dy = abs(uy + W(st.uy[m])), dx = abs(ux - W(st.ux[m]));
-    if (dy > worst) worst = dy;
-    if (dx > worst) worst = dx;
+  for (const Maxima& m : chunks) {
+    if (m.largest > largest) largest = m.largest;
+    if (m.worst > worst) worst = m.worst;
   }
   return largest == W(0) ? 0.0 : to_double(W(worst / largest));
 }

@@ -68,7 +68,7 @@ template <class S, class Acc> class Recorder {
       rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage_));
     }
     if (schedule_.energies(step))
-      rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel()));
+      rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_));
     if (schedule_.crack(step)) {
       engine_.kernel().damage(damage_);
       rec.series.crack.push_back({t, find_crack(g, as_double(damage_), crack_options_)});
@@ -104,6 +104,7 @@ template <class S, class Acc> class Recorder {
   int probe_a_, probe_b_;
   CrackOptions crack_options_;
   std::vector<S> damage_;
+  std::vector<Wide<S>> density_;  // scratch of the energy series
 };
 
 }  // namespace brittle

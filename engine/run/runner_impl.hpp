@@ -2,6 +2,7 @@
 // run_typed<S, Acc>: the body of `brittle run` for one arithmetic; included only by
 // run/instantiate.cpp, which dispatches the scene's run-time choice to it.
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "run/engine.hpp"
@@ -22,9 +23,14 @@
 namespace brittle {
 
 template <class S> bool state_is_finite(const State<S>& st) {
-  for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
-    for (const S& v : *field)
-      if (!(abs(v) <= std::numeric_limits<S>::max())) return false;
+  const auto chunks = chunk_partials<char>(st.nodes(), [&](std::int64_t begin, std::int64_t end) {
+    for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
+      for (std::int64_t n = begin; n < end; ++n)
+        if (!(abs((*field)[n]) <= std::numeric_limits<S>::max())) return char(0);
+    return char(1);
+  });
+  for (char finite : chunks)
+    if (!finite) return false;
   return true;
 }
 
@@ -32,14 +38,26 @@ template <class S> bool state_is_finite(const State<S>& st) {
 // loads, all terms >= 0, so the kinetic energy never exceeds that work (Velocity-Verlet's
 // bounded truncation error aside: (h^2/8) sum m |a|^2, at most the potential energy below the
 // stability bound). A kinetic energy ten times the work means the integration is unstable,
-// even while every value is still finite.
+// even while every value is still finite. Summed in fixed chunks (chunk_partials), so the
+// decision is the same for any thread count.
 template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<S>& body_force_y, const S& density,
                                           const S& volume) {
   using W = Wide<S>;
+  struct Sums {
+    W kinetic{0}, work{0};
+  };
+  const auto chunks = chunk_partials<Sums>(st.nodes(), [&](std::int64_t begin, std::int64_t end) {
+    Sums s;
+    for (std::int64_t n = begin; n < end; ++n) {
+      s.kinetic += W(st.vx[n]) * W(st.vx[n]) + W(st.vy[n]) * W(st.vy[n]);
+      s.work += W(body_force_y[n]) * W(st.uy[n]);
+    }
+    return s;
+  });
   W kinetic(0), work(0);
-  for (std::int64_t n = 0; n < st.nodes(); ++n) {
-    kinetic += W(st.vx[n]) * W(st.vx[n]) + W(st.vy[n]) * W(st.vy[n]);
-    work += W(body_force_y[n]) * W(st.uy[n]);
+  for (const Sums& s : chunks) {
+    kinetic += s.kinetic;
+    work += s.work;
   }
   kinetic *= W(0.5) * W(density);
   const W bound = W(10) * (work > W(0) ? work : W(0));

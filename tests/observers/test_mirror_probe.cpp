@@ -10,6 +10,10 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace brittle {
 namespace {
@@ -26,6 +30,44 @@ TEST(DamageIsMirrored, ComparesMirrorRowsExactly) {
   EXPECT_TRUE(damage_is_mirrored(g, d));
   d[g.index(1, 3)] = std::nextafter(0.25, 1.0);  // one ulp: an exact comparison must see it
   EXPECT_FALSE(damage_is_mirrored(g, d));
+}
+
+// The whole-field measure and the damage comparison run over chunks of nodes in parallel.
+// Against a plain serial scan (the definition) on a grid of several chunks, for 1-3 threads:
+// the same bits, and a one-ulp asymmetry in the last chunk is still seen.
+TEST(WholeFieldDivergence, ChunkedScanEqualsTheSerialScanForAnyThreadCount) {
+  GridShape g;
+  g.nx = 203;  // 203 x 82: 16646 nodes, five chunks of kReductionChunk
+  g.ny = 82;
+  g.dx = 1;
+  State<double> st;
+  st.resize(g.nodes());
+  std::uint64_t bits = 0x9E3779B97F4A7C15ull;  // a fixed pseudo-random state (xorshift64)
+  auto next = [&] {
+    bits ^= bits << 13, bits ^= bits >> 7, bits ^= bits << 17;
+    return double(bits >> 11) * 0x1.0p-53 - 0.5;
+  };
+  for (std::int64_t n = 0; n < g.nodes(); ++n) st.ux[n] = next(), st.uy[n] = next();
+  using W = Wide<double>;
+  W worst(0), largest(0);
+  for (int n = 0; n < g.nodes(); ++n) {
+    const W ux(st.ux[n]), uy(st.uy[n]);
+    largest = std::max(largest, W(sqrt(ux * ux + uy * uy)));
+    if (!g.below_crack_line(n)) continue;
+    worst = std::max({worst, W(abs(uy + W(st.uy[g.mirror(n)]))), W(abs(ux - W(st.ux[g.mirror(n)])))});
+  }
+  const double serial = to_double(W(worst / largest));
+  std::vector<double> damage(g.nodes(), 0.5);
+  const int last = g.index(g.nx - 1, g.ny - 1);  // in the last chunk; its mirror is in the first
+  damage[last] = std::nextafter(0.5, 1.0);
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    EXPECT_EQ(whole_field_divergence(g, st), serial) << threads << " threads";
+    EXPECT_FALSE(damage_is_mirrored(g, damage)) << threads << " threads";
+  }
+  damage[last] = 0.5;
+  EXPECT_TRUE(damage_is_mirrored(g, damage));
+  omp_set_num_threads(1);
 }
 
 // One bond above the crack line broken by hand: the bond (0, 1) of a node in the upper half,
