@@ -82,6 +82,25 @@ template <class S, class Acc> void diagnostics(benchmark::State& state, Override
   set_counters(state, engine.bond_entries(), threads);
 }
 
+// The machine's ceiling for the thread speed-up at the moment: two independent 1-thread copies
+// of the step, side by side on the two cores. On two free cores a pair of steps takes as long
+// as one step alone; when the hypervisor runs the two vCPUs on one physical core, or another
+// guest competes, it takes longer, and no 2-thread step can beat 2 x t(1 thread) / t(pair).
+// ns_per_bond_update_per_core is the pair's time / one copy's entries (each core did one step).
+void side_by_side(benchmark::State& state) {
+  const Overrides o = {{"numerics.kernel", "fast"}};
+  Engine<double, PlainSum<double>> a(scene_with(o)), b(scene_with(o));
+  load_warm_state(a);
+  load_warm_state(b);
+  omp_set_max_active_levels(1);  // each copy's own parallel loops run on its one thread
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    (omp_get_thread_num() == 0 ? a : b).step();
+  }
+  set_counters(state, a.bond_entries(), 1);
+  state.counters["threads"] = 2;
+}
+
 template <class S, class Acc> void register_scalar(const std::string& scalar) {
   const std::string acc = Acc::name;
   for (const char* order : {"search", "mirrored"})
@@ -112,6 +131,9 @@ void register_all() {
   register_scalar<long double, KahanSum<long double>>("long_double");
   register_scalar<float128, PlainSum<float128>>("float128");
   register_scalar<float128, KahanSum<float128>>("float128");
+  benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
   // The baseline: the reference kernel in Fig. 4a's configuration.
   for (int threads : {1, 2}) {
     const std::string name = "step/double/plain/search/constant/reference/threads:" + std::to_string(threads);

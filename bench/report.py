@@ -49,6 +49,38 @@ def med(values):
     return statistics.median(values) if values else float("nan")
 
 
+def alone(runs):
+    """Runs that had the machine to themselves (not one of a side-by-side pair)."""
+    return [r for r in runs if r.get("side_by_side", "0") in ("", "0")]
+
+
+def paired_speedups(runs):
+    """(speed-up, ceiling) medians over repetitions. Speed-up: the 1-thread loop over the
+    2-thread loop of the same repetition (back to back, so a slow spell of the host hits both).
+    Ceiling: 2 x the 1-thread loop over the slower of the two 1-thread runs that ran side by
+    side in that repetition, the speed-up two independent copies got from the machine then."""
+    by_rep = {}
+    for r in runs:
+        by_rep.setdefault(r["rep"], []).append(r)
+    speedups, ceilings = [], []
+    for rows in by_rep.values():
+        one = [float(r["loop_seconds"]) for r in alone(rows) if int(r["threads"]) == 1]
+        two = [float(r["loop_seconds"]) for r in alone(rows) if int(r["threads"]) == 2]
+        pair = [float(r["loop_seconds"]) for r in rows if r.get("side_by_side") == "1"]
+        if one and two:
+            speedups.append(one[0] / two[0])
+        if one and len(pair) == 2:
+            ceilings.append(2 * one[0] / max(pair))
+    return med(speedups), med(ceilings)
+
+
+def micro_ceiling(micro):
+    """2 x one step on 1 thread over two 1-thread steps side by side (bench_step.cpp)."""
+    one = micro.get(("step", "double", "plain", "search", "constant", "fast", 1))
+    pair = micro.get(("side_by_side", "double", "plain", "search", "constant", "fast", 2))
+    return 2 * one["ms"] / pair["ms"] if one and pair else float("nan")
+
+
 def fmt(x, digits=3):
     return "–" if x != x else f"{x:.{digits}f}"
 
@@ -87,8 +119,8 @@ def diagnostics_lines(micro, runs):
         s = micro.get(("step", "double", "plain", "search", "constant", "fast", threads))
         if not d or not s:
             continue
-        loop = med(float(r["loop_seconds"]) for r in runs if int(r["threads"]) == threads)
-        steps = med(int(r["steps"]) for r in runs if int(r["threads"]) == threads) if runs else 1840
+        loop = med(float(r["loop_seconds"]) for r in alone(runs) if int(r["threads"]) == threads)
+        steps = med(int(r["steps"]) for r in alone(runs) if int(r["threads"]) == threads) if runs else 1840
         run_ms = loop * 1e3 if loop == loop else s["ms"] * steps
         # Fig. 4a: energies every 1 us (47 samples with t = 0), damage for the crack every 0.5 us
         # (92 samples), one snapshot at 46 us (damage and displacement fields).
@@ -108,7 +140,7 @@ def runs_lines(runs):
              "|---:|---:|---:|---:|---:|---:|---:|"]
     base = None
     for threads in (1, 2):
-        sel = [r for r in runs if int(r["threads"]) == threads]
+        sel = [r for r in alone(runs) if int(r["threads"]) == threads]
         if not sel:
             continue
         loops = [float(r["loop_seconds"]) for r in sel]
@@ -118,6 +150,14 @@ def runs_lines(runs):
         lines.append(f"| {threads} | {fmt(loop, 2)} ({fmt(min(loops), 2)}..{fmt(max(loops), 2)}) | "
                      f"{fmt(med(float(r['wall_seconds']) for r in sel), 2)} | {fmt(ns)} | {fmt(ns * threads)} | "
                      f"{fmt(med(int(r['max_rss_kb']) for r in sel) / 1024, 0)} | {fmt(base / loop, 2)} |")
+    pair = [float(r["loop_seconds"]) for r in runs if r.get("side_by_side") == "1"]
+    speedup, ceiling = paired_speedups(runs)
+    lines.append("")
+    lines.append(f"Speed-up per repetition (1-thread loop / 2-thread loop, back to back), median: {fmt(speedup, 2)}. "
+                 + (f"Two 1-thread runs side by side (one per core) took {fmt(med(pair), 2)} s "
+                    f"({fmt(min(pair), 2)}..{fmt(max(pair), 2)}): the machine's own ceiling for the speed-up at the "
+                    f"time, 2 x t(1 thread) / t(side by side), median {fmt(ceiling, 2)}; the engine reached "
+                    f"{fmt(100 * speedup / ceiling, 0)} % of it." if pair else ""))
     hashes = {r["state_sha256"] for r in runs}
     lines.append("")
     lines.append(f"Final state hash of every run: {'`' + hashes.pop()[:16] + '…` (identical for 1 and 2 threads)' if len(hashes) == 1 else 'DIFFERENT: ' + ', '.join(sorted(hashes))}.")
@@ -213,13 +253,17 @@ def targets_lines(micro, runs, peer):
              for s in ("float", "double") for o in ("search", "mirrored")]
     mirrored = [g("step", s, a, "mirrored", "constant", "fast", 1) / g("step", s, a, "search", "constant", "fast", 1)
                 for s in ("float", "double") for a in ("plain", "kahan")]
-    loops = {t: med(float(r["loop_seconds"]) for r in runs if int(r["threads"]) == t) for t in (1, 2)}
-    speedup = loops[1] / loops[2] if runs else float("nan")
-    rows = [("double, plain, search: ns per bond update per core", "≤ 0.5", f"{fmt(d1)} (1 thread), {fmt(d2c)} (2 threads)", max(d1, d2c) <= 0.5),
+    speedup, ceiling = paired_speedups(runs)
+    step_ceiling = micro_ceiling(micro)
+    rows = [("double, plain, search: ns per bond update per core", "≤ 0.5",
+             f"{fmt(d1)} (1 thread), {fmt(d2c)} (2 threads; two 1-thread steps side by side: speed-up ceiling "
+             f"{fmt(step_ceiling, 2)})", max(d1, d2c) <= 0.5),
             ("float, plain, search: ns per bond update per core", "≤ 0.3", f"{fmt(f1)} (1 thread), {fmt(f2c)} (2 threads)", max(f1, f2c) <= 0.3),
             ("Kahan / plain (float, double; both orders; 1 thread)", "≤ 1.3", f"{fmt(min(kahan), 2)}..{fmt(max(kahan), 2)}", max(kahan) <= 1.3),
             ("mirrored / search (float, double; both accumulators)", "≤ 1 (no slower)", f"{fmt(min(mirrored), 3)}..{fmt(max(mirrored), 3)}", max(mirrored) <= 1.02),
-            ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8", fmt(speedup, 2), speedup >= 1.8)]
+            ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8",
+             f"{fmt(speedup, 2)} (the machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})",
+             speedup >= 1.8)]
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
             full, lean = m["brittle"]["loop_ratio"], m["brittle-lean"]["loop_ratio"]

@@ -3,7 +3,8 @@
 
   micro.json      Google Benchmark: one step for each scalar x order x accumulator, fracture
                   on/off, 1 and 2 threads, the reference kernel, snapshot diagnostics
-  runs.csv        whole runs of the Fig. 4a scene (404x162, 46 us) at 1 and 2 threads
+  runs.csv        whole runs of the Fig. 4a scene (404x162, 46 us) at 1 and 2 threads, and two
+                  1-thread runs side by side (the machine's ceiling for the speed-up)
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
   machine.json    CPU, cores, date, compiler flags, commit
 
@@ -45,6 +46,25 @@ def timed_run(brittle, overrides, threads, workdir):
     with open(time_file) as f:
         rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", f.read()).group(1))
     return summary, rss_kb
+
+
+def side_by_side_runs(brittle, workdir):
+    """Two 1-thread runs of Fig. 4a at the same time, one per core: the machine's own ceiling
+    for the 2-thread speed-up at that moment (see bench_step.cpp's side_by_side)."""
+    procs, outs = [], []
+    for k in range(2):
+        out = os.path.join(workdir, f"copy{k}")
+        outs.append(out)
+        procs.append(subprocess.Popen([brittle, "run", FIG4A, "--out", out, "--threads", "1", "--force", "--quiet"],
+                                      stdout=subprocess.DEVNULL))
+    for p in procs:
+        if p.wait() != 0:
+            raise subprocess.CalledProcessError(p.returncode, "brittle run (side by side)")
+    summaries = []
+    for out in outs:
+        with open(os.path.join(out, "fig4a.summary.json")) as f:
+            summaries.append(json.load(f))
+    return summaries
 
 
 def machine_info(brittle):
@@ -108,18 +128,28 @@ def main():
         print("whole runs of fig4a at 1 and 2 threads ...", flush=True)
         with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
             w = csv.writer(f)
+            # side_by_side = 1: one of two 1-thread runs that ran at the same time (the ceiling).
             w.writerow(["rep", "threads", "steps", "bonds", "broken_bonds", "loop_seconds", "wall_seconds",
-                        "ns_per_bond_update", "max_rss_kb", "state_sha256", "load_before"])
+                        "ns_per_bond_update", "max_rss_kb", "state_sha256", "load_before", "side_by_side"])
             for rep in range(args.reps):
                 for threads in (1, 2):
                     load = os.getloadavg()[0]
                     with tempfile.TemporaryDirectory() as tmp:
                         s, rss = timed_run(brittle, [], threads, tmp)
                     w.writerow([rep, threads, s["steps"], s["bonds"], s["broken_bonds"], s["loop_seconds"],
-                                s["wall_seconds"], s["ns_per_bond_update"], rss, s["state_sha256"], f"{load:.2f}"])
+                                s["wall_seconds"], s["ns_per_bond_update"], rss, s["state_sha256"], f"{load:.2f}", 0])
                     f.flush()
                     print(f"  rep {rep} threads {threads}: {s['loop_seconds']:.2f} s loop, "
                           f"{s['ns_per_bond_update']:.3f} ns/bond update", flush=True)
+                load = os.getloadavg()[0]
+                with tempfile.TemporaryDirectory() as tmp:
+                    pair = side_by_side_runs(brittle, tmp)
+                for s in pair:
+                    w.writerow([rep, 1, s["steps"], s["bonds"], s["broken_bonds"], s["loop_seconds"],
+                                s["wall_seconds"], s["ns_per_bond_update"], "", s["state_sha256"], f"{load:.2f}", 1])
+                f.flush()
+                print(f"  rep {rep} two 1-thread runs side by side: "
+                      f"{max(s['loop_seconds'] for s in pair):.2f} s loop", flush=True)
 
     if not args.skip_scaling:
         print("cost per step against grid size ...", flush=True)
