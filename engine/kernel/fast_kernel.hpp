@@ -185,6 +185,18 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
   std::vector<S> broken_energy_per_node() const override { return broken_energy_; }
 
+  // For tests: the bands of the next evaluation (the first row of each, then ny), so that a
+  // test can move them at every step; rebalancing goes on from there. Ignored if the thread
+  // team turns out to have another size.
+  void set_band_starts(std::vector<int> starts) {
+    if (starts.size() < 2 || starts.front() != 0 || starts.back() != geo_.ny || !std::is_sorted(starts.begin(), starts.end()))
+      throw std::invalid_argument("band starts must rise from 0 to ny");
+    band_starts_ = std::move(starts);
+    band_seconds_.assign(band_starts_.size() - 1, 0.0);
+    steps_since_move_ = 0;
+  }
+  const std::vector<int>& band_starts() const { return band_starts_; }
+
   // The canonical bits hold each bond at both ends; this kernel keeps one copy per end as well,
   // so a state whose two ends disagree (only a crafted file can have one) is refused.
   void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) override {
@@ -277,6 +289,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     const S* plans_ux = nullptr;
     const S* plans_uy = nullptr;
     const S* plans_ring = nullptr;
+    double seconds = 0;        // this thread's time in the last evaluation (rebalance)
   };
   // A pack of nodes of one row: their lanes of u, x, s_crit and bond bits.
   struct NodePack {
@@ -576,16 +589,50 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   template <class Effect, bool BreakFirst> void run(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
     const int threads = std::max(1, std::min(omp_get_max_threads(), geo_.ny));
     if (int(scratch_.size()) < threads) scratch_.resize(threads);
+    int team = 1;
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+      {
+        team = nt;
+        if (int(band_starts_.size()) != nt + 1) {
+          band_starts_.resize(nt + 1);
+          for (int b = 0; b <= nt; ++b) band_starts_[b] = band_start(b, nt);
+          band_seconds_.assign(nt, 0.0);
+          steps_since_move_ = 0;
+        }
+      }  // (implied barrier: every thread sees the bands)
       Scratch& sc = scratch_[t];
       if (sc.ring.size() != ring_size()) sc.ring.assign(ring_size(), S(0));  // padding stays zero
       sc.events.clear();
-      const int j0 = band_start(t, nt), j1 = band_start(t + 1, nt);
-      run_band<Effect, BreakFirst>(sc, j0, j1, ux, uy, by, ax, ay);
+      const double start = omp_get_wtime();
+      run_band<Effect, BreakFirst>(sc, band_starts_[t], band_starts_[t + 1], ux, uy, by, ax, ay);
+      sc.seconds = omp_get_wtime() - start;
     }
     if constexpr (!std::is_same_v<Effect, NoFracture>) apply_breaks();
+    rebalance(team);
+  }
+
+  // Moves band edges toward the faster thread. On this shared machine one core is often slower
+  // than the other for seconds at a time (another guest on it), and with fixed bands the whole
+  // step waits for the slower one. Which rows a thread evaluates never changes the bits (see the
+  // top), so the bands may follow the threads' speeds. Smoothed times, one row per move, only
+  // for a difference of more than 2.5 rows' time (a step's time varies by a few % from step to
+  // step) and a pause after each move (it costs the two bands their cached row plans).
+  void rebalance(int team) {
+    if (team < 2 || int(band_seconds_.size()) != team) return;
+    for (int t = 0; t < team; ++t) band_seconds_[t] = 0.75 * band_seconds_[t] + 0.25 * scratch_[t].seconds;
+    constexpr int kPauseSteps = 16;
+    if (++steps_since_move_ < kPauseSteps) return;
+    for (int b = 1; b < team; ++b) {
+      const int below = band_starts_[b] - band_starts_[b - 1], above = band_starts_[b + 1] - band_starts_[b];
+      const double slow_below = band_seconds_[b - 1] - band_seconds_[b];
+      if (below > 1 && slow_below > 2.5 * band_seconds_[b - 1] / below) --band_starts_[b];
+      else if (above > 1 && -slow_below > 2.5 * band_seconds_[b] / above) ++band_starts_[b];
+      else continue;
+      steps_since_move_ = 0;
+    }
   }
 
   // The broken-bond energies of this evaluation, added per node in its family order.
@@ -615,6 +662,9 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   std::vector<S> broken_energy_;  // per node, this end's shares, in the order they broke
   std::vector<S> node_critical_;  // per node, damage-dependent model only
   std::vector<Scratch> scratch_;  // per thread
+  std::vector<int> band_starts_;      // first row of each thread's band, then ny (rebalance)
+  std::vector<double> band_seconds_;  // smoothed time of each band's evaluation
+  int steps_since_move_ = 0;
   std::vector<BreakEvent> events_;
   struct EnergyScratch {
     Scratch sc;

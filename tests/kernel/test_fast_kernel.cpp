@@ -2,6 +2,7 @@
 // state, damage, broken-bond count and energy, and energy density, for every scalar type,
 // family order, accumulator, frame, fracture model and break convention; and the same bits
 // for any thread count.
+#include "kernel/fast_kernel.hpp"
 #include "run/engine.hpp"
 #include "support/test_support.hpp"
 
@@ -28,14 +29,7 @@ template <class S> void append_all(std::vector<std::uint8_t>& out, const std::ve
   for (const S& x : values) append_value_bytes(out, x);
 }
 
-// `before_last_step` may change the state (the test that shows the comparison can fail).
-template <class S, class Acc>
-Outcome run_engine(const Scene& scene, int steps, void (*before_last_step)(State<S>&) = nullptr) {
-  Engine<S, Acc> engine(scene);
-  for (int k = 0; k < steps; ++k) {
-    if (k + 1 == steps && before_last_step) before_last_step(engine.mutable_state());
-    engine.step();
-  }
+template <class S, class Acc> Outcome outcome_of(Engine<S, Acc>& engine) {
   Outcome o;
   const State<S>& st = engine.state();
   append_all(o.u, st.ux), append_all(o.u, st.uy);
@@ -52,6 +46,17 @@ Outcome run_engine(const Scene& scene, int steps, void (*before_last_step)(State
   o.entries = engine.kernel().bond_entries();
   o.broken = engine.kernel().broken_bonds();
   return o;
+}
+
+// `before_last_step` may change the state (the test that shows the comparison can fail).
+template <class S, class Acc>
+Outcome run_engine(const Scene& scene, int steps, void (*before_last_step)(State<S>&) = nullptr) {
+  Engine<S, Acc> engine(scene);
+  for (int k = 0; k < steps; ++k) {
+    if (k + 1 == steps && before_last_step) before_last_step(engine.mutable_state());
+    engine.step();
+  }
+  return outcome_of(engine);
 }
 
 // Index of the first differing byte, or -1.
@@ -251,6 +256,42 @@ TEST(FastKernel, SameBitsForAnyThreadCount) {
   compare_thread_counts<double, PlainSum<double>>(FractureModel::None, "mirrored", false, {2});
   compare_thread_counts<float, KahanSum<float>>(FractureModel::Constant, "mirrored", false, {2});
   compare_thread_counts<long double, PlainSum<long double>>(FractureModel::DamageDependent, "search", false, {2});
+}
+
+// The bands follow the threads' speeds during a run (FastKernel::rebalance). Bands moved to
+// random rows before every step, thin ones (one row, fewer than the stencil radius) included,
+// give the bits of the one-thread run.
+template <class S, class Acc> void compare_moving_bands(FractureModel model, int threads) {
+  const Scene scene = test::load(scene_json(ScalarTraits<S>::kind, Acc::kind, model), {{"numerics.kernel", "fast"}}).scene;
+  omp_set_num_threads(1);
+  const Outcome one = run_engine<S, Acc>(scene, run_size(ScalarTraits<S>::kind).steps);
+  omp_set_num_threads(threads);
+  Engine<S, Acc> engine(scene);
+  auto* kernel = dynamic_cast<FastKernel<S, Acc>*>(&engine.kernel());
+  ASSERT_NE(kernel, nullptr);
+  const int ny = engine.grid().shape.ny;
+  std::uint32_t seed = 12345;  // a fixed sequence of splits (linear congruential)
+  auto next_row = [&] { return int((seed = seed * 1664525u + 1013904223u) >> 8) % (ny - 1) + 1; };
+  const int steps = run_size(ScalarTraits<S>::kind).steps;
+  for (int k = 0; k < steps; ++k) {
+    std::vector<int> starts{0};
+    for (int t = 1; t < threads; ++t) starts.push_back(next_row());
+    std::sort(starts.begin(), starts.end());
+    starts.push_back(ny);
+    kernel->set_band_starts(starts);
+    engine.step();
+    ASSERT_EQ(kernel->band_starts(), starts) << "step " << k << ": the evaluation used other bands";
+  }
+  const Outcome moved = outcome_of(engine);
+  EXPECT_GT(one.broken, 50);
+  expect_same_bits(moved, one, std::string(ScalarTraits<S>::name) + ", bands moved every step, threads " + std::to_string(threads));
+  omp_set_num_threads(1);
+}
+
+TEST(FastKernel, SameBitsWhenTheBandsMoveEveryStep) {
+  compare_moving_bands<double, PlainSum<double>>(FractureModel::Constant, 2);
+  compare_moving_bands<double, KahanSum<double>>(FractureModel::DamageDependent, 3);
+  compare_moving_bands<float, PlainSum<float>>(FractureModel::Constant, 2);
 }
 
 // The comparison above can fail: the same run with one displacement changed by a relative
