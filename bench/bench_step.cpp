@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,15 @@ template <class S, class Acc> void load_warm_state(Engine<S, Acc>& engine) {
   // Bonds of the warm state's crack are intact here: this first evaluation breaks them (a burst
   // of events that real runs spread over 400 steps), untimed.
   engine.evaluate_accelerations();
+}
+
+// Wall time, in ms, and besides the median the fastest repetition: on this shared machine a
+// slow spell of the host (another guest on our cores) can last minutes, and the best repetition
+// shows what the code does on the cores alone.
+void timed(benchmark::internal::Benchmark* b) {
+  b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  });
 }
 
 void set_counters(benchmark::State& state, std::int64_t entries, int threads) {
@@ -109,16 +119,12 @@ template <class S, class Acc> void register_scalar(const std::string& scalar) {
         const std::string name = std::string("step/") + scalar + "/" + acc + "/" + order + "/" + fracture + "/fast/threads:" +
                                  std::to_string(threads);
         const Overrides o = {{"numerics.order", order}, {"fracture.model", fracture}, {"numerics.kernel", "fast"}};
-        benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<S, Acc>(st, o, threads); })
-            ->UseRealTime()
-            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<S, Acc>(st, o, threads); })->Apply(timed);
       }
   for (int threads : {1, 2}) {
     const std::string name = std::string("diagnostics/") + scalar + "/" + acc + "/search/constant/fast/threads:" + std::to_string(threads);
     const Overrides o = {{"numerics.kernel", "fast"}};
-    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { diagnostics<S, Acc>(st, o, threads); })
-        ->UseRealTime()
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { diagnostics<S, Acc>(st, o, threads); })->Apply(timed);
   }
 }
 
@@ -131,16 +137,12 @@ void register_all() {
   register_scalar<long double, KahanSum<long double>>("long_double");
   register_scalar<float128, PlainSum<float128>>("float128");
   register_scalar<float128, KahanSum<float128>>("float128");
-  benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)
-      ->UseRealTime()
-      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
   // The baseline: the reference kernel in Fig. 4a's configuration.
   for (int threads : {1, 2}) {
     const std::string name = "step/double/plain/search/constant/reference/threads:" + std::to_string(threads);
     const Overrides o = {{"numerics.kernel", "reference"}};
-    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<double, PlainSum<double>>(st, o, threads); })
-        ->UseRealTime()
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(name.c_str(), [o, threads](benchmark::State& st) { step<double, PlainSum<double>>(st, o, threads); })->Apply(timed);
   }
 }
 

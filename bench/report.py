@@ -20,20 +20,26 @@ SCALARS = ["float", "double", "long_double", "float128"]
 
 
 def load_micro(path):
-    """{(kind, scalar, acc, order, fracture, kernel, threads): counters of the median run}."""
+    """{(kind, scalar, acc, order, fracture, kernel, threads): counters of the median run, and
+    under "best" those of the fastest repetition (when the run recorded it)}."""
     if not os.path.exists(path):
         return {}
     with open(path) as f:
         data = json.load(f)
-    out = {}
+    out, best = {}, {}
     for b in data["benchmarks"]:
-        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+        statistic = b.get("aggregate_name") if b.get("run_type") == "aggregate" else "median"
+        if statistic not in ("median", "min"):
             continue
         parts = b["name"].split("/")
         kind, scalar, acc, order, fracture, kernel, threads = parts[:7]
         key = (kind, scalar, acc, order, fracture, kernel, int(threads.split(":")[1]))
         ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
-        out[key] = {"ms": ms, "ns": b["ns_per_bond_update"], "ns_core": b["ns_per_bond_update_per_core"]}
+        values = {"ms": ms, "ns": b["ns_per_bond_update"], "ns_core": b["ns_per_bond_update_per_core"]}
+        (out if statistic == "median" else best)[key] = values
+    for key, values in best.items():
+        if key in out:
+            out[key]["best"] = values
     return out
 
 
@@ -247,20 +253,43 @@ def targets_lines(micro, runs, peer):
     def gc(*key):
         return micro.get(key, {}).get("ns_core", float("nan"))
 
+    def best(counter, *key):
+        return micro.get(key, {}).get("best", {}).get(counter, float("nan"))
+
     d1, d2c = g("step", "double", "plain", "search", "constant", "fast", 1), gc("step", "double", "plain", "search", "constant", "fast", 2)
     f1, f2c = g("step", "float", "plain", "search", "constant", "fast", 1), gc("step", "float", "plain", "search", "constant", "fast", 2)
+    bd1, bd2c = best("ns", "step", "double", "plain", "search", "constant", "fast", 1), best("ns_core", "step", "double", "plain", "search", "constant", "fast", 2)
+    bf1, bf2c = best("ns", "step", "float", "plain", "search", "constant", "fast", 1), best("ns_core", "step", "float", "plain", "search", "constant", "fast", 2)
+
+    def per_core(median1, median2c, best1, best2c, limit):
+        """Medians, the fastest repetitions in brackets; met = medians within the limit."""
+        text = f"{fmt(median1)} (1 thread), {fmt(median2c)} (2 threads)"
+        if best1 == best1:
+            text += f"; fastest repetition {fmt(best1)}, {fmt(best2c)}"
+            if max(median1, median2c) > limit and max(best1, best2c) <= limit:
+                text += " (within the target only in the fastest repetitions)"
+        return text, max(median1, median2c) <= limit
     kahan = [g("step", s, "kahan", o, "constant", "fast", 1) / g("step", s, "plain", o, "constant", "fast", 1)
              for s in ("float", "double") for o in ("search", "mirrored")]
     mirrored = [g("step", s, a, "mirrored", "constant", "fast", 1) / g("step", s, a, "search", "constant", "fast", 1)
                 for s in ("float", "double") for a in ("plain", "kahan")]
+    kahan_best = [best("ns", "step", s, "kahan", o, "constant", "fast", 1) / best("ns", "step", s, "plain", o, "constant", "fast", 1)
+                  for s in ("float", "double") for o in ("search", "mirrored")]
+    mirrored_best = [best("ns", "step", s, a, "mirrored", "constant", "fast", 1) / best("ns", "step", s, a, "search", "constant", "fast", 1)
+                     for s in ("float", "double") for a in ("plain", "kahan")]
     speedup, ceiling = paired_speedups(runs)
     step_ceiling = micro_ceiling(micro)
+    double_text, double_met = per_core(d1, d2c, bd1, bd2c, 0.5)
+    float_text, float_met = per_core(f1, f2c, bf1, bf2c, 0.3)
     rows = [("double, plain, search: ns per bond update per core", "≤ 0.5",
-             f"{fmt(d1)} (1 thread), {fmt(d2c)} (2 threads; two 1-thread steps side by side: speed-up ceiling "
-             f"{fmt(step_ceiling, 2)})", max(d1, d2c) <= 0.5),
-            ("float, plain, search: ns per bond update per core", "≤ 0.3", f"{fmt(f1)} (1 thread), {fmt(f2c)} (2 threads)", max(f1, f2c) <= 0.3),
-            ("Kahan / plain (float, double; both orders; 1 thread)", "≤ 1.3", f"{fmt(min(kahan), 2)}..{fmt(max(kahan), 2)}", max(kahan) <= 1.3),
-            ("mirrored / search (float, double; both accumulators)", "≤ 1 (no slower)", f"{fmt(min(mirrored), 3)}..{fmt(max(mirrored), 3)}", max(mirrored) <= 1.02),
+             double_text + f"; two 1-thread steps side by side: speed-up ceiling {fmt(step_ceiling, 2)}", double_met),
+            ("float, plain, search: ns per bond update per core", "≤ 0.3", float_text, float_met),
+            ("Kahan / plain (float, double; both orders; 1 thread)", "≤ 1.3",
+             f"{fmt(min(kahan), 2)}..{fmt(max(kahan), 2)}; fastest repetitions {fmt(min(kahan_best), 2)}..{fmt(max(kahan_best), 2)}",
+             max(kahan) <= 1.3),
+            ("mirrored / search (float, double; both accumulators)", "≤ 1 (no slower)",
+             f"{fmt(min(mirrored), 3)}..{fmt(max(mirrored), 3)}; fastest repetitions {fmt(min(mirrored_best), 3)}..{fmt(max(mirrored_best), 3)}",
+             max(mirrored) <= 1.02),
             ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8",
              f"{fmt(speedup, 2)} (the machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})",
              speedup >= 1.8)]
