@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,27 @@ struct CheckpointPaths {
   std::string latest, previous;
 };
 CheckpointPaths checkpoint_paths(const std::string& dir_and_name);
+
+// What `read` makes of the newest checkpoint of DIR/NAME, or of the one before it if the newest
+// is unusable (for example cut short by a crash while it was being written). read(path) throws
+// CheckpointError with the reason a file cannot be used; if neither can, an InputError on
+// --resume lists every reason.
+template <class Read> auto read_first_usable_checkpoint(const std::string& dir_and_name, Read read) {
+  const CheckpointPaths paths = checkpoint_paths(dir_and_name);
+  std::string reasons;
+  for (const std::string& path : {paths.latest, paths.previous}) {
+    if (!std::filesystem::exists(path)) {
+      reasons += "\n  " + path + ": missing";
+      continue;
+    }
+    try {
+      return read(path);
+    } catch (const CheckpointError& e) {
+      reasons += "\n  " + path + ": " + e.what();
+    }
+  }
+  throw InputError("--resume", "no usable checkpoint for " + dir_and_name + ":" + reasons);
+}
 
 // What every checkpoint of a run must agree on: the resolved scene and the scalar type
 // (checked by read_checkpoint) and the build (checked by the caller: Checkpoint::build).

@@ -38,22 +38,13 @@ template <class S> nlohmann::json run_with_accumulator(const LoadedScene& scene,
 }
 
 LoadedScene scene_of_checkpoint(const std::string& dir_and_name) {
-  const auto paths = checkpoint_paths(dir_and_name);
-  std::string reasons;
-  for (const auto& path : {paths.latest, paths.previous}) {
-    if (!std::filesystem::exists(path)) {
-      reasons += "\n  " + path + ": missing";
-      continue;
-    }
+  return read_first_usable_checkpoint(dir_and_name, [](const std::string& path) {
     try {
       return load_scene_json(checkpoint_scene(path), {});
-    } catch (const CheckpointError& e) {
-      reasons += "\n  " + path + ": " + e.what();
     } catch (const InputError& e) {
-      reasons += "\n  " + path + ": its scene is not valid: " + e.what();
+      throw CheckpointError(std::string("its scene is not valid: ") + e.what());
     }
-  }
-  throw InputError("--resume", "no usable checkpoint for " + dir_and_name + ":" + reasons);
+  });
 }
 
 nlohmann::json run_scene(const LoadedScene& scene, const RunOptions& options) {

@@ -64,18 +64,12 @@ template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<
   return !(kinetic * W(volume) > bound * W(volume) + W(1e-30));
 }
 
-// The latest usable checkpoint of DIR/NAME: the newest file, or the one before it if the
-// newest is unusable (for example cut short by a crash while it was being written).
+// The latest usable checkpoint of DIR/NAME for this run (read_first_usable_checkpoint), with a
+// warning for each file passed over.
 template <class S>
 Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const CheckpointIdentity& id, const GridShape& g,
                                      std::int64_t bond_bytes, std::int64_t total_steps) {
-  const auto paths = checkpoint_paths(dir_and_name);
-  std::string reasons;
-  for (const auto& path : {paths.latest, paths.previous}) {
-    if (!std::filesystem::exists(path)) {
-      reasons += "\n  " + path + ": missing";
-      continue;
-    }
+  return read_first_usable_checkpoint(dir_and_name, [&](const std::string& path) {
     try {
       Checkpoint<S> cp = read_checkpoint<S>(path, id, g.nx, g.ny, bond_bytes, total_steps);
       if (cp.build != id.build)
@@ -84,10 +78,9 @@ Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const Chec
       return cp;
     } catch (const CheckpointError& e) {
       std::fprintf(stderr, "brittle: warning: checkpoint %s is unusable: %s\n", path.c_str(), e.what());
-      reasons += "\n  " + path + ": " + e.what();
+      throw;
     }
-  }
-  throw InputError("--resume", "no usable checkpoint for " + dir_and_name + ":" + reasons);
+  });
 }
 
 // About how many bytes NAME.h5 will take: the grid, every snapshot field in the run's type
