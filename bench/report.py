@@ -278,6 +278,8 @@ def targets_lines(micro, runs, peer):
     mirrored_best = [best("ns", "step", s, a, "mirrored", "constant", "fast", 1) / best("ns", "step", s, a, "search", "constant", "fast", 1)
                      for s in ("float", "double") for a in ("plain", "kahan")]
     speedup, ceiling = paired_speedups(runs)
+    loops = {t: med(float(r["loop_seconds"]) for r in alone(runs) if int(r["threads"]) == t) for t in (1, 2)}
+    medians_ratio = loops[1] / loops[2] if runs else float("nan")
     step_ceiling = micro_ceiling(micro)
     double_text, double_met = per_core(d1, d2c, bd1, bd2c, 0.5)
     float_text, float_met = per_core(f1, f2c, bf1, bf2c, 0.3)
@@ -291,7 +293,8 @@ def targets_lines(micro, runs, peer):
              f"{fmt(min(mirrored), 3)}..{fmt(max(mirrored), 3)}; fastest repetitions {fmt(min(mirrored_best), 3)}..{fmt(max(mirrored_best), 3)}",
              max(mirrored) <= 1.02),
             ("2 threads vs 1, whole Fig. 4a run", "≥ 1.8",
-             f"{fmt(speedup, 2)} (the machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})",
+             f"{fmt(speedup, 2)} (median of back-to-back pairs; ratio of the medians {fmt(medians_ratio, 2)}; the "
+             f"machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})",
              speedup >= 1.8)]
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
