@@ -589,25 +589,24 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   template <class Effect, bool BreakFirst> void run(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
     const int threads = std::max(1, std::min(omp_get_max_threads(), geo_.ny));
     if (int(scratch_.size()) < threads) scratch_.resize(threads);
-    int team = 1;
+    if (int(band_starts_.size()) != threads + 1) {  // first evaluation, or another thread count
+      band_starts_.resize(threads + 1);
+      for (int b = 0; b <= threads; ++b) band_starts_[b] = band_start(b, threads);
+      band_seconds_.assign(threads, 0.0);
+      steps_since_move_ = 0;
+    }
+    int team = threads;
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#pragma omp single
-      {
-        team = nt;
-        if (int(band_starts_.size()) != nt + 1) {
-          band_starts_.resize(nt + 1);
-          for (int b = 0; b <= nt; ++b) band_starts_[b] = band_start(b, nt);
-          band_seconds_.assign(nt, 0.0);
-          steps_since_move_ = 0;
-        }
-      }  // (implied barrier: every thread sees the bands)
+      if (t == 0) team = nt;  // fewer than asked inside another parallel region: the static split
+      const int j0 = nt == threads ? band_starts_[t] : band_start(t, nt);
+      const int j1 = nt == threads ? band_starts_[t + 1] : band_start(t + 1, nt);
       Scratch& sc = scratch_[t];
       if (sc.ring.size() != ring_size()) sc.ring.assign(ring_size(), S(0));  // padding stays zero
       sc.events.clear();
       const double start = omp_get_wtime();
-      run_band<Effect, BreakFirst>(sc, band_starts_[t], band_starts_[t + 1], ux, uy, by, ax, ay);
+      run_band<Effect, BreakFirst>(sc, j0, j1, ux, uy, by, ax, ay);
       sc.seconds = omp_get_wtime() - start;
     }
     if constexpr (!std::is_same_v<Effect, NoFracture>) apply_breaks();
