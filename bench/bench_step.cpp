@@ -6,12 +6,14 @@
 //   ns_per_bond_update_per_core  the same times the thread count (core time per entry)
 // The timed state is the one of a double run at 10 us (crack started, stresses everywhere),
 // converted to the benchmark's scalar, so that timings do not flatter the all-zero start.
+#include "kernel/simd.hpp"
 #include "run/engine.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -111,6 +113,33 @@ void side_by_side(benchmark::State& state) {
   state.counters["threads"] = 2;
 }
 
+// The divide/square-root unit's floor for the bond loop: per bond, the reference's one square
+// root and two divisions (|r|, s = (|r| - |xi|) / |xi|, c s / |r|) for a pack of lanes, eight
+// independent bonds at a time and nothing else. Each evaluation serves 2 x width bond updates
+// (the bond at both ends), so ns_per_bond_update is the least time per bond update that any
+// loop with the reference's arithmetic can take on one core of this machine.
+template <class S> void divider_floor(benchmark::State& state) {
+  using P = simd::Pack<S>;
+  using V = typename P::V;
+  constexpr int kBonds = 8, kRounds = 256;
+  // r <- sqrt(r + 1), s <- 1.5 / (r + s), c <- 2.5 / (s + c) converge to ordinary numbers (full
+  // mantissas, nothing subnormal or special), and each round needs the one before, so no
+  // division is dead code.
+  const V one = P::broadcast(S(1)), a = P::broadcast(S(1.5)), b = P::broadcast(S(2.5));
+  V r[kBonds], s[kBonds], c[kBonds];
+  for (int q = 0; q < kBonds; ++q) r[q] = s[q] = c[q] = P::broadcast(S(1) + S(q + 1) * std::numeric_limits<S>::epsilon());
+  for (auto _ : state) {
+    for (int k = 0; k < kRounds; ++k)
+      for (int q = 0; q < kBonds; ++q) {
+        r[q] = P::square_root(r[q] + one);
+        s[q] = a / (r[q] + s[q]);
+        c[q] = b / (s[q] + c[q]);
+      }
+    for (int q = 0; q < kBonds; ++q) benchmark::DoNotOptimize(c[q]);
+  }
+  set_counters(state, std::int64_t(kRounds) * kBonds * 2 * P::width, 1);
+}
+
 template <class S, class Acc> void register_scalar(const std::string& scalar) {
   const std::string acc = Acc::name;
   for (const char* order : {"search", "mirrored"})
@@ -138,6 +167,8 @@ void register_all() {
   register_scalar<float128, PlainSum<float128>>("float128");
   register_scalar<float128, KahanSum<float128>>("float128");
   benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
+  benchmark::RegisterBenchmark("divider_floor/float/threads:1", divider_floor<float>)->Apply(timed);
+  benchmark::RegisterBenchmark("divider_floor/double/threads:1", divider_floor<double>)->Apply(timed);
   // The baseline: the reference kernel in Fig. 4a's configuration.
   for (int threads : {1, 2}) {
     const std::string name = "step/double/plain/search/constant/reference/threads:" + std::to_string(threads);

@@ -31,9 +31,13 @@ def load_micro(path):
         statistic = b.get("aggregate_name") if b.get("run_type") == "aggregate" else "median"
         if statistic not in ("median", "min"):
             continue
-        parts = b["name"].split("/")
-        kind, scalar, acc, order, fracture, kernel, threads = parts[:7]
-        key = (kind, scalar, acc, order, fracture, kernel, int(threads.split(":")[1]))
+        parts = [p for p in b.get("run_name", b["name"]).split("/") if p != "real_time"]
+        threads = int(parts[-1].split(":")[1])
+        if parts[0] == "divider_floor":  # divider_floor/<scalar>/threads:1
+            key = ("divider_floor", parts[1], threads)
+        else:
+            kind, scalar, acc, order, fracture, kernel = parts[:6]
+            key = (kind, scalar, acc, order, fracture, kernel, threads)
         ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
         values = {"ms": ms, "ns": b["ns_per_bond_update"], "ns_core": b["ns_per_bond_update_per_core"]}
         (out if statistic == "median" else best)[key] = values
@@ -116,6 +120,21 @@ def micro_tables(micro):
                          f"constant | {fmt(ref['ns']) if threads == 1 else ''} | {fmt(ref['ns']) if threads == 2 else ''} | "
                          f"{fmt(ref['ns_core']) if threads == 2 else ''} | fast is {fmt(ref['ns'] / fast['ns'], 1) if fast else '–'}x faster |")
     return lines
+
+
+def divider_floor_lines(micro):
+    """The divide/square-root unit's floor (bench_step.cpp's divider_floor) against the loop."""
+    parts = []
+    for scalar in ("double", "float"):
+        floor = micro.get(("divider_floor", scalar, 1))
+        loop = micro.get(("step", scalar, "plain", "search", "constant", "fast", 1))
+        if floor and loop:
+            parts.append(f"{scalar} {fmt(floor['ns'])} (the plain search loop takes {fmt(loop['ns'] / floor['ns'], 2)}x that)")
+    if not parts:
+        return []
+    return ["", "The divide/square-root unit's floor, measured in the same run (`divider_floor/...`: a bond's square "
+            "root and two divisions for a pack, eight bonds at a time, nothing else), in ns per bond update: "
+            + "; ".join(parts) + ". No loop with the reference's arithmetic can go below it on one core."]
 
 
 def diagnostics_lines(micro, runs):
@@ -283,6 +302,11 @@ def targets_lines(micro, runs, peer):
     step_ceiling = micro_ceiling(micro)
     double_text, double_met = per_core(d1, d2c, bd1, bd2c, 0.5)
     float_text, float_met = per_core(f1, f2c, bf1, bf2c, 0.3)
+    floor = {scalar: micro.get(("divider_floor", scalar, 1), {}).get("ns", float("nan")) for scalar in ("float", "double")}
+    if floor["double"] == floor["double"]:
+        double_text += f"; the divider's floor {fmt(floor['double'])}"
+    if floor["float"] == floor["float"]:
+        float_text += f"; the divider's floor {fmt(floor['float'])}"
     rows = [("double, plain, search: ns per bond update per core", "≤ 0.5",
              double_text + f"; two 1-thread steps side by side: speed-up ceiling {fmt(step_ceiling, 2)}", double_met),
             ("float, plain, search: ns per bond update per core", "≤ 0.3", float_text, float_met),
@@ -371,6 +395,7 @@ def main():
            "Google Benchmark `bench/bench_step.cpp`: `Engine::step()` (kick, drift, bond loop, kick) from the state "
            "of a double run at 10 us; `fracture = none` is the elastic loop (no stretch tests, no bookkeeping).", ""]
     md += micro_tables(micro)
+    md += divider_floor_lines(micro)
     md += ["", "## Diagnostics (energy density and damage)", "",
            "What one snapshot's diagnostics cost (`ForceKernel::energy_density` + `damage`, double), against a step and "
            "against the whole Fig. 4a run of the next section.", ""]
