@@ -48,11 +48,4 @@ EnergySample sample_energies(double time, const State<S>& st, const std::vector<
   return e;
 }
 
-template <class S>
-EnergySample sample_energies(double time, const State<S>& st, const std::vector<S>& body_force_y,
-                             const LawConstants<S>& law, const ForceKernel<S>& kernel) {
-  std::vector<Wide<S>> density;
-  return sample_energies(time, st, body_force_y, law, kernel, density);
-}
-
 }  // namespace brittle

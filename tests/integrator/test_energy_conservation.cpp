@@ -39,8 +39,9 @@ TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
   // so float128 (software arithmetic, ~100x slower than double) runs 10^4 steps in seconds.
   const auto loaded = test::load(test::small_scene(14, 10), {{"fracture.model", "none"}, {"time.end", "2.5e-4"}});
   Engine<S, PlainSum<S>> engine(loaded.scene);
+  std::vector<Wide<S>> density;
   auto energy = [&]() {
-    return sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
+    return sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
   };
   const double e0 = energy().balance, m0 = e0 - test::verlet_correction(engine);
   double worst_plain = 0, worst_modified = 0, max_truncation = test::verlet_correction(engine), scale = 0;

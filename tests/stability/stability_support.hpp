@@ -52,10 +52,11 @@ EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double ka
   const double eps = double(std::numeric_limits<S>::epsilon());
   const double strain = engine.scene().loading.traction / engine.scene().material.youngs_modulus;
   const double initial_correction = verlet_correction(engine);
+  std::vector<Wide<S>> density;
   for (int k = 1; k <= steps; ++k) {
     engine.step();
     if (k % every && k != steps) continue;
-    const EnergySample e = sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel());
+    const EnergySample e = sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
     a.finite = a.finite && std::isfinite(e.balance) && std::isfinite(e.kinetic);
     const double correction = verlet_correction(engine);
     a.max_correction = std::max(a.max_correction, correction);
