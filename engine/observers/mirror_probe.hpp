@@ -44,18 +44,20 @@ template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
 }
 
 // Maxima over chunks of nodes, in parallel, then over the chunks: a maximum is exact whatever
-// the order, so the bits do not depend on the chunks or the threads.
+// the order, so the bits do not depend on the chunks or the threads. The largest |u| is the
+// square root of the largest |u|^2: a correctly rounded square root is monotonic, so
+// max sqrt(q_n) and sqrt(max q_n) are the same bits, and one square root replaces one per node.
 template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st) {
   using W = Wide<S>;
   struct Maxima {
-    W worst{0}, largest{0};
+    W worst{0}, largest_squared{0};
   };
   const auto chunks = chunk_partials<Maxima>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
     Maxima m;
     for (std::int64_t n = begin; n < end; ++n) {
       const W ux(st.ux[n]), uy(st.uy[n]);
-      const W size = sqrt(ux * ux + uy * uy);
-      if (size > m.largest) m.largest = size;
+      const W squared = ux * ux + uy * uy;
+      if (squared > m.largest_squared) m.largest_squared = squared;
       if (!g.below_crack_line(int(n))) continue;
       const int mirror = g.mirror(int(n));
       const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
@@ -64,11 +66,12 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
     }
     return m;
   });
-  W worst(0), largest(0);
+  W worst(0), largest_squared(0);
   for (const Maxima& m : chunks) {
-    if (m.largest > largest) largest = m.largest;
+    if (m.largest_squared > largest_squared) largest_squared = m.largest_squared;
     if (m.worst > worst) worst = m.worst;
   }
+  const W largest = sqrt(largest_squared);
   return largest == W(0) ? 0.0 : to_double(W(worst / largest));
 }
 

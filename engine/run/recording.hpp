@@ -63,29 +63,28 @@ template <class S, class Acc> class Recorder {
     const double t = double(step) * scene_.numerics.time_step;
     const GridShape& g = engine_.grid().shape;
     const auto& st = engine_.state();
-    if (schedule_.mirror(step)) {
-      engine_.kernel().damage(damage_);  // per node, no reduction: cheap beside a step
-      rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage_));
-    }
+    // The mirror probe, the crack tracker and a snapshot often fall on the same step (all
+    // every 0.5 us by default): the damage field is computed once for all of them.
+    bool have_damage = false;
+    auto damage = [&]() -> const std::vector<S>& {
+      if (!have_damage) engine_.kernel().damage(damage_);  // per node, no reduction
+      have_damage = true;
+      return damage_;
+    };
+    if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage()));
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_));
-    if (schedule_.crack(step)) {
-      engine_.kernel().damage(damage_);
-      rec.series.crack.push_back({t, find_crack(g, as_double(damage_), crack_options_)});
-    }
-    if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step));
+    if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
+    if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step, damage));
   }
 
  private:
-  SnapshotRecord<S> snapshot(double t, std::int64_t step) {
+  template <class DamageField> SnapshotRecord<S> snapshot(double t, std::int64_t step, DamageField& damage) {
     const GridShape& g = engine_.grid().shape;
     const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)}, vectors{hsize_t(g.ny), hsize_t(g.nx), 2};
     const auto& st = engine_.state();
     SnapshotRecord<S> snap{t, step, {}};
-    if (scene_.wants_field(Field::Damage)) {
-      engine_.kernel().damage(damage_);
-      snap.fields.push_back({"damage", damage_, plane});
-    }
+    if (scene_.wants_field(Field::Damage)) snap.fields.push_back({"damage", damage(), plane});
     if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux, st.uy), vectors});
     if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx, st.vy), vectors});
     if (scene_.wants_field(Field::EnergyDensity)) {
