@@ -10,6 +10,7 @@
 #include "run/schedule.hpp"
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace brittle {
@@ -74,7 +75,11 @@ template <class S, class Acc> class Recorder {
     if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage()));
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_));
-    if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
+    if (schedule_.crack(step)) {
+      // The tracker reads double; a double run's damage is that already (no field-sized copy).
+      if constexpr (std::is_same_v<S, double>) rec.series.crack.push_back({t, find_crack(g, damage(), crack_options_)});
+      else rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
+    }
     if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step, damage));
   }
 
