@@ -17,11 +17,13 @@ constexpr std::int64_t kReductionChunk = 4096;
 
 // partial(begin, end) for the chunks [0, 4096), [4096, 8192), ... of [0, n), computed in
 // parallel, returned in chunk order. Combining them in that order gives the same bits for
-// any thread count (unlike an OpenMP reduction, whose order depends on the team).
+// any thread count (unlike an OpenMP reduction, whose order depends on the team). Chunks are
+// dealt out round-robin: the mirror measures work only on the lower half of the plate, and
+// contiguous halves would give one thread all of it.
 template <class T, class Partial> std::vector<T> chunk_partials(std::int64_t n, Partial partial) {
   const std::int64_t chunks = (n + kReductionChunk - 1) / kReductionChunk;
   std::vector<T> out(chunks);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinNodes)
+#pragma omp parallel for schedule(static, 1) if (n >= kParallelMinNodes)
   for (std::int64_t c = 0; c < chunks; ++c) {
     const std::int64_t begin = c * kReductionChunk, end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
     out[c] = partial(begin, end);

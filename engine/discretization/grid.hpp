@@ -3,6 +3,7 @@
 #include "core/scalar.hpp"
 #include "scene/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -21,6 +22,15 @@ struct GridShape {
   // Mirror image about the crack line: (i, j) -> (i, ny - 1 - j).
   int mirror(int n) const { return index(column(n), ny - 1 - row(n)); }
   bool below_crack_line(int n) const { return row(n) < ny / 2; }
+  // visit(n, i, j) for the nodes [begin, end) in index order, row by row: one division per row
+  // instead of two per node (row(n) and column(n) in a loop over nodes cost more than the rest).
+  template <class Visit> void for_each_node(std::int64_t begin, std::int64_t end, Visit visit) const {
+    for (std::int64_t n = begin; n < end;) {
+      const int j = int(n / nx);
+      const std::int64_t row_end = std::min<std::int64_t>(end, std::int64_t(j + 1) * nx);
+      for (int i = int(n - std::int64_t(j) * nx); n < row_end; ++n, ++i) visit(int(n), i, j);
+    }
+  }
   // Symmetric-frame coordinates in metres (origin at the plate centre), for every measure.
   double sym_x(int i) const { return (i - 0.5 * (nx - 1)) * dx; }
   double sym_y(int j) const { return (j - 0.5 * (ny - 1)) * dx; }

@@ -27,9 +27,11 @@ struct MirrorSample {
 // "and" does not depend on the order.)
 template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage) {
   const auto chunks = chunk_partials<char>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
-    for (std::int64_t n = begin; n < end; ++n)
-      if (g.below_crack_line(int(n)) && !(damage[n] == damage[g.mirror(int(n))])) return char(0);
-    return char(1);
+    char mirrored = 1;
+    g.for_each_node(begin, end, [&](int n, int i, int j) {
+      if (j < g.ny / 2 && !(damage[n] == damage[g.index(i, g.ny - 1 - j)])) mirrored = 0;
+    });
+    return mirrored;
   });
   for (char mirrored : chunks)
     if (!mirrored) return false;
@@ -53,16 +55,25 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
     W worst{0}, largest_squared{0};
   };
   const auto chunks = chunk_partials<Maxima>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
-    Maxima m;
-    for (std::int64_t n = begin; n < end; ++n) {
+    // Four running maxima, by column modulo 4: one would make every node wait for the
+    // previous node's compare-and-move (x87 for double runs). Maxima are exact, so splitting
+    // them changes no bits.
+    Maxima lanes[4];
+    g.for_each_node(begin, end, [&](int n, int i, int j) {
+      Maxima& m = lanes[i & 3];
       const W ux(st.ux[n]), uy(st.uy[n]);
       const W squared = ux * ux + uy * uy;
       if (squared > m.largest_squared) m.largest_squared = squared;
-      if (!g.below_crack_line(int(n))) continue;
-      const int mirror = g.mirror(int(n));
+      if (j >= g.ny / 2) return;  // pairs are counted once, from below the crack line
+      const int mirror = g.index(i, g.ny - 1 - j);
       const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
       if (dy > m.worst) m.worst = dy;
       if (dx > m.worst) m.worst = dx;
+    });
+    Maxima m = lanes[0];
+    for (const Maxima& lane : lanes) {
+      if (lane.largest_squared > m.largest_squared) m.largest_squared = lane.largest_squared;
+      if (lane.worst > m.worst) m.worst = lane.worst;
     }
     return m;
   });
