@@ -197,6 +197,10 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
   const std::vector<int>& band_starts() const { return band_starts_; }
 
+  // For tests: column tiles of `blocks` packs (0: the automatic width, tile_blocks()).
+  void set_tile_blocks(int blocks) { tile_blocks_override_ = std::max(0, blocks); }
+  int tile_count() const { return (geo_.blocks + tile_blocks() - 1) / tile_blocks(); }
+
   // The canonical bits hold each bond at both ends; this kernel keeps one copy per end as well,
   // so a state whose two ends disagree (only a crafted file can have one) is refused.
   void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) override {
@@ -279,6 +283,10 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   struct RowPlan {
     std::vector<RowTerm> terms, same_row;
     std::vector<Run> runs;     // the row's positions in order, Skip positions left out
+    // The same for a pack at a column tile's edge (run_band): partner terms whose owners may lie
+    // in another tile are evaluated here. [0] the tile's first pack (owners to the left),
+    // [1] its last pack (owners to the right), [2] a one-pack tile (both).
+    std::vector<Run> edge_runs[3];
   };
   struct Scratch {
     AlignedVector<S> ring;     // per forward slot, dj + 1 rows of (x terms, y terms), each `pitch` long
@@ -361,15 +369,49 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       } else {
         t.kind = Kind::PartnerLoad;
         t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
+        t.length = geo_.length(t.f, t.partner_row) - o.di;  // for tile edges, where it is evaluated here
       }
     }
-    plan.runs.clear();
-    for (int p = 0; p < K; ++p) {
-      const Kind kind = plan.terms[p].kind;
-      if (kind == Kind::Skip) continue;
-      if (!plan.runs.empty() && plan.runs.back().kind == kind && plan.runs.back().end == p) ++plan.runs.back().end;
-      else plan.runs.push_back({kind, p, p + 1});
-    }
+    auto runs_of = [&](std::vector<Run>& runs, int edge) {
+      runs.clear();
+      for (int p = 0; p < K; ++p) {
+        const Kind kind = edge < 0 ? plan.terms[p].kind : tile_edge_kind(plan.terms[p], edge);
+        if (kind == Kind::Skip) continue;
+        if (!runs.empty() && runs.back().kind == kind && runs.back().end == p) ++runs.back().end;
+        else runs.push_back({kind, p, p + 1});
+      }
+    };
+    runs_of(plan.runs, -1);
+    for (int edge = 0; edge < 3; ++edge) runs_of(plan.edge_runs[edge], edge);
+  }
+
+  // Column tiles: run_band sweeps the band's rows once per tile of `tile_blocks()` packs, so that
+  // the ring rows, |xi| rows and u rows one row pass touches stay in the core's L2 cache on wide
+  // grids (a row pass of an 803-wide double grid touches about 0.9 MB). A pack at a tile's edge
+  // has partners whose owners belong to the neighbouring tile, whose terms this sweep has not
+  // computed: it evaluates those bonds itself, as a band's first rows do (the same bits). Only
+  // the first and last pack of a tile have such partners when a pack is at least `radius` wide.
+  int tile_blocks() const {
+    if (W < geo_.radius) return geo_.blocks;  // scalar types, or horizons wider than a pack: one tile
+    if (tile_blocks_override_ > 0) return std::min(tile_blocks_override_, geo_.blocks);
+    // 512 double columns: the widest row whose pass measured as fast per bond as a 203-wide one
+    // (bench/notes.md, "Wide grids"); proportionally more for narrower scalars.
+    const int max_columns = int(512 * sizeof(double) / sizeof(S));
+    const int tiles = (geo_.nx + max_columns - 1) / max_columns;
+    return (geo_.blocks + tiles - 1) / tiles;
+  }
+  // Which edge of its tile pack `block` is at: -1 none, 0 first, 1 last, 2 both (tile_edge_kind).
+  int tile_edge(int block, int tile_blocks) const {
+    const bool first = block > 0 && block % tile_blocks == 0;
+    const bool last = block + 1 < geo_.blocks && (block + 1) % tile_blocks == 0;
+    return first && last ? 2 : first ? 0 : last ? 1 : -1;
+  }
+  // A partner term's kind at a tile edge: its owner (column + t.column) lies to the left for
+  // t.column < 0, to the right for t.column > 0.
+  static Kind tile_edge_kind(const RowTerm& t, int edge) {
+    if (t.kind != Kind::PartnerLoad) return t.kind;
+    if ((edge != 1 && t.column < 0) || (edge != 0 && t.column > 0)) return Kind::CrossCompute;
+    return t.kind;
   }
 
   BRITTLE_ALWAYS_INLINE NodePack load_nodes(int j, int block, const S* ux, const S* uy, bool need_critical) const {
@@ -446,8 +488,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   // Rare: bonds of this pack broke. Clear the bits this thread owns and record the energies.
   // (Arguments by value: a reference to the Bond would make the compiler keep every bond's
   // values in memory, which costs 80-bit stores in every long double bond.)
-  __attribute__((noinline)) void record_breaks(Scratch& sc, int j, int j1, int i0, const RowTerm& t, M broke, V s_lanes,
-                                               V length_lanes) {
+  __attribute__((noinline)) void record_breaks(Scratch& sc, int j, int j1, int i0, const RowTerm& t, bool cross, M broke,
+                                               V s_lanes, V length_lanes) {
     const int nx = geo_.nx, F = geo_.half;
     S s[W], length[W];
     P::store(s, s_lanes);
@@ -460,14 +502,21 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       // This end's half of the bond energy c s^2 |xi| / 2 V_i V_j, as the reference computes it.
       const S energy = law_.c_volume * law_.volume * s[l] * s[l] * length[l] / S(4);
       const std::int64_t n = std::int64_t(j) * nx + i0 + l;
-      if (t.kind == Kind::CrossCompute) {
+      if (cross) {  // evaluated at this (upper) end: the owner records its own end
         backward_bits_[word + n] &= ~bit;
         sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F - 1 - t.f]), energy});
         continue;
       }
       forward_bits_[word + n] &= ~bit;
       sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F + t.f]), energy});
-      if (t.partner_row < j1) {  // otherwise the partner's thread evaluates this bond itself
+      // Unless the partner evaluates this bond itself: in another thread's band, or at the edge
+      // of a column tile where it does not load the owners' terms.
+      const int partner_block = (i0 + l + t.column) / W;
+      RowTerm partner_term;
+      partner_term.kind = Kind::PartnerLoad;
+      partner_term.column = -t.column;
+      const int edge = tile_edge(partner_block, tile_blocks());
+      if (t.partner_row < j1 && (edge < 0 || tile_edge_kind(partner_term, edge) == Kind::PartnerLoad)) {
         const std::int64_t m = std::int64_t(t.partner_row) * nx + i0 + l + t.column;
         backward_bits_[word + m] &= ~bit;
         sc.events.push_back({m, std::int32_t(position_[order_of_row(t.partner_row)][F - 1 - t.f]), energy});
@@ -487,19 +536,20 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       P::store(t.wx + np.i0, b.fx);
       P::store(t.wx + geo_.pitch + np.i0, b.fy);
       if constexpr (fracture)
-        if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, b.broke, b.s, b.length);
+        if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, false, b.broke, b.s, b.length);
     }
   }
 
   // One pack of row j: every node's force sum in its family order, then a = F / rho.
   template <class Effect, bool BreakFirst, bool Interior>
-  BRITTLE_ALWAYS_INLINE void sum_pack(Scratch& sc, const RowPlan& plan, int j, int j1, int block, const S* ux,
-                                      const S* uy, const S* by, S* ax, S* ay, const PackConstants& k) {
+  BRITTLE_ALWAYS_INLINE void sum_pack(Scratch& sc, const RowPlan& plan, const std::vector<Run>& runs, int j, int j1,
+                                      int block, const S* ux, const S* uy, const S* by, S* ax, S* ay,
+                                      const PackConstants& k) {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     Sum sx, sy;
-    for (const Run& run : plan.runs) {
+    for (const Run& run : runs) {
       const RowTerm* t = plan.terms.data() + run.begin;
       const RowTerm* const end = plan.terms.data() + run.end;
       switch (run.kind) {
@@ -524,7 +574,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             sx.add(b.fx);
             sy.add(b.fy);
             if constexpr (fracture)
-              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, false, b.broke, b.s, b.length);
           }
           break;
         case Kind::CrossCompute:
@@ -533,7 +583,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             sx.add(b.fx);
             sy.add(b.fy);
             if constexpr (fracture)
-              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, b.broke, b.s, b.length);
+              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, true, b.broke, b.s, b.length);
           }
           break;
       }
@@ -571,17 +621,23 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       for (int j = j0; j < j1; ++j) plan_row(sc.plans[j - j0], sc, j, j0, ux, uy);
       sc.plans_j0 = j0, sc.plans_j1 = j1, sc.plans_ux = ux, sc.plans_uy = uy, sc.plans_ring = sc.ring.data();
     }
-    for (int j = j0; j < j1; ++j) {
-      const RowPlan& plan = sc.plans[j - j0];
-      if (interior_pack(0)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, 0, ux, uy, k);
-      else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, 0, ux, uy, k);
-      for (int block = 0; block < geo_.blocks; ++block) {
-        if (block + 1 < geo_.blocks) {
-          if (interior_pack(block + 1)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, block + 1, ux, uy, k);
-          else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, block + 1, ux, uy, k);
+    const int tile = tile_blocks();
+    for (int b0 = 0; b0 < geo_.blocks; b0 += tile) {
+      const int b1 = std::min(b0 + tile, geo_.blocks);
+      for (int j = j0; j < j1; ++j) {
+        const RowPlan& plan = sc.plans[j - j0];
+        if (interior_pack(b0)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, b0, ux, uy, k);
+        else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, b0, ux, uy, k);
+        for (int block = b0; block < b1; ++block) {
+          if (block + 1 < b1) {
+            if (interior_pack(block + 1)) same_row_ahead<Effect, BreakFirst, true>(sc, plan, j, j1, block + 1, ux, uy, k);
+            else same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, block + 1, ux, uy, k);
+          }
+          const int edge = tile_edge(block, tile);
+          const std::vector<Run>& runs = edge < 0 ? plan.runs : plan.edge_runs[edge];
+          if (interior_pack(block)) sum_pack<Effect, BreakFirst, true>(sc, plan, runs, j, j1, block, ux, uy, by, ax, ay, k);
+          else sum_pack<Effect, BreakFirst, false>(sc, plan, runs, j, j1, block, ux, uy, by, ax, ay, k);
         }
-        if (interior_pack(block)) sum_pack<Effect, BreakFirst, true>(sc, plan, j, j1, block, ux, uy, by, ax, ay, k);
-        else sum_pack<Effect, BreakFirst, false>(sc, plan, j, j1, block, ux, uy, by, ax, ay, k);
       }
     }
   }
@@ -664,6 +720,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   std::vector<int> band_starts_;      // first row of each thread's band, then ny (rebalance)
   std::vector<double> band_seconds_;  // smoothed time of each band's evaluation
   int steps_since_move_ = 0;
+  int tile_blocks_override_ = 0;  // set_tile_blocks
   std::vector<BreakEvent> events_;
   struct EnergyScratch {
     Scratch sc;

@@ -294,6 +294,65 @@ TEST(FastKernel, SameBitsWhenTheBandsMoveEveryStep) {
   compare_moving_bands<float, PlainSum<float>>(FractureModel::Constant, 2);
 }
 
+// Column tiles (FastKernel::tile_blocks): wide grids sweep their rows once per tile, and a
+// tile's first and last packs evaluate the bonds whose owners lie in the next tile. Tiles of
+// 1, 2 and 3 packs on the 61-wide grid (8 double packs, 4 float packs: one-pack tiles, first and
+// last packs, a short last tile) give the reference's bits, for both orders and break
+// conventions, with 1 and 2 threads (band edges and tile edges together).
+template <class S, class Acc> void compare_column_tiles(FractureModel model) {
+  const ScalarKind scalar = ScalarTraits<S>::kind;
+  const nlohmann::json base = scene_json(scalar, Acc::kind, model);
+  const int steps = run_size(scalar).steps;
+  for (const char* order : {"search", "mirrored"})
+    for (bool break_first : {false, true}) {
+      const Overrides set = {{"numerics.order", order}, {"fracture.break_before_force", break_first ? "true" : "false"}};
+      Overrides reference_set = set, fast_set = set;
+      reference_set.push_back({"numerics.kernel", "reference"});
+      fast_set.push_back({"numerics.kernel", "fast"});
+      omp_set_num_threads(1);
+      const Outcome reference = run_engine<S, Acc>(test::load(base, reference_set).scene, steps);
+      EXPECT_GT(reference.broken, 50);  // see compare_all_configurations
+      const Scene scene = test::load(base, fast_set).scene;
+      for (int tile : {1, 2, 3})
+        for (int threads : {1, 2}) {
+          omp_set_num_threads(threads);
+          Engine<S, Acc> engine(scene);
+          auto* kernel = dynamic_cast<FastKernel<S, Acc>*>(&engine.kernel());
+          ASSERT_NE(kernel, nullptr);
+          kernel->set_tile_blocks(tile);
+          ASSERT_GT(kernel->tile_count(), 1);
+          for (int k = 0; k < steps; ++k) engine.step();
+          std::ostringstream what;
+          what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " " << order
+               << " break_before_force=" << break_first << ", tiles of " << tile << " packs, threads " << threads;
+          expect_same_bits(outcome_of(engine), reference, what.str());
+        }
+    }
+  omp_set_num_threads(1);
+}
+
+TEST(FastKernel, SameBitsWithColumnTiles) {
+  compare_column_tiles<double, PlainSum<double>>(FractureModel::Constant);
+  compare_column_tiles<double, KahanSum<double>>(FractureModel::DamageDependent);
+  compare_column_tiles<float, PlainSum<float>>(FractureModel::DamageDependent);
+  compare_column_tiles<float, KahanSum<float>>(FractureModel::Constant);
+}
+
+// The automatic tile width: one tile up to 512 double columns (the 404-wide paper grid is
+// swept whole), several on the 803- and 1603-wide grids.
+TEST(FastKernel, TilesOnlyWideGrids) {
+  auto tiles = [](int nx, int ny) {
+    nlohmann::json j = test::small_scene(nx, ny, "tiles");
+    j["numerics"]["time_step"] = 1e-9;  // below every grid's stability bound; nothing is stepped
+    const Scene scene = test::load(j, {{"numerics.kernel", "fast"}}).scene;
+    Engine<double, PlainSum<double>> engine(scene);
+    return dynamic_cast<FastKernel<double, PlainSum<double>>&>(engine.kernel()).tile_count();
+  };
+  EXPECT_EQ(tiles(404, 162), 1);
+  EXPECT_EQ(tiles(803, 322), 2);
+  EXPECT_EQ(tiles(1603, 642), 4);
+}
+
 // The comparison above can fail: the same run with one displacement changed by a relative
 // 2^-20 before the last step (far above round-off, so its forces change too) differs in the
 // displacement, velocity and acceleration bytes.
