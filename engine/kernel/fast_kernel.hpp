@@ -394,8 +394,9 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   int tile_blocks() const {
     if (W < geo_.radius) return geo_.blocks;  // scalar types, or horizons wider than a pack: one tile
     if (tile_blocks_override_ > 0) return std::min(tile_blocks_override_, geo_.blocks);
-    // 512 double columns: the widest row whose pass measured as fast per bond as a 203-wide one
-    // (bench/notes.md, "Wide grids"); proportionally more for narrower scalars.
+    // At most 512 double columns (proportionally more for narrower scalars): 404-wide rows ran
+    // as fast per bond as 203-wide ones, 803-wide ones did not (bench/notes.md, "Wide grids"),
+    // and the paper's 404-wide grid stays one tile.
     const int max_columns = int(512 * sizeof(double) / sizeof(S));
     const int tiles = (geo_.nx + max_columns - 1) / max_columns;
     return (geo_.blocks + tiles - 1) / tiles;
@@ -406,12 +407,14 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     const bool last = block + 1 < geo_.blocks && (block + 1) % tile_blocks == 0;
     return first && last ? 2 : first ? 0 : last ? 1 : -1;
   }
-  // A partner term's kind at a tile edge: its owner (column + t.column) lies to the left for
-  // t.column < 0, to the right for t.column > 0.
+  // Whether a pack at tile edge `edge` evaluates a partner term itself: its owner (column +
+  // `column`) lies to the left for column < 0, to the right for column > 0.
+  static bool evaluated_at_tile_edge(int edge, int column) {
+    const bool left_is_foreign = edge == 0 || edge == 2, right_is_foreign = edge == 1 || edge == 2;
+    return (left_is_foreign && column < 0) || (right_is_foreign && column > 0);
+  }
   static Kind tile_edge_kind(const RowTerm& t, int edge) {
-    if (t.kind != Kind::PartnerLoad) return t.kind;
-    if ((edge != 1 && t.column < 0) || (edge != 0 && t.column > 0)) return Kind::CrossCompute;
-    return t.kind;
+    return t.kind == Kind::PartnerLoad && evaluated_at_tile_edge(edge, t.column) ? Kind::CrossCompute : t.kind;
   }
 
   BRITTLE_ALWAYS_INLINE NodePack load_nodes(int j, int block, const S* ux, const S* uy, bool need_critical) const {
@@ -511,12 +514,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       sc.events.push_back({n, std::int32_t(position_[order_of_row(j)][F + t.f]), energy});
       // Unless the partner evaluates this bond itself: in another thread's band, or at the edge
       // of a column tile where it does not load the owners' terms.
-      const int partner_block = (i0 + l + t.column) / W;
-      RowTerm partner_term;
-      partner_term.kind = Kind::PartnerLoad;
-      partner_term.column = -t.column;
-      const int edge = tile_edge(partner_block, tile_blocks());
-      if (t.partner_row < j1 && (edge < 0 || tile_edge_kind(partner_term, edge) == Kind::PartnerLoad)) {
+      const int partner_edge = tile_edge((i0 + l + t.column) / W, tile_blocks());
+      if (t.partner_row < j1 && !evaluated_at_tile_edge(partner_edge, -t.column)) {
         const std::int64_t m = std::int64_t(t.partner_row) * nx + i0 + l + t.column;
         backward_bits_[word + m] &= ~bit;
         sc.events.push_back({m, std::int32_t(position_[order_of_row(t.partner_row)][F - 1 - t.f]), energy});
