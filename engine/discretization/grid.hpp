@@ -20,8 +20,10 @@ struct GridShape {
   int column(int n) const { return n % nx; }
   int row(int n) const { return n / nx; }
   // Mirror image about the crack line: (i, j) -> (i, ny - 1 - j).
-  int mirror(int n) const { return index(column(n), ny - 1 - row(n)); }
-  bool below_crack_line(int n) const { return row(n) < ny / 2; }
+  int mirror_row(int j) const { return ny - 1 - j; }
+  int mirror(int n) const { return index(column(n), mirror_row(row(n))); }
+  bool row_below_crack_line(int j) const { return j < ny / 2; }
+  bool below_crack_line(int n) const { return row_below_crack_line(row(n)); }
   // visit(n, i, j) for the nodes [begin, end) in index order, row by row: one division per row
   // instead of two per node (row(n) and column(n) in a loop over nodes cost more than the rest).
   template <class Visit> void for_each_node(std::int64_t begin, std::int64_t end, Visit visit) const {

@@ -29,7 +29,7 @@ template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector
   const auto chunks = chunk_partials<char>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
     char mirrored = 1;
     g.for_each_node(begin, end, [&](int n, int i, int j) {
-      if (j < g.ny / 2 && !(damage[n] == damage[g.index(i, g.ny - 1 - j)])) mirrored = 0;
+      if (g.row_below_crack_line(j) && !(damage[n] == damage[g.index(i, g.mirror_row(j))])) mirrored = 0;
     });
     return mirrored;
   });
@@ -64,8 +64,8 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
       const W ux(st.ux[n]), uy(st.uy[n]);
       const W squared = ux * ux + uy * uy;
       if (squared > m.largest_squared) m.largest_squared = squared;
-      if (j >= g.ny / 2) return;  // pairs are counted once, from below the crack line
-      const int mirror = g.index(i, g.ny - 1 - j);
+      if (!g.row_below_crack_line(j)) return;  // pairs are counted once, from below the crack line
+      const int mirror = g.index(i, g.mirror_row(j));
       const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
       if (dy > m.worst) m.worst = dy;
       if (dx > m.worst) m.worst = dx;

@@ -10,7 +10,6 @@
 #include "run/schedule.hpp"
 
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace brittle {
@@ -37,6 +36,8 @@ template <class S> std::vector<double> as_double(const std::vector<S>& v) {
   for (size_t i = 0; i < v.size(); ++i) out[i] = to_double(v[i]);
   return out;
 }
+// A double field is already double: no field-sized copy (callers pass fields that outlive the call).
+inline const std::vector<double>& as_double(const std::vector<double>& v) { return v; }
 
 template <class S> std::vector<S> interleave(const std::vector<S>& x, const std::vector<S>& y) {
   std::vector<S> out(2 * x.size());
@@ -75,11 +76,7 @@ template <class S, class Acc> class Recorder {
     if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage()));
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_));
-    if (schedule_.crack(step)) {
-      // The tracker reads double; a double run's damage is that already (no field-sized copy).
-      if constexpr (std::is_same_v<S, double>) rec.series.crack.push_back({t, find_crack(g, damage(), crack_options_)});
-      else rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
-    }
+    if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
     if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step, damage));
   }
 
