@@ -732,8 +732,9 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
 // W_i = 1/2 sum_j Wide(c s^2 |xi| / 2 V) over the intact entries in i's family order, as the
 // reference sums it. Each bond's term is computed once (s is the same bits from both ends) and
-// added at both ends; the Wide sums run four nodes at a time so that the (x87) additions of
-// different nodes overlap.
+// added at both ends; the Wide sums run eight nodes at a time so that the (x87) additions of
+// different nodes overlap: eight fill the x87 stack without spills, and took 14 % less time
+// than four in the diagnostics benchmark (bench/notes.md).
 template <class S, class Acc>
 void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const {
   using Wd = Wide<S>;
@@ -787,18 +788,13 @@ void FastKernel<S, Acc>::energy_density(const S* ux, const S* uy, std::vector<Wi
       }
       Wd* row_out = out.data() + std::int64_t(j) * nx;
       int i = 0;
-      for (; i + 4 <= nx; i += 4) {
-        Wd w0(0), w1(0), w2(0), w3(0);
-        for (const S* q : source) {
-          w0 += Wd(q[i]);
-          w1 += Wd(q[i + 1]);
-          w2 += Wd(q[i + 2]);
-          w3 += Wd(q[i + 3]);
-        }
-        row_out[i] = w0 * Wd(0.5);  // = w / 2 bit for bit, as above
-        row_out[i + 1] = w1 * Wd(0.5);
-        row_out[i + 2] = w2 * Wd(0.5);
-        row_out[i + 3] = w3 * Wd(0.5);
+      constexpr int kChains = 8;  // nodes summed together (see above)
+      for (; i + kChains <= nx; i += kChains) {
+        Wd w[kChains];
+        for (int c = 0; c < kChains; ++c) w[c] = Wd(0);
+        for (const S* q : source)
+          for (int c = 0; c < kChains; ++c) w[c] += Wd(q[i + c]);
+        for (int c = 0; c < kChains; ++c) row_out[i + c] = w[c] * Wd(0.5);  // = w / 2 bit for bit, as above
       }
       for (; i < nx; ++i) {
         Wd w(0);
