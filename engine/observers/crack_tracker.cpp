@@ -15,13 +15,14 @@ struct Geodesic {
   std::vector<int> parent;       // -1 at a seed
 };
 
-// Dijkstra from the damaged nodes next to the pre-crack tip (0, 0) through the damaged band.
-Geodesic band_distances(const GridShape& g, const std::vector<char>& cracked, double seed_radius) {
+// Dijkstra from the damaged nodes next to the pre-crack tip (0, 0) through the damaged band
+// (`cracked` per node, `band` the same nodes as a list).
+Geodesic band_distances(const GridShape& g, const std::vector<char>& cracked, const std::vector<int>& band,
+                        double seed_radius) {
   Geodesic out{std::vector<double>(g.nodes(), kUnreached), std::vector<int>(g.nodes(), -1)};
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (int n = 0; n < g.nodes(); ++n) {
-    if (!cracked[n]) continue;
+  for (const int n : band) {
     const double x = g.sym_x(g.column(n)), y = g.sym_y(g.row(n));
     if (std::abs(x) <= seed_radius && std::abs(y) <= seed_radius) {
       out.distance[n] = std::hypot(x, y);
@@ -81,23 +82,29 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   // along the edge. So nodes within one horizon of the top and bottom edges are left out.
   const double radius = std::max(options.neighbourhood, 2 * g.dx);
   const double edge = 0.5 * g.ny * g.dx - radius;
-  for (int n = 0; n < n_nodes; ++n)
-    cracked[n] = damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge;
-  for (int n = 0; n < n_nodes; ++n)
-    if (cracked[n]) {
-      ++state.damaged_nodes;
-      mirrored += cracked[g.mirror(n)];
-    }
+  // The band's nodes also as a list in index order: the scans below visit only them (the
+  // tracker runs on the main thread while the other threads wait, every 0.5 us of a run).
+  std::vector<int> band;
+  for (int j = 0; j < g.ny; ++j) {
+    if (!(std::abs(g.sym_y(j)) < edge)) continue;
+    for (int n = g.index(0, j), end = n + g.nx; n < end; ++n)
+      if (damage[n] >= options.threshold) {
+        cracked[n] = 1;
+        band.push_back(n);
+      }
+  }
+  for (const int n : band) mirrored += cracked[g.mirror(n)];
+  state.damaged_nodes = int(band.size());
   state.mirror_symmetry = state.damaged_nodes ? double(mirrored) / state.damaged_nodes : 1.0;
   if (!state.damaged_nodes) return state;
 
-  const Geodesic geo = band_distances(g, cracked, radius + g.dx);
+  const Geodesic geo = band_distances(g, cracked, band, radius + g.dx);
   const int reach = int(std::ceil(radius / g.dx));
 
   // Tip candidates: reached nodes farther along than every reached node within `radius`
   // (ties broken by index, so each tip region yields one node).
   std::vector<int> candidates;
-  for (int n = 0; n < n_nodes; ++n) {
+  for (const int n : band) {
     if (geo.distance[n] == kUnreached) continue;
     const int i = g.column(n), j = g.row(n);
     bool is_max = true;
