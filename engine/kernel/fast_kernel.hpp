@@ -530,6 +530,21 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     }
   }
 
+  // Rare: a bond of the run [t, end) broke. The loops only collect the break lanes of a run (one
+  // mask OR per bond; a test and a branch per bond cost 2-3 % of the fracture loop, bench/notes.md);
+  // this evaluates the run again (the same bits) and records its breaks bond by bond, in the
+  // order the per-bond tests did. Nothing between reads the bits it clears: the pack's bits are
+  // in registers, and the partners' packs come later in the pass.
+  // (The pack by value, as in record_breaks: a reference would keep it in memory in the loops.)
+  template <class Effect, bool BreakFirst, bool Interior>
+  __attribute__((noinline)) void record_run_breaks(Scratch& sc, int j, int j1, NodePack np, const RowTerm* t,
+                                                   const RowTerm* end, Words bits, bool cross, PackConstants k) {
+    for (; t != end; ++t) {
+      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, bits, k);
+      if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, cross, b.broke, b.s, b.length);
+    }
+  }
+
   // Same-row bonds (dj = 0) of pack `block` are evaluated one pack ahead of the sums: the pack
   // before needs the terms of the bonds its nodes' left neighbours own, which lie in this pack.
   template <class Effect, bool BreakFirst, bool Interior>
@@ -540,14 +555,18 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     const std::ptrdiff_t y_offset = geo_.pitch;  // a local: geo_.pitch would be reloaded after each store
     // The same-row slots are the first forward slots (the search order's dj = 0 row, di > 0; at
     // most 9 of them), so their bits are all in word 0, which stays in a register.
+    M broke = P::none();
     for (const RowTerm& t : plan.same_row) {
       const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[0], k);
       S* const wait = t.wx + np.i0;  // see sum_pack
       P::store(wait, b.fx);
       P::store(wait + y_offset, b.fy);
-      if constexpr (fracture)
-        if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, t, false, b.broke, b.s, b.length);
+      if constexpr (fracture) broke = P::either(broke, b.broke);
     }
+    if constexpr (fracture)
+      if (P::any(broke))
+        record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.same_row.data(),
+                                                        plan.same_row.data() + plan.same_row.size(), np.forward[0], false, k);
   }
 
   // One pack of row j: every node's force sum in its family order, then a = F / rho.
@@ -559,6 +578,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     Sum sx, sy;
+    M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
     for (const Run& run : runs) {
       const RowTerm* t = plan.terms.data() + run.begin;
       const RowTerm* const end = plan.terms.data() + run.end;
@@ -584,18 +604,28 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             P::store(wait + y_offset, b.fy);
             sx.add(b.fx);
             sy.add(b.fy);
-            if constexpr (fracture)
-              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, false, b.broke, b.s, b.length);
+            if constexpr (fracture) broke = P::either(broke, b.broke);
           }
+          if constexpr (fracture)
+            if (P::any(broke)) {
+              record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.terms.data() + run.begin, end,
+                                                              np.forward[run.word], false, k);
+              broke = P::none();
+            }
           break;
         case Kind::CrossCompute:
           for (const Words bits = np.backward[run.word]; t != end; ++t) {
             const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, bits, k);
             sx.add(b.fx);
             sy.add(b.fy);
-            if constexpr (fracture)
-              if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, true, b.broke, b.s, b.length);
+            if constexpr (fracture) broke = P::either(broke, b.broke);
           }
+          if constexpr (fracture)
+            if (P::any(broke)) {
+              record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.terms.data() + run.begin, end,
+                                                              np.backward[run.word], true, k);
+              broke = P::none();
+            }
           break;
       }
     }

@@ -50,6 +50,7 @@ template <class S> struct Pack {
   static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
+  static M either(M a, M b) { return a || b; }
   static M but_not(M a, M b) { return a && !b; }
   static bool any(M m) { return m; }
   static unsigned lane_bits(M m) { return m ? 1u : 0u; }
@@ -105,6 +106,7 @@ template <> struct Pack<double> {
   static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
+  static M either(M a, M b) { return M(a | b); }
   static M but_not(M a, M b) { return M(a & ~b); }
   static bool any(M m) { return m != 0; }
   static unsigned lane_bits(M m) { return m; }
@@ -149,6 +151,7 @@ template <> struct Pack<float> {
   static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
+  static M either(M a, M b) { return M(a | b); }
   static M but_not(M a, M b) { return M(a & ~b); }
   static bool any(M m) { return m != 0; }
   static unsigned lane_bits(M m) { return m; }
