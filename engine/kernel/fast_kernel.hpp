@@ -591,6 +591,10 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
           }
           break;
         case Kind::PartnerLoad:
+          // Unrolled: a partner term is a load and an add on the sum's chain, so the loop's own
+          // pointer step and branch were a third of its instructions (Kahan 1-5 % faster, plain
+          // 1-2 %, bench/notes.md). Unrolling the evaluations or the own loads did not help.
+#pragma GCC unroll 4
           for (; t != end; ++t) {
             sx.add_negated(P::load(t->tx + np.i0));
             sy.add_negated(P::load(t->tx + y_offset + np.i0));
