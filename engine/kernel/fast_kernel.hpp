@@ -601,15 +601,46 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
           }
           break;
         case Kind::OwnCompute:
-          for (const Words bits = np.forward[run.word]; t != end; ++t) {
-            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, bits, k);
-            S* const wait = t->wx + np.i0;  // read once: for all GCC knows, the first store could change t->wx
+        {
+          const Words bits = np.forward[run.word];
+          auto own = [&](const RowTerm* u) {
+            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *u, bits, k);
+            S* const wait = u->wx + np.i0;  // read once: for all GCC knows, the first store could change u->wx
             P::store(wait, b.fx);
             P::store(wait + y_offset, b.fy);
-            sx.add(b.fx);
-            sy.add(b.fy);
             if constexpr (fracture) broke = P::either(broke, b.broke);
+            return b;
+          };
+          if constexpr (Acc::kind == AccumulatorKind::Kahan) {
+            // Kahan's terms are added two bonds behind the evaluations (the same order): its
+            // compensation is six more operations per term that would otherwise wait for the
+            // bond's divisions from the moment they are issued, and with them fewer of the next
+            // bonds' square roots reach the divider early. 2-6 % faster; the plain loop, with one
+            // add per term, gets 2 % slower this way (bench/notes.md).
+            Bond b0 = own(t++), b1{};
+            const bool two = t != end;
+            if (two) b1 = own(t++);
+            for (; t != end; ++t) {
+              const Bond b2 = own(t);
+              sx.add(b0.fx);
+              sy.add(b0.fy);
+              b0 = b1;
+              b1 = b2;
+            }
+            sx.add(b0.fx);
+            sy.add(b0.fy);
+            if (two) {
+              sx.add(b1.fx);
+              sy.add(b1.fy);
+            }
+          } else {
+            for (; t != end; ++t) {
+              const Bond b = own(t);
+              sx.add(b.fx);
+              sy.add(b.fy);
+            }
           }
+        }
           if constexpr (fracture)
             if (P::any(broke)) {
               record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.terms.data() + run.begin, end,

@@ -2,7 +2,9 @@
 // state, damage, broken-bond count and energy, and energy density, for every scalar type,
 // family order, accumulator, frame, fracture model and break convention; and the same bits
 // for any thread count.
+#include "discretization/family.hpp"
 #include "kernel/fast_kernel.hpp"
+#include "kernel/reference_kernel.hpp"
 #include "run/engine.hpp"
 #include "support/test_support.hpp"
 
@@ -196,6 +198,49 @@ TEST(FastKernel, MatchesReferenceOnTheBranchingStageRun) {
   const Outcome fast = run_engine<double, PlainSum<double>>(test::load(base, {{"numerics.kernel", "fast"}}).scene, steps);
   expect_same_bits(fast, reference, "101x40, 25 us");
   EXPECT_GT(reference.broken, 1000);  // about 1650 (see above)
+}
+
+// Kahan's result hardly depends on the order of its terms: the compensation makes the sum
+// nearly exact, so two orders give the same bits except when the exact sum lies within a hair
+// of a rounding boundary. The comparisons above therefore cannot see a term added out of order
+// on the fast kernel's Kahan path (which adds the bonds' terms two bonds behind their
+// evaluations): swapping its last two terms passed all of them. Here a plain sum declares
+// itself Kahan, so the fast kernel takes its Kahan path (and its one-lane sum, long double's)
+// while the result depends on every term's place. The displacements are a cracked state of
+// the long double run of run_size (about 1100 breaks in 400 steps), so bonds also break in
+// this evaluation.
+template <class S> struct PlainSumOnKahanPath : PlainSum<S> {
+  static constexpr AccumulatorKind kind = AccumulatorKind::Kahan;
+  static constexpr const char* name = "plain sum on the Kahan path";
+};
+TEST(FastKernel, KahanPathAddsTheTermsInFamilyOrder) {
+  using S = long double;
+  using Acc = PlainSumOnKahanPath<S>;
+  omp_set_num_threads(1);  // see compare_all_configurations
+  const RunSize size = run_size(ScalarKind::LongDouble);
+  for (const char* order : {"search", "mirrored"}) {
+    const Scene scene = test::load(scene_json(ScalarKind::LongDouble, AccumulatorKind::Plain, FractureModel::Constant),
+                                   {{"numerics.order", order}, {"numerics.kernel", "fast"}})
+                            .scene;
+    Engine<S, PlainSum<S>> engine(scene);
+    for (int k = 0; k < size.steps; ++k) engine.step();
+    const State<S>& st = engine.state();
+    const Grid<S> grid = make_grid<S>(scene);
+    const LawConstants<S> law = law_constants<S>(scene, grid.dx);
+    FastKernel<S, Acc> fast(scene, grid, law);
+    ReferenceKernel<S, Acc> reference(make_family<S>(scene, grid), law);
+    const std::size_t n = st.ux.size();
+    const std::vector<S> by(n, S(0));
+    std::vector<S> ax_fast(n), ay_fast(n), ax_reference(n), ay_reference(n);
+    fast.accelerations(st.ux.data(), st.uy.data(), by.data(), ax_fast.data(), ay_fast.data());
+    reference.accelerations(st.ux.data(), st.uy.data(), by.data(), ax_reference.data(), ay_reference.data());
+    std::vector<std::uint8_t> a_fast, a_reference;
+    append_all(a_fast, ax_fast), append_all(a_fast, ay_fast);
+    append_all(a_reference, ax_reference), append_all(a_reference, ay_reference);
+    EXPECT_EQ(first_difference(a_fast, a_reference), -1) << order;
+    EXPECT_GT(reference.broken_bonds(), 0) << order;  // the evaluation broke bonds, at both kinds of end
+    EXPECT_EQ(fast.broken_bonds(), reference.broken_bonds()) << order;
+  }
 }
 
 // Larger horizons: m = 6.01 has 112 lattice offsets (56 forward slots, two 32-bit words of bond
