@@ -531,7 +531,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
 
   // Rare: a bond of the run [t, end) broke. The loops only collect the break lanes of a run (one
-  // mask OR per bond; a test and a branch per bond cost 2-3 % of the fracture loop, bench/notes.md);
+  // mask OR per bond; a test and a branch per bond cost 1-4 % of the fracture loop, bench/notes.md);
   // this evaluates the run again (the same bits) and records its breaks bond by bond, in the
   // order the per-bond tests did. Nothing between reads the bits it clears: the pack's bits are
   // in registers, and the partners' packs come later in the pass.
@@ -613,7 +613,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
           };
           if constexpr (Acc::kind == AccumulatorKind::Kahan) {
             // Kahan's terms are added two bonds behind the evaluations (the same order): its
-            // compensation is six more operations per term that would otherwise wait for the
+            // compensation is five more operations per term that would otherwise wait for the
             // bond's divisions from the moment they are issued, and with them fewer of the next
             // bonds' square roots reach the divider early. 2-6 % faster; the plain loop, with one
             // add per term, gets 2 % slower this way (bench/notes.md).
