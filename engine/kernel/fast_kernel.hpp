@@ -545,28 +545,42 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     }
   }
 
+  // A bond this pack owns: its term, also left in the ring for the partner row, and its break
+  // lanes noted in `broke` (see record_if_broke).
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE Bond evaluate_owned(const NodePack& np, const RowTerm& t, const Words& bits, const PackConstants& k,
+                                            std::ptrdiff_t y_offset, M& broke) const {
+    const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, bits, k);
+    S* const wait = t.wx + np.i0;  // read once: for all GCC knows, the first store could change t.wx
+    P::store(wait, b.fx);
+    P::store(wait + y_offset, b.fy);
+    if constexpr (!std::is_same_v<Effect, NoFracture>) broke = P::either(broke, b.broke);
+    return b;
+  }
+  // After a run of evaluations [begin, end): its breaks, if a bond of it broke.
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE void record_if_broke(M& broke, Scratch& sc, int j, int j1, const NodePack& np, const RowTerm* begin,
+                                             const RowTerm* end, const Words& bits, bool cross, const PackConstants& k) {
+    if constexpr (!std::is_same_v<Effect, NoFracture>)
+      if (P::any(broke)) {
+        record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, begin, end, bits, cross, k);
+        broke = P::none();
+      }
+  }
+
   // Same-row bonds (dj = 0) of pack `block` are evaluated one pack ahead of the sums: the pack
   // before needs the terms of the bonds its nodes' left neighbours own, which lie in this pack.
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE void same_row_ahead(Scratch& sc, const RowPlan& plan, int j, int j1, int block, const S* ux,
                                             const S* uy, const PackConstants& k) {
-    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const NodePack np = load_nodes(j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a local: geo_.pitch would be reloaded after each store
     // The same-row slots are the first forward slots (the search order's dj = 0 row, di > 0; at
     // most 9 of them), so their bits are all in word 0, which stays in a register.
     M broke = P::none();
-    for (const RowTerm& t : plan.same_row) {
-      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, np.forward[0], k);
-      S* const wait = t.wx + np.i0;  // see sum_pack
-      P::store(wait, b.fx);
-      P::store(wait + y_offset, b.fy);
-      if constexpr (fracture) broke = P::either(broke, b.broke);
-    }
-    if constexpr (fracture)
-      if (P::any(broke))
-        record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.same_row.data(),
-                                                        plan.same_row.data() + plan.same_row.size(), np.forward[0], false, k);
+    for (const RowTerm& t : plan.same_row) evaluate_owned<Effect, BreakFirst, Interior>(np, t, np.forward[0], k, y_offset, broke);
+    record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.same_row.data(),
+                                                  plan.same_row.data() + plan.same_row.size(), np.forward[0], false, k);
   }
 
   // One pack of row j: every node's force sum in its family order, then a = F / rho.
@@ -603,14 +617,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         case Kind::OwnCompute:
         {
           const Words bits = np.forward[run.word];
-          auto own = [&](const RowTerm* u) {
-            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *u, bits, k);
-            S* const wait = u->wx + np.i0;  // read once: for all GCC knows, the first store could change u->wx
-            P::store(wait, b.fx);
-            P::store(wait + y_offset, b.fy);
-            if constexpr (fracture) broke = P::either(broke, b.broke);
-            return b;
-          };
+          auto own = [&](const RowTerm* u) { return evaluate_owned<Effect, BreakFirst, Interior>(np, *u, bits, k, y_offset, broke); };
           if constexpr (Acc::kind == AccumulatorKind::Kahan) {
             // Kahan's terms are added two bonds behind the evaluations (the same order): its
             // compensation is five more operations per term that would otherwise wait for the
@@ -641,12 +648,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             }
           }
         }
-          if constexpr (fracture)
-            if (P::any(broke)) {
-              record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.terms.data() + run.begin, end,
-                                                              np.forward[run.word], false, k);
-              broke = P::none();
-            }
+          record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
+                                                        np.forward[run.word], false, k);
           break;
         case Kind::CrossCompute:
           for (const Words bits = np.backward[run.word]; t != end; ++t) {
@@ -655,12 +658,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             sy.add(b.fy);
             if constexpr (fracture) broke = P::either(broke, b.broke);
           }
-          if constexpr (fracture)
-            if (P::any(broke)) {
-              record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, plan.terms.data() + run.begin, end,
-                                                              np.backward[run.word], true, k);
-              broke = P::none();
-            }
+          record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
+                                                        np.backward[run.word], true, k);
           break;
       }
     }
