@@ -376,7 +376,14 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
   omp_set_num_threads(1);
 }
 
+// Tiles need packs at least as wide as the stencil's radius (FastKernel::tile_blocks; 4 columns
+// at m = 4.01). A build without AVX-512 (BRITTLE_NATIVE=OFF, or another CPU) has one-node packs:
+// every grid is then one tile (TilesOnlyWideGrids checks that), and there are no tile edges to test.
+constexpr int kRadius = 4;  // floor(4.01), the scene's horizon factor m
+constexpr bool kPacksCanTile = simd::Pack<double>::width >= kRadius && simd::Pack<float>::width >= kRadius;
+
 TEST(FastKernel, SameBitsWithColumnTiles) {
+  if (!kPacksCanTile) GTEST_SKIP() << "packs of " << simd::Pack<double>::width << " double(s): no column tiles in this build";
   compare_column_tiles<double, PlainSum<double>>(FractureModel::Constant);
   compare_column_tiles<double, KahanSum<double>>(FractureModel::DamageDependent);
   compare_column_tiles<float, PlainSum<float>>(FractureModel::DamageDependent);
@@ -384,7 +391,7 @@ TEST(FastKernel, SameBitsWithColumnTiles) {
 }
 
 // The automatic tile width: one tile up to 512 double columns (the 404-wide paper grid is
-// swept whole), several on the 803- and 1603-wide grids.
+// swept whole), several on the 803- and 1603-wide grids; one on every grid without AVX-512.
 TEST(FastKernel, TilesOnlyWideGrids) {
   auto tiles = [](int nx, int ny) {
     nlohmann::json j = test::small_scene(nx, ny, "tiles");
@@ -394,8 +401,8 @@ TEST(FastKernel, TilesOnlyWideGrids) {
     return dynamic_cast<FastKernel<double, PlainSum<double>>&>(engine.kernel()).tile_count();
   };
   EXPECT_EQ(tiles(404, 162), 1);
-  EXPECT_EQ(tiles(803, 322), 2);
-  EXPECT_EQ(tiles(1603, 642), 4);
+  EXPECT_EQ(tiles(803, 322), kPacksCanTile ? 2 : 1);
+  EXPECT_EQ(tiles(1603, 642), kPacksCanTile ? 4 : 1);
 }
 
 // The comparison above can fail: the same run with one displacement changed by a relative
