@@ -3,6 +3,7 @@
 // family order, accumulator, frame, fracture model and break convention; and the same bits
 // for any thread count.
 #include "discretization/family.hpp"
+#include "discretization/stencil.hpp"
 #include "kernel/fast_kernel.hpp"
 #include "kernel/reference_kernel.hpp"
 #include "run/engine.hpp"
@@ -377,13 +378,16 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
 }
 
 // Tiles need packs at least as wide as the stencil's radius (FastKernel::tile_blocks; 4 columns
-// at m = 4.01). A build without AVX-512 (BRITTLE_NATIVE=OFF, or another CPU) has one-node packs:
-// every grid is then one tile (TilesOnlyWideGrids checks that), and there are no tile edges to test.
-constexpr int kRadius = 4;  // floor(4.01), the scene's horizon factor m
-constexpr bool kPacksCanTile = simd::Pack<double>::width >= kRadius && simd::Pack<float>::width >= kRadius;
+// at the default m = 4.01 of these tests' scenes). A build without AVX-512 (BRITTLE_NATIVE=OFF,
+// or another CPU) has one-node packs: every grid is then one tile (TilesOnlyWideGrids checks
+// that), and there are no tile edges to test.
+bool packs_can_tile() {
+  const int radius = stencil_radius(test::load(test::small_scene()).scene.grid.horizon_factor);
+  return simd::Pack<double>::width >= radius && simd::Pack<float>::width >= radius;
+}
 
 TEST(FastKernel, SameBitsWithColumnTiles) {
-  if (!kPacksCanTile) GTEST_SKIP() << "packs of " << simd::Pack<double>::width << " double(s): no column tiles in this build";
+  if (!packs_can_tile()) GTEST_SKIP() << "packs of " << simd::Pack<double>::width << " double(s): no column tiles in this build";
   compare_column_tiles<double, PlainSum<double>>(FractureModel::Constant);
   compare_column_tiles<double, KahanSum<double>>(FractureModel::DamageDependent);
   compare_column_tiles<float, PlainSum<float>>(FractureModel::DamageDependent);
@@ -401,8 +405,8 @@ TEST(FastKernel, TilesOnlyWideGrids) {
     return dynamic_cast<FastKernel<double, PlainSum<double>>&>(engine.kernel()).tile_count();
   };
   EXPECT_EQ(tiles(404, 162), 1);
-  EXPECT_EQ(tiles(803, 322), kPacksCanTile ? 2 : 1);
-  EXPECT_EQ(tiles(1603, 642), kPacksCanTile ? 4 : 1);
+  EXPECT_EQ(tiles(803, 322), packs_can_tile() ? 2 : 1);
+  EXPECT_EQ(tiles(1603, 642), packs_can_tile() ? 4 : 1);
 }
 
 // The comparison above can fail: the same run with one displacement changed by a relative
