@@ -439,7 +439,7 @@ def main():
           f"{', '.join(f'{k} {v}' for k, v in machine.get('caches', {}).items()) or '?'}",
           f"- Measured: {machine.get('date', '?')}; {machine.get('platform', '')}",
           f"- Build: {prov.get('compiler', '?')}, `{prov.get('flags', '?')}`, commit `{str(prov.get('commit', '?'))[:12]}`"
-          f"{' (dirty)' if prov.get('dirty') in (True, 'true') else ''}",
+          f"{' (dirty)' if prov.get('dirty') in (True, 'true') else ''}; SIMD packs {prov.get('packs', '?')}",
           "- The 2 cores are shared with other work: every timing is a median of repetitions that alternate "
           "between the configurations compared. " + load_note(args.results, runs, scal, peer),
           "",

@@ -1,6 +1,7 @@
 #include "io/provenance.hpp"
 
 #include "core/build_info.hpp"
+#include "kernel/simd.hpp"
 
 #include <unistd.h>
 
@@ -12,6 +13,7 @@ nlohmann::json build_provenance() {
   return {{"commit", build::commit},   {"dirty", build::dirty},         {"version", build::version},
           {"compiler", build::compiler}, {"flags", build::flags},       {"build_type", build::build_type},
           {"engine_id", build::engine_id},
+          {"packs", pack_description()},
           {"cpu", cpu_model()},         {"cores", online_cores()}};
 }
 
@@ -24,6 +26,13 @@ std::string cpu_model() {
       return colon == std::string::npos ? line : line.substr(colon + 2);
     }
   return "unknown";
+}
+
+// The fast kernel's SIMD packs in this build (simd.hpp): they change the speed, never the bits.
+std::string pack_description() {
+  if (simd::Pack<double>::width == 1) return "scalar: one node at a time";
+  return std::string(simd::Pack<double>::isa) + ": " + std::to_string(simd::Pack<double>::width) + " doubles, " +
+         std::to_string(simd::Pack<float>::width) + " floats";
 }
 
 int online_cores() { return int(::sysconf(_SC_NPROCESSORS_ONLN)); }

@@ -8,6 +8,7 @@
 namespace brittle {
 
 nlohmann::json build_provenance();
+std::string pack_description();
 std::string cpu_model();
 int online_cores();
 

@@ -1,10 +1,11 @@
 #pragma once
 // Lanes for the fast kernel: a pack of W neighbouring nodes of one grid row, computed together.
-// With AVX-512 a pack is 8 doubles or 16 floats; otherwise (long double, float128, or a build
-// without AVX-512) it is one scalar. Only correctly rounded IEEE operations are used (add, sub,
-// mul, div, sqrt, compare, select, negate, abs, min as `a < b ? a : b`): no fused multiply-add,
-// no reciprocal or square-root approximations. Every lane therefore computes exactly what the
-// scalar code computes, and results do not depend on W (nor on BRITTLE_NATIVE).
+// With AVX-512 a pack is 8 doubles or 16 floats, with AVX2 (and no AVX-512) 4 doubles or 8
+// floats; otherwise (long double, float128, or a build for neither) it is one scalar. Only
+// correctly rounded IEEE operations are used (add, sub, mul, div, sqrt, compare, select, negate,
+// abs, min as `a < b ? a : b`): no fused multiply-add, no reciprocal or square-root
+// approximations. Every lane therefore computes exactly what the scalar code computes, and
+// results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
 #include "core/scalar.hpp"
 #include "core/summation.hpp"
 
@@ -13,6 +14,9 @@
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
 #include <immintrin.h>
 #define BRITTLE_SIMD_AVX512 1
+#elif defined(__AVX2__)
+#include <immintrin.h>
+#define BRITTLE_SIMD_AVX2 1
 #endif
 
 // Keeps the per-bond arithmetic inside the pack loop (GCC otherwise outlines some of it).
@@ -161,6 +165,115 @@ template <> struct Pack<float> {
   }
   static M test_bit(Words w, int bit) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(1u << bit))); }
   static M test_mask(Words w, std::uint32_t mask) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(mask))); }
+};
+#endif
+
+#ifdef BRITTLE_SIMD_AVX2
+// AVX2 has no mask registers: a predicate M is a vector whose lanes are all ones (on) or all
+// zeros (off), as compares produce them; blends and movemask read each lane's sign bit.
+// Lanes [lo, hi) on, for 64-bit and 32-bit lanes.
+inline __m256i lanes_on_64(int lo, int hi) {
+  const __m256i index = _mm256_setr_epi64x(0, 1, 2, 3);
+  return _mm256_andnot_si256(_mm256_cmpgt_epi64(_mm256_set1_epi64x(lo), index),
+                             _mm256_cmpgt_epi64(_mm256_set1_epi64x(hi), index));
+}
+inline __m256i lanes_on_32(int lo, int hi) {
+  const __m256i index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(lo), index),
+                             _mm256_cmpgt_epi32(_mm256_set1_epi32(hi), index));
+}
+
+template <> struct Pack<double> {
+  static constexpr int width = 4;
+  using V = __m256d;
+  using M = __m256d;      // all-ones lanes on (see above)
+  using Words = __m256i;  // each lane's 32 bond bits, zero-extended to the lane's 64
+  static constexpr const char* isa = "avx2";
+
+  static V zero() { return _mm256_setzero_pd(); }
+  static V broadcast(double x) { return _mm256_set1_pd(x); }
+  static V load(const double* p) { return _mm256_loadu_pd(p); }
+  // VMASKMOVPD neither reads nor faults on the lanes that are off, and zeroes them.
+  static V load_lanes(const double* p, int lo, int hi) {
+    if (lo <= 0 && hi >= width) return _mm256_loadu_pd(p);
+    return _mm256_maskload_pd(p, lanes_on_64(lo, hi));
+  }
+  static void store(double* p, V v) { _mm256_storeu_pd(p, v); }
+  static void store_lanes(double* p, V v, int count) {
+    if (count >= width) _mm256_storeu_pd(p, v);
+    else _mm256_maskstore_pd(p, lanes_on_64(0, count), v);
+  }
+  static V square_root(V x) { return _mm256_sqrt_pd(x); }
+  static V magnitude(V x) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x); }  // the sign bit cleared
+  static V minimum(V a, V b) { return _mm256_blendv_pd(b, a, _mm256_cmp_pd(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
+  static M greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+  static M greater_equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+  static M equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+  // The scalar pack's rule, a selection without arithmetic: a on a tie.
+  static V larger_magnitude(V a, V b) { return select(greater_equal(magnitude(a), magnitude(b)), a, b); }
+  static V other_of(V a, V b, V one) { return _mm256_xor_pd(_mm256_xor_pd(a, b), one); }  // see the AVX-512 pack
+  static V select(M m, V a, V b) { return _mm256_blendv_pd(b, a, m); }
+  static M none() { return _mm256_setzero_pd(); }
+  static M both(M a, M b) { return _mm256_and_pd(a, b); }
+  static M either(M a, M b) { return _mm256_or_pd(a, b); }
+  static M but_not(M a, M b) { return _mm256_andnot_pd(b, a); }
+  static bool any(M m) { return _mm256_movemask_pd(m) != 0; }
+  static unsigned lane_bits(M m) { return unsigned(_mm256_movemask_pd(m)); }
+  static Words load_words(const std::uint32_t* p, int count) {
+    const __m128i* q = reinterpret_cast<const __m128i*>(p);
+    if (count >= width) return _mm256_cvtepu32_epi64(_mm_loadu_si128(q));
+    return _mm256_cvtepu32_epi64(_mm_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castsi256_si128(lanes_on_32(0, count))));
+  }
+  static M test_bit(Words w, int bit) { return test_mask(w, 1u << bit); }
+  static M test_mask(Words w, std::uint32_t mask) {  // (w & mask) == mask: the one bit is set
+    const __m256i m = _mm256_set1_epi64x(std::int64_t(mask));
+    return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(w, m), m));
+  }
+};
+
+template <> struct Pack<float> {
+  static constexpr int width = 8;
+  using V = __m256;
+  using M = __m256;       // all-ones lanes on (see above)
+  using Words = __m256i;  // each lane's 32 bond bits
+  static constexpr const char* isa = "avx2";
+
+  static V zero() { return _mm256_setzero_ps(); }
+  static V broadcast(float x) { return _mm256_set1_ps(x); }
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static V load_lanes(const float* p, int lo, int hi) {  // see Pack<double>
+    if (lo <= 0 && hi >= width) return _mm256_loadu_ps(p);
+    return _mm256_maskload_ps(p, lanes_on_32(lo, hi));
+  }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static void store_lanes(float* p, V v, int count) {
+    if (count >= width) _mm256_storeu_ps(p, v);
+    else _mm256_maskstore_ps(p, lanes_on_32(0, count), v);
+  }
+  static V square_root(V x) { return _mm256_sqrt_ps(x); }
+  static V magnitude(V x) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x); }
+  static V minimum(V a, V b) { return _mm256_blendv_ps(b, a, _mm256_cmp_ps(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
+  static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static M greater_equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+  static M equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+  static V larger_magnitude(V a, V b) { return select(greater_equal(magnitude(a), magnitude(b)), a, b); }  // see Pack<double>
+  static V other_of(V a, V b, V one) { return _mm256_xor_ps(_mm256_xor_ps(a, b), one); }
+  static V select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
+  static M none() { return _mm256_setzero_ps(); }
+  static M both(M a, M b) { return _mm256_and_ps(a, b); }
+  static M either(M a, M b) { return _mm256_or_ps(a, b); }
+  static M but_not(M a, M b) { return _mm256_andnot_ps(b, a); }
+  static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
+  static unsigned lane_bits(M m) { return unsigned(_mm256_movemask_ps(m)); }
+  static Words load_words(const std::uint32_t* p, int count) {
+    if (count >= width) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    return _mm256_maskload_epi32(reinterpret_cast<const int*>(p), lanes_on_32(0, count));
+  }
+  static M test_bit(Words w, int bit) { return test_mask(w, 1u << bit); }
+  static M test_mask(Words w, std::uint32_t mask) {  // see Pack<double>
+    const __m256i m = _mm256_set1_epi32(int(mask));
+    return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(w, m), m));
+  }
 };
 #endif
 

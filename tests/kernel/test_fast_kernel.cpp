@@ -378,9 +378,9 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
 }
 
 // Tiles need packs at least as wide as the stencil's radius (FastKernel::tile_blocks; 4 columns
-// at the default m = 4.01 of these tests' scenes). A build without AVX-512 (BRITTLE_NATIVE=OFF,
-// or another CPU) has one-node packs: every grid is then one tile (TilesOnlyWideGrids checks
-// that), and there are no tile edges to test.
+// at the default m = 4.01 of these tests' scenes): AVX-512 packs are 8 doubles, AVX2 packs 4. A
+// build for neither (BRITTLE_NATIVE=OFF without -march, or another CPU) has one-node packs: every
+// grid is then one tile (TilesOnlyWideGrids checks that), and there are no tile edges to test.
 bool packs_can_tile() {
   const int radius = stencil_radius(test::load(test::small_scene()).scene.grid.horizon_factor);
   return simd::Pack<double>::width >= radius && simd::Pack<float>::width >= radius;
@@ -395,7 +395,7 @@ TEST(FastKernel, SameBitsWithColumnTiles) {
 }
 
 // The automatic tile width: one tile up to 512 double columns (the 404-wide paper grid is
-// swept whole), several on the 803- and 1603-wide grids; one on every grid without AVX-512.
+// swept whole), several on the 803- and 1603-wide grids; one on every grid with one-node packs.
 TEST(FastKernel, TilesOnlyWideGrids) {
   auto tiles = [](int nx, int ny) {
     nlohmann::json j = test::small_scene(nx, ny, "tiles");

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -90,6 +92,55 @@ TEST(LaneSums, EveryLaneHoldsTheScalarAccumulatorsBits) {
   lanes_equal_scalar<float, KahanSum>();
   lanes_equal_scalar<double, PlainSum>();
   lanes_equal_scalar<double, KahanSum>();
+}
+
+// The pack primitives the fast kernel uses at rows' ends and for bond bits, lane by lane against
+// their scalar meaning, for every lane range of the pack's width.
+template <class S> void pack_primitives_act_per_lane() {
+  using P = simd::Pack<S>;
+  constexpr int W = P::width;
+  S values[3 * W], out[W];
+  for (int l = 0; l < 3 * W; ++l) values[l] = S(l + 1);  // nonzero: a zero lane shows up
+  for (int lo = -W; lo <= W; ++lo)
+    for (int hi = lo; hi <= 2 * W; ++hi) {
+      P::store(out, P::load_lanes(values + W, lo, hi));
+      for (int l = 0; l < W; ++l) EXPECT_EQ(out[l], l >= lo && l < hi ? values[W + l] : S(0)) << lo << " " << hi;
+    }
+  for (int count = 0; count <= W; ++count) {
+    for (int l = 0; l < W; ++l) out[l] = S(-1);
+    P::store_lanes(out, P::load(values), count);
+    for (int l = 0; l < W; ++l) EXPECT_EQ(out[l], l < count ? values[l] : S(-1)) << count;
+  }
+  std::uint32_t words[W];
+  for (int l = 0; l < W; ++l) words[l] = 0x9e3779b9u * std::uint32_t(l + 1);  // mixed bits per lane
+  for (int count = 0; count <= W; ++count) {
+    const auto w = P::load_words(words, count);
+    for (int bit = 0; bit < 32; ++bit) {
+      const unsigned on = P::lane_bits(P::test_mask(w, 1u << bit));
+      for (int l = 0; l < W; ++l)
+        EXPECT_EQ((on >> l) & 1u, l < count ? (words[l] >> bit) & 1u : 0u) << "bit " << bit << " lane " << l;
+    }
+  }
+  // The operand of larger magnitude (either one on a tie: LaneSum's comment says why that is the
+  // same increment), and the other operand.
+  S a[W], b[W];
+  const S pairs[3][2] = {{2, -2}, {-1, 3}, {-4, 1}};  // a tie, b larger, a larger: in turn across the lanes
+  for (int l = 0; l < W; ++l) a[l] = pairs[l % 3][0], b[l] = pairs[l % 3][1];
+  S big[W], small[W];
+  const auto va = P::load(a), vb = P::load(b), vbig = P::larger_magnitude(va, vb);
+  P::store(big, vbig);
+  P::store(small, P::other_of(va, vb, vbig));
+  for (int l = 0; l < W; ++l) {
+    const double ma = std::abs(double(a[l])), mb = std::abs(double(b[l]));
+    const bool first = ma > mb || (ma == mb && same_bits(big[l], a[l]));
+    EXPECT_TRUE(same_bits(big[l], first ? a[l] : b[l])) << "lane " << l;
+    EXPECT_TRUE(same_bits(small[l], first ? b[l] : a[l])) << "lane " << l;
+  }
+}
+
+TEST(Packs, PrimitivesActLaneByLane) {
+  pack_primitives_act_per_lane<float>();
+  pack_primitives_act_per_lane<double>();
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST(Runner, SummaryHasTheDocumentedFields) {
   EXPECT_EQ(s["steps"], 1680);  // 42 us / 25 ns
   EXPECT_EQ(s["state_sha256"].get<std::string>().size(), 64u);
   EXPECT_TRUE(s["crack"]["tips"].is_array());
-  for (const char* key : {"commit", "dirty", "compiler", "flags", "cpu", "cores"}) EXPECT_TRUE(s["provenance"].contains(key)) << key;
+  for (const char* key : {"commit", "dirty", "compiler", "flags", "packs", "cpu", "cores"}) EXPECT_TRUE(s["provenance"].contains(key)) << key;
   for (const char* key : {"dx", "delta", "micromodulus", "critical_stretch", "stable_time_step", "nodes", "bonds"})
     EXPECT_TRUE(s["derived"].contains(key)) << key;
   // Mirror pair: at least every 0.5 us, and at Table 1's times.
