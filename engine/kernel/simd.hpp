@@ -47,10 +47,8 @@ template <class S> struct Pack {
   static M greater(const V& a, const V& b) { return a > b; }
   static M greater_equal(const V& a, const V& b) { return a >= b; }
   static M equal(const V& a, const V& b) { return a == b; }
-  // The operand of larger magnitude (either one when the magnitudes are equal), and given one of
-  // the two operands, the other one.
-  static V larger_magnitude(const V& a, const V& b) { return abs(a) >= abs(b) ? a : b; }
-  static V other_of(const V& a, const V& b, const V& one) { return one == a ? b : a; }
+  // The rounding error a + b - t of t = a + b, exactly (see LaneSum<P, Kahan>): KahanSum's rule.
+  static V addition_error(const V& a, const V& b, const V& t) { return abs(a) >= abs(b) ? (a - t) + b : (b - t) + a; }
   static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
@@ -107,6 +105,11 @@ template <> struct Pack<double> {
     return _mm512_castsi512_pd(_mm512_ternarylogic_epi64(_mm512_castpd_si512(a), _mm512_castpd_si512(b),
                                                          _mm512_castpd_si512(one), 0x96));
   }
+  // Fast2Sum, (big - t) + small, as KahanSum does it but without its branch (LaneSum<P, Kahan>).
+  static V addition_error(V a, V b, V t) {
+    const V big = larger_magnitude(a, b);
+    return (big - t) + other_of(a, b, big);
+  }
   static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -151,6 +154,10 @@ template <> struct Pack<float> {
   static V other_of(V a, V b, V one) {  // see Pack<double>
     return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(_mm512_castps_si512(a), _mm512_castps_si512(b),
                                                          _mm512_castps_si512(one), 0x96));
+  }
+  static V addition_error(V a, V b, V t) {  // see Pack<double>
+    const V big = larger_magnitude(a, b);
+    return (big - t) + other_of(a, b, big);
   }
   static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   static M none() { return 0; }
@@ -209,9 +216,12 @@ template <> struct Pack<double> {
   static M greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
   static M greater_equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
   static M equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
-  // The scalar pack's rule, a selection without arithmetic: a on a tie.
-  static V larger_magnitude(V a, V b) { return select(greater_equal(magnitude(a), magnitude(b)), a, b); }
-  static V other_of(V a, V b, V one) { return _mm256_xor_pd(_mm256_xor_pd(a, b), one); }  // see the AVX-512 pack
+  // TwoSum (Knuth): six operations, none of them a selection; without VRANGEPD and VPTERNLOGQ the
+  // magnitude comparison and the two selections of Fast2Sum take seven (LaneSum<P, Kahan>).
+  static V addition_error(V a, V b, V t) {
+    const V z = t - a;
+    return (a - (t - z)) + (b - z);
+  }
   static V select(M m, V a, V b) { return _mm256_blendv_pd(b, a, m); }
   static M none() { return _mm256_setzero_pd(); }
   static M both(M a, M b) { return _mm256_and_pd(a, b); }
@@ -256,8 +266,10 @@ template <> struct Pack<float> {
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
   static M greater_equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
   static M equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
-  static V larger_magnitude(V a, V b) { return select(greater_equal(magnitude(a), magnitude(b)), a, b); }  // see Pack<double>
-  static V other_of(V a, V b, V one) { return _mm256_xor_ps(_mm256_xor_ps(a, b), one); }
+  static V addition_error(V a, V b, V t) {  // see Pack<double>
+    const V z = t - a;
+    return (a - (t - z)) + (b - z);
+  }
   static V select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
   static M none() { return _mm256_setzero_ps(); }
   static M both(M a, M b) { return _mm256_and_ps(a, b); }
@@ -294,18 +306,21 @@ template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
   using V = typename P::V;
   V sum = P::zero();
   V comp = P::zero();
-  // KahanSum::add is comp += |sum| >= |x| ? (sum - t) + x : (x - t) + sum, i.e. (big - t) + small
-  // with big the operand of larger magnitude (sum on a tie) and small the other. Here
-  // big = larger_magnitude(sum, x) and small = other_of(sum, x, big), in fewer instructions. On a
-  // tie |sum| == |x| the choice may differ from KahanSum's, but not the increment: if x and sum
-  // are the same bits, so are both choices; if x == sum == +-0 with opposite signs, or
-  // x == -sum != 0, then t = +0 and both choices give +0. (Only NaN payloads may differ, in a run
-  // that is stopped as non-finite anyway.) A test compares every lane with KahanSum, ties included.
+  // KahanSum::add is comp += |sum| >= |x| ? (sum - t) + x : (x - t) + sum with t = sum + x: the
+  // increment is Fast2Sum's e = (big - t) + small, big the operand of larger magnitude. For finite
+  // t, e is exactly the rounding error sum + x - t (Dekker), a representable number, so every exact
+  // way of computing it gives the same bits when it is not zero. P::addition_error is Fast2Sum
+  // (the scalar pack with KahanSum's branch, AVX-512 without it) or TwoSum (AVX2), which is exact
+  // for any finite operands (Knuth; Boldo, Graillat and Muller 2017). A zero error is +0 in every
+  // form: in TwoSum (a - (t - z)) + (b - z) both parts -0 (x - y is -0 only for x = -0, y = +0)
+  // would need a = b = -0 and t - z = +0, but then t - z = -0 - (+0); in Fast2Sum both parts -0
+  // would need big = small = -0 and t = +0, but then t = -0. On a tie |sum| == |x| AVX-512 may
+  // pick x as big where KahanSum picks sum, with the same increment: the same bits if sum and x
+  // are, and +0 if x == -sum (t = +0). Only a non-finite sum may give other bits, in a run that is
+  // stopped as non-finite anyway. A test compares every lane with KahanSum, ties and zeros included.
   void add(const V& x) {
     const V t = sum + x;
-    const V big = P::larger_magnitude(sum, x);
-    const V small = P::other_of(sum, x, big);
-    comp = comp + ((big - t) + small);
+    comp = comp + P::addition_error(sum, x, t);
     sum = t;
   }
   void add_negated(const V& x) { add(-x); }

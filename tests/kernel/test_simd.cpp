@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -112,7 +114,7 @@ template <class S> void pack_primitives_act_per_lane() {
     for (int l = 0; l < W; ++l) EXPECT_EQ(out[l], l < count ? values[l] : S(-1)) << count;
   }
   std::uint32_t words[W];
-  for (int l = 0; l < W; ++l) words[l] = 0x9e3779b9u * std::uint32_t(l + 1);  // mixed bits per lane
+  for (int l = 0; l < W; ++l) words[l] = 0x9e3779b9u * std::uint32_t(l + 1);  // mixed bits per lane (the golden-ratio constant of hashing)
   for (int count = 0; count <= W; ++count) {
     const auto w = P::load_words(words, count);
     for (int bit = 0; bit < 32; ++bit) {
@@ -121,20 +123,27 @@ template <class S> void pack_primitives_act_per_lane() {
         EXPECT_EQ((on >> l) & 1u, l < count ? (words[l] >> bit) & 1u : 0u) << "bit " << bit << " lane " << l;
     }
   }
-  // The operand of larger magnitude (either one on a tie: LaneSum's comment says why that is the
-  // same increment), and the other operand.
-  S a[W], b[W];
-  const S pairs[3][2] = {{2, -2}, {-1, 3}, {-4, 1}};  // a tie, b larger, a larger: in turn across the lanes
-  for (int l = 0; l < W; ++l) a[l] = pairs[l % 3][0], b[l] = pairs[l % 3][1];
-  S big[W], small[W];
-  const auto va = P::load(a), vb = P::load(b), vbig = P::larger_magnitude(va, vb);
-  P::store(big, vbig);
-  P::store(small, P::other_of(va, vb, vbig));
-  for (int l = 0; l < W; ++l) {
-    const double ma = std::abs(double(a[l])), mb = std::abs(double(b[l]));
-    const bool first = ma > mb || (ma == mb && same_bits(big[l], a[l]));
-    EXPECT_TRUE(same_bits(big[l], first ? a[l] : b[l])) << "lane " << l;
-    EXPECT_TRUE(same_bits(small[l], first ? b[l] : a[l])) << "lane " << l;
+  // The rounding error of a + b, against KahanSum's own rule (core/summation.hpp), on pairs that
+  // reach every case of LaneSum's argument: ties of either sign, zeros of both signs, exact and
+  // inexact sums, both magnitude orders, subnormals and the largest finite numbers' neighbours.
+  const S tiny = std::numeric_limits<S>::denorm_min(), huge = std::numeric_limits<S>::max() / S(4);
+  const S one_ulp = std::numeric_limits<S>::epsilon();
+  const std::vector<std::pair<S, S>> cases = {
+      {S(2), S(-2)}, {S(-1), S(3)}, {S(-4), S(1)}, {S(0), -S(0)}, {-S(0), -S(0)}, {-S(0), S(0)}, {S(0), S(0)},
+      {S(1), one_ulp / S(3)}, {one_ulp / S(3), S(1)}, {S(-1), -one_ulp / S(3)}, {S(1), -S(1) - one_ulp},
+      {S(1) + one_ulp, S(1)}, {S(0.1), S(0.2)}, {S(3), -S(0)}, {-S(0), S(-3)}, {tiny, -tiny}, {tiny, tiny * S(3)},
+      {huge, huge / S(3)}, {-huge, S(1)}, {S(1e-3), S(-1e-3) * (S(1) + one_ulp)}};
+  for (std::size_t c0 = 0; c0 < cases.size(); c0 += W) {
+    S a[W], b[W], t[W], e[W];
+    for (int l = 0; l < W; ++l) {
+      const auto& ab = cases[(c0 + l) % cases.size()];
+      a[l] = ab.first, b[l] = ab.second, t[l] = a[l] + b[l];
+    }
+    P::store(e, P::addition_error(P::load(a), P::load(b), P::load(t)));
+    for (int l = 0; l < W; ++l) {
+      const S expected = std::abs(a[l]) >= std::abs(b[l]) ? (a[l] - t[l]) + b[l] : (b[l] - t[l]) + a[l];
+      EXPECT_TRUE(same_bits(e[l], expected)) << "a " << a[l] << " b " << b[l] << ": " << e[l] << " against " << expected;
+    }
   }
 }
 
