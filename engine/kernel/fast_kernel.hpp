@@ -452,17 +452,29 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     if constexpr (Interior) return P::load(at + i0);
     else return P::load_lanes(at + i0, -(i0 + column), geo_.nx - (i0 + column));  // partners on the grid
   }
-  template <bool Interior = false> BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
-    Stretch b;
+  // The stretch's first half, up to the square root: r = xi + eta and |r|.
+  struct Reach {
+    V rx, ry, length;
+  };
+  template <bool Interior> BRITTLE_ALWAYS_INLINE Reach reach(const NodePack& np, const RowTerm& t) const {
+    Reach r;
     const V ex = partner_lanes<Interior>(t.ux, np.i0, t.column) - np.ux;
     const V ey = partner_lanes<Interior>(t.uy, np.i0, t.column) - np.uy;
     const V xi_x = P::load(t.x + np.i0) - np.x;
-    b.rx = xi_x + ex;
-    b.ry = P::broadcast(t.xi_y) + ey;
-    b.length = P::square_root(b.rx * b.rx + b.ry * b.ry);
-    b.xi_length = P::load(t.length + np.i0);
+    r.rx = xi_x + ex;
+    r.ry = P::broadcast(t.xi_y) + ey;
+    r.length = P::square_root(r.rx * r.rx + r.ry * r.ry);
+    return r;
+  }
+  BRITTLE_ALWAYS_INLINE Stretch stretch_from(const Reach& r, const RowTerm& t, int i0) const {
+    Stretch b;
+    b.rx = r.rx, b.ry = r.ry, b.length = r.length;
+    b.xi_length = P::load(t.length + i0);
     b.s = (b.length - b.xi_length) / b.xi_length;
     return b;
+  }
+  template <bool Interior = false> BRITTLE_ALWAYS_INLINE Stretch stretch(const NodePack& np, const RowTerm& t) const {
+    return stretch_from(reach<Interior>(np, t), t, np.i0);
   }
 
   // The law's constants as packs, held in registers through a row (loaded once: a store of the
@@ -477,8 +489,13 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   // The reference's entry: force term, and whether the bond breaks in this evaluation.
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE Bond evaluate(const NodePack& np, const RowTerm& t, const Words& bits, const PackConstants& k) const {
+    return evaluate_from<Effect, BreakFirst, Interior>(np, t, reach<Interior>(np, t), bits, k);
+  }
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE Bond evaluate_from(const NodePack& np, const RowTerm& t, const Reach& r, const Words& bits,
+                                           const PackConstants& k) const {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
-    const Stretch st = stretch<Interior>(np, t);
+    const Stretch st = stretch_from(r, t, np.i0);
     const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
     const M exists = P::test_mask(bits, t.bit);
     M keep = exists, broke = P::none();
@@ -550,7 +567,12 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE Bond evaluate_owned(const NodePack& np, const RowTerm& t, const Words& bits, const PackConstants& k,
                                             std::ptrdiff_t y_offset, M& broke) const {
-    const Bond b = evaluate<Effect, BreakFirst, Interior>(np, t, bits, k);
+    return evaluate_owned_from<Effect, BreakFirst, Interior>(np, t, reach<Interior>(np, t), bits, k, y_offset, broke);
+  }
+  template <class Effect, bool BreakFirst, bool Interior>
+  BRITTLE_ALWAYS_INLINE Bond evaluate_owned_from(const NodePack& np, const RowTerm& t, const Reach& r, const Words& bits,
+                                                 const PackConstants& k, std::ptrdiff_t y_offset, M& broke) const {
+    const Bond b = evaluate_from<Effect, BreakFirst, Interior>(np, t, r, bits, k);
     S* const wait = t.wx + np.i0;  // read once: for all GCC knows, the first store could change t.wx
     P::store(wait, b.fx);
     P::store(wait + y_offset, b.fy);
@@ -617,35 +639,23 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         case Kind::OwnCompute:
         {
           const Words bits = np.forward[run.word];
-          auto own = [&](const RowTerm* u) { return evaluate_owned<Effect, BreakFirst, Interior>(np, *u, bits, k, y_offset, broke); };
-          if constexpr (Acc::kind == AccumulatorKind::Kahan) {
-            // Kahan's terms are added two bonds behind the evaluations (the same order): its
-            // compensation is five more operations per term that would otherwise wait for the
-            // bond's divisions from the moment they are issued, and with them fewer of the next
-            // bonds' square roots reach the divider early. 2-6 % faster; the plain loop, with one
-            // add per term, gets 2 % slower this way (bench/notes.md).
-            Bond b0 = own(t++), b1{};
-            const bool two = t != end;
-            if (two) b1 = own(t++);
-            for (; t != end; ++t) {
-              const Bond b2 = own(t);
-              sx.add(b0.fx);
-              sy.add(b0.fy);
-              b0 = b1;
-              b1 = b2;
-            }
-            sx.add(b0.fx);
-            sy.add(b0.fy);
-            if (two) {
-              sx.add(b1.fx);
-              sy.add(b1.fy);
-            }
-          } else {
-            for (; t != end; ++t) {
-              const Bond b = own(t);
+          // Eight square roots first, then their bonds' divisions and terms in order (the same
+          // order of additions): the divider gets independent work while each bond's chain of
+          // square root, division and division runs out. Double plain 3-4 % faster on AVX2, and
+          // as fast for Kahan as adding its terms two bonds behind, which it replaces
+          // (bench/notes.md). Scalar types one bond at a time: a long double Reach kept in memory
+          // would cost x87 stores and loads.
+          constexpr int kChunk = W == 1 ? 1 : 8;
+          Reach r[kChunk];
+          while (t != end) {
+            const int n = int(std::min<std::ptrdiff_t>(kChunk, end - t));
+            for (int q = 0; q < n; ++q) r[q] = reach<Interior>(np, t[q]);
+            for (int q = 0; q < n; ++q) {
+              const Bond b = evaluate_owned_from<Effect, BreakFirst, Interior>(np, t[q], r[q], bits, k, y_offset, broke);
               sx.add(b.fx);
               sy.add(b.fy);
             }
+            t += n;
           }
         }
           record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
