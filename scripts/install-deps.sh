@@ -6,7 +6,7 @@ core="g++ cmake make git pkg-config libeigen3-dev libhdf5-dev nlohmann-json3-dev
 libboost-dev libcli11-dev libssl-dev libpng-dev gnuplot-nox"
 declare -A extra=(
   [bench]="libbenchmark-dev time"
-  [peer]="lammps time openmpi-bin"
+  [peer]="lammps time openmpi-bin python3-numpy"  # numpy: the deck's pre-crack generator
   [fuzz]="clang libclang-rt-14-dev"
   [html]="pandoc"
 )
