@@ -216,8 +216,9 @@ template <> struct Pack<double> {
   static M greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
   static M greater_equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
   static M equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
-  // TwoSum (Knuth): six operations, none of them a selection; without VRANGEPD and VPTERNLOGQ the
-  // magnitude comparison and the two selections of Fast2Sum take seven (LaneSum<P, Kahan>).
+  // TwoSum (Knuth): five operations, none of them a selection. Without VRANGEPD and VPTERNLOGQ,
+  // Fast2Sum takes seven: two magnitudes, a compare, two blends, its subtraction and addition
+  // (LaneSum<P, Kahan>).
   static V addition_error(V a, V b, V t) {
     const V z = t - a;
     return (a - (t - z)) + (b - z);
