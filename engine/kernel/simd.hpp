@@ -57,7 +57,6 @@ template <class S> struct Pack {
   static bool any(M m) { return m; }
   static unsigned lane_bits(M m) { return m ? 1u : 0u; }
   static Words load_words(const std::uint32_t* p, int count) { return count > 0 ? *p : 0u; }
-  static M test_bit(const Words& w, int bit) { return (w >> bit) & 1u; }
   static M test_mask(const Words& w, std::uint32_t mask) { return (w & mask) != 0; }
 };
 
@@ -121,7 +120,6 @@ template <> struct Pack<double> {
     if (count >= width) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
     return _mm256_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
   }
-  static M test_bit(Words w, int bit) { return _mm256_test_epi32_mask(w, _mm256_set1_epi32(int(1u << bit))); }
   static M test_mask(Words w, std::uint32_t mask) { return _mm256_test_epi32_mask(w, _mm256_set1_epi32(int(mask))); }
 };
 
@@ -170,7 +168,6 @@ template <> struct Pack<float> {
     if (count >= width) return _mm512_loadu_si512(p);
     return _mm512_maskz_loadu_epi32(M(lane_range(0, count, width)), p);
   }
-  static M test_bit(Words w, int bit) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(1u << bit))); }
   static M test_mask(Words w, std::uint32_t mask) { return _mm512_test_epi32_mask(w, _mm512_set1_epi32(int(mask))); }
 };
 #endif
@@ -235,7 +232,6 @@ template <> struct Pack<double> {
     if (count >= width) return _mm256_cvtepu32_epi64(_mm_loadu_si128(q));
     return _mm256_cvtepu32_epi64(_mm_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castsi256_si128(lanes_on_32(0, count))));
   }
-  static M test_bit(Words w, int bit) { return test_mask(w, 1u << bit); }
   static M test_mask(Words w, std::uint32_t mask) {  // (w & mask) == mask: the one bit is set
     const __m256i m = _mm256_set1_epi64x(std::int64_t(mask));
     return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(w, m), m));
@@ -282,7 +278,6 @@ template <> struct Pack<float> {
     if (count >= width) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
     return _mm256_maskload_epi32(reinterpret_cast<const int*>(p), lanes_on_32(0, count));
   }
-  static M test_bit(Words w, int bit) { return test_mask(w, 1u << bit); }
   static M test_mask(Words w, std::uint32_t mask) {  // see Pack<double>
     const __m256i m = _mm256_set1_epi32(int(mask));
     return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(w, m), m));
