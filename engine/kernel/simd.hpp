@@ -49,6 +49,8 @@ template <class S> struct Pack {
   static M equal(const V& a, const V& b) { return a == b; }
   // The rounding error a + b - t of t = a + b, exactly (see LaneSum<P, Kahan>): KahanSum's rule.
   static V addition_error(const V& a, const V& b, const V& t) { return abs(a) >= abs(b) ? (a - t) + b : (b - t) + a; }
+  // The rounding error a - b - t of t = a - b (LaneSum<P, Kahan>::add_negated).
+  static V subtraction_error(const V& a, const V& b, const V& t) { return addition_error(a, -b, t); }
   static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
@@ -109,6 +111,7 @@ template <> struct Pack<double> {
     const V big = larger_magnitude(a, b);
     return (big - t) + other_of(a, b, big);
   }
+  static V subtraction_error(V a, V b, V t) { return addition_error(a, -b, t); }
   static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -157,6 +160,7 @@ template <> struct Pack<float> {
     const V big = larger_magnitude(a, b);
     return (big - t) + other_of(a, b, big);
   }
+  static V subtraction_error(V a, V b, V t) { return addition_error(a, -b, t); }
   static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   static M none() { return 0; }
   static M both(M a, M b) { return M(a & b); }
@@ -220,6 +224,11 @@ template <> struct Pack<double> {
     const V z = t - a;
     return (a - (t - z)) + (b - z);
   }
+  // TwoSum of a + (-b) without the negation: its last term -b - z is -(b + z), exactly.
+  static V subtraction_error(V a, V b, V t) {
+    const V z = t - a;
+    return (a - (t - z)) - (b + z);
+  }
   static V select(M m, V a, V b) { return _mm256_blendv_pd(b, a, m); }
   static M none() { return _mm256_setzero_pd(); }
   static M both(M a, M b) { return _mm256_and_pd(a, b); }
@@ -266,6 +275,10 @@ template <> struct Pack<float> {
   static V addition_error(V a, V b, V t) {  // see Pack<double>
     const V z = t - a;
     return (a - (t - z)) + (b - z);
+  }
+  static V subtraction_error(V a, V b, V t) {  // see Pack<double>
+    const V z = t - a;
+    return (a - (t - z)) - (b + z);
   }
   static V select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
   static M none() { return _mm256_setzero_ps(); }
@@ -319,7 +332,15 @@ template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
     comp = comp + P::addition_error(sum, x, t);
     sum = t;
   }
-  void add_negated(const V& x) { add(-x); }
+  // add(-x) without the negation: t = sum - x is sum + (-x), and P::subtraction_error is the
+  // same error, except that it may be -0 where addition_error(sum, -x, t) is +0 (x = -z in
+  // TwoSum). That leaves comp as it is: comp is never -0 (it starts at +0, and x + y is -0 only
+  // when both are), so comp + (-0) == comp + (+0) == comp.
+  void add_negated(const V& x) {
+    const V t = sum - x;
+    comp = comp + P::subtraction_error(sum, x, t);
+    sum = t;
+  }
   V value() const { return sum + comp; }
 };
 

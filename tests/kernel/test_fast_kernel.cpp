@@ -204,7 +204,7 @@ TEST(FastKernel, MatchesReferenceOnTheBranchingStageRun) {
 // Kahan's result hardly depends on the order of its terms: the compensation makes the sum
 // nearly exact, so two orders give the same bits except when the exact sum lies within a hair
 // of a rounding boundary. The comparisons above therefore cannot see a term added out of order
-// on the fast kernel's Kahan path (which adds the bonds' terms two bonds behind their
+// on the fast kernel's Kahan path (which once added the bonds' terms two bonds behind their
 // evaluations): swapping its last two terms passed all of them. Here a plain sum declares
 // itself Kahan, so the fast kernel takes its Kahan path (and its one-lane sum, long double's)
 // while the result depends on every term's place. The displacements are a cracked state of

@@ -144,6 +144,17 @@ template <class S> void pack_primitives_act_per_lane() {
       const S expected = std::abs(a[l]) >= std::abs(b[l]) ? (a[l] - t[l]) + b[l] : (b[l] - t[l]) + a[l];
       EXPECT_TRUE(same_bits(e[l], expected)) << "a " << a[l] << " b " << b[l] << ": " << e[l] << " against " << expected;
     }
+    // The error of t = a - b: KahanSum's rule on a + (-b), up to the sign of a zero error, which
+    // cannot change a compensation that starts at +0 (LaneSum<P, Kahan>::add_negated).
+    for (int l = 0; l < W; ++l) t[l] = a[l] - b[l];
+    P::store(e, P::subtraction_error(P::load(a), P::load(b), P::load(t)));
+    for (int l = 0; l < W; ++l) {
+      const S minus_b = -b[l];
+      const S expected = std::abs(a[l]) >= std::abs(minus_b) ? (a[l] - t[l]) + minus_b : (minus_b - t[l]) + a[l];
+      EXPECT_TRUE(same_bits(e[l], expected) || (e[l] == S(0) && expected == S(0)))
+          << "a " << a[l] << " b " << b[l] << ": " << e[l] << " against " << expected;
+      EXPECT_TRUE(same_bits(S(0) + e[l], S(0) + expected)) << "a " << a[l] << " b " << b[l];
+    }
   }
 }
 
