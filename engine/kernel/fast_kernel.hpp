@@ -197,6 +197,11 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
   const std::vector<int>& band_starts() const { return band_starts_; }
 
+  // For tests: whether the loops read |xi| as 16-bit steps (stencil_geometry.hpp), and a way to
+  // make them read the scalar rows instead, the fallback for grids whose steps do not fit.
+  bool reads_length_steps() const { return P::has_length_steps && geo_.steps_exact; }
+  void read_lengths_as_scalars() { geo_.steps_exact = false; }
+
   // For tests: column tiles of `blocks` packs (0: the automatic width, tile_blocks()).
   void set_tile_blocks(int blocks) { tile_blocks_override_ = std::max(0, blocks); }
   int tile_count() const { return (geo_.blocks + tile_blocks() - 1) / tile_blocks(); }
@@ -263,6 +268,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     const S* x = nullptr;      // partner's x
     const S* critical = nullptr;
     const S* length = nullptr; // the bond's |xi|
+    const std::int16_t* length_steps = nullptr;  // the same as steps (StencilGeometry::steps_exact)
+    std::int64_t length_base = 0;
     S xi_y{0};
     const S* tx = nullptr;     // loads: the x term for column i at tx[i], the y term `pitch` later
     S* wx = nullptr;           // OwnCompute: where the term waits for the partner row (y: `pitch` later)
@@ -334,6 +341,16 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
     return sc.ring.data() + std::size_t(ring_row_[f] + row % depth) * 2 * geo_.pitch + geo_.lead;
   }
 
+  // The |xi| of t's bond for column i at [i] of t.length (and of t.length_steps): slot t.f from
+  // its lower end in row `row`, whose column is `shift` columns from this end's.
+  void set_length(RowTerm& t, int row, int shift) const {
+    t.length = geo_.length(t.f, row) + shift;
+    if (geo_.steps_exact) {
+      t.length_steps = geo_.length_step(t.f, row) + shift;
+      t.length_base = geo_.length_step_base(t.f, row);
+    }
+  }
+
   // The row's family order resolved into pointers: band [j0, j1) is this thread's.
   void plan_row(RowPlan& plan, Scratch& sc, int j, int j0, const S* ux, const S* uy) const {
     const int K = geo_.slots, F = geo_.half, nx = geo_.nx, ny = geo_.ny;
@@ -362,7 +379,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       t.xi_y = geo_.xi_y(j, t.partner_row - j);
       if (own) {
         t.kind = o.dj == 0 ? Kind::OwnLoad : Kind::OwnCompute;
-        t.length = geo_.length(t.f, j);
+        set_length(t, j, 0);
         t.wx = ring_x(sc, t.f, j);
         t.tx = t.wx;
         if (o.dj == 0) {
@@ -371,11 +388,11 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
         }
       } else if (t.partner_row < j0) {
         t.kind = Kind::CrossCompute;
-        t.length = geo_.length(t.f, t.partner_row) - o.di;
+        set_length(t, t.partner_row, -o.di);
       } else {
         t.kind = Kind::PartnerLoad;
         t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
-        t.length = geo_.length(t.f, t.partner_row) - o.di;  // for tile edges, where it is evaluated here
+        set_length(t, t.partner_row, -o.di);  // for tile edges, where it is evaluated here
       }
     }
     auto runs_of = [&](std::vector<Run>& runs, int edge) {
@@ -469,7 +486,10 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   BRITTLE_ALWAYS_INLINE Stretch stretch_from(const Reach& r, const RowTerm& t, int i0) const {
     Stretch b;
     b.rx = r.rx, b.ry = r.ry, b.length = r.length;
-    b.xi_length = P::load(t.length + i0);
+    if constexpr (P::has_length_steps)  // a quarter or half of the bytes (stencil_geometry.hpp)
+      b.xi_length = geo_.steps_exact ? P::from_steps(t.length_steps + i0, t.length_base) : P::load(t.length + i0);
+    else
+      b.xi_length = P::load(t.length + i0);
     b.s = (b.length - b.xi_length) / b.xi_length;
     return b;
   }

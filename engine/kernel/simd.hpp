@@ -4,7 +4,8 @@
 // floats; otherwise (long double, float128, or a build for neither) it is one scalar. Only
 // correctly rounded IEEE operations are used (add, sub, mul, div, sqrt, compare, select, negate,
 // abs, min as `a < b ? a : b`): no fused multiply-add, no reciprocal or square-root
-// approximations. Every lane therefore computes exactly what the scalar code computes, and
+// approximations. (AVX2 packs rebuild |xi| from integer steps of its bit pattern, exactly:
+// stencil_geometry.hpp.) Every lane therefore computes exactly what the scalar code computes, and
 // results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
 #include "core/scalar.hpp"
 #include "core/summation.hpp"
@@ -31,6 +32,7 @@ template <class S> struct Pack {
   using M = bool;                 // a predicate per lane
   using Words = std::uint32_t;    // 32 bond bits per lane
   static constexpr const char* isa = "scalar";
+  static constexpr bool has_length_steps = false;  // reads |xi| as S (stencil_geometry.hpp)
 
   static V zero() { return S(0); }
   static V broadcast(const S& x) { return x; }
@@ -76,6 +78,7 @@ template <> struct Pack<double> {
   using M = __mmask8;
   using Words = __m256i;
   static constexpr const char* isa = "avx512";
+  static constexpr bool has_length_steps = false;  // not measured with AVX-512
 
   static V zero() { return _mm512_setzero_pd(); }
   static V broadcast(double x) { return _mm512_set1_pd(x); }
@@ -132,6 +135,7 @@ template <> struct Pack<float> {
   using M = __mmask16;
   using Words = __m512i;
   static constexpr const char* isa = "avx512";
+  static constexpr bool has_length_steps = false;  // not measured with AVX-512
 
   static V zero() { return _mm512_setzero_ps(); }
   static V broadcast(float x) { return _mm512_set1_ps(x); }
@@ -197,10 +201,16 @@ template <> struct Pack<double> {
   using M = __m256d;      // all-ones lanes on (see above)
   using Words = __m256i;  // each lane's 32 bond bits, zero-extended to the lane's 64
   static constexpr const char* isa = "avx2";
+  static constexpr bool has_length_steps = true;
 
   static V zero() { return _mm256_setzero_pd(); }
   static V broadcast(double x) { return _mm256_set1_pd(x); }
   static V load(const double* p) { return _mm256_loadu_pd(p); }
+  // Four |xi| from their 16-bit steps and the row's base bit pattern (stencil_geometry.hpp).
+  static V from_steps(const std::int16_t* steps, std::int64_t base) {
+    const __m256i step = _mm256_cvtepi16_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(steps)));
+    return _mm256_castsi256_pd(_mm256_add_epi64(step, _mm256_set1_epi64x(base)));
+  }
   // VMASKMOVPD neither reads nor faults on the lanes that are off, and zeroes them.
   static V load_lanes(const double* p, int lo, int hi) {
     if (lo <= 0 && hi >= width) return _mm256_loadu_pd(p);
@@ -253,10 +263,15 @@ template <> struct Pack<float> {
   using M = __m256;       // all-ones lanes on (see above)
   using Words = __m256i;  // each lane's 32 bond bits
   static constexpr const char* isa = "avx2";
+  static constexpr bool has_length_steps = true;
 
   static V zero() { return _mm256_setzero_ps(); }
   static V broadcast(float x) { return _mm256_set1_ps(x); }
   static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static V from_steps(const std::int16_t* steps, std::int64_t base) {  // see Pack<double>
+    const __m256i step = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(steps)));
+    return _mm256_castsi256_ps(_mm256_add_epi32(step, _mm256_set1_epi32(std::int32_t(base))));
+  }
   static V load_lanes(const float* p, int lo, int hi) {  // see Pack<double>
     if (lo <= 0 && hi >= width) return _mm256_loadu_ps(p);
     return _mm256_maskload_ps(p, lanes_on_32(lo, hi));

@@ -9,11 +9,24 @@
 // Only |xi| = sqrt(xi_x^2 + xi_y^2) is tabulated, because a square root costs as much as the
 // rest of a bond: for each forward slot and each distinct xi_y of its dj (about ten values,
 // rounding makes y[j+dj] - y[j] differ between rows) one padded row of |xi| over the columns.
+//
+// For float and double the same rows are also kept as 16-bit steps: each |xi|'s bit pattern minus
+// a base pattern per row. Within a row |xi| differs only by the rounding of x[i+di] - x[i], at most
+// 626 ulps (double) and 1024 ulps (float) on the paper's grids. An integer addition rebuilds every
+// bit, and a pack of |xi| then reads a quarter (double) or a half (float) of the bytes. On Zen 3,
+// where the loop waits on its row streams, a double fracture step took 7 % less time in search
+// order, 5 % in mirrored order, and a float one 2 % (bench/notes.md). If a step
+// does not fit in 16 bits, which needs a far wider grid, `steps_exact` is false and the kernel
+// reads `lengths`.
 #include "discretization/grid.hpp"
 #include "discretization/stencil.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace brittle {
@@ -33,12 +46,20 @@ template <class S> struct StencilGeometry {
   std::vector<S> row_y;          // y of row j
   std::vector<S> lengths;        // rows of `pitch` values of |xi|
   std::vector<std::int32_t> length_row;  // [f * ny + j]: row of `lengths` for slot f from row j
+  std::vector<std::int16_t> length_steps;  // `lengths` as steps (see the top): the same layout
+  std::vector<std::int64_t> length_base;   // per row of `lengths`: the bit pattern its steps add to
+  bool steps_exact = false;                // float or double, and every step fits in 16 bits
 
   // xi_y of the bond from row j to row j + dj (both rows on the grid).
   S xi_y(int j, int dj) const { return row_y[j + dj] - row_y[j]; }
   // |xi| of forward slot f from the lower end in row j: element [i] is column i.
   const S* length(int f, int j) const { return lengths.data() + std::int64_t(length_row[f * ny + j]) * pitch + lead; }
   const S* x() const { return column_x.data() + lead; }  // element [i] is column i (padding: -lead..)
+  // length(f, j) as steps and their base (only if steps_exact).
+  const std::int16_t* length_step(int f, int j) const {
+    return length_steps.data() + std::int64_t(length_row[f * ny + j]) * pitch + lead;
+  }
+  std::int64_t length_step_base(int f, int j) const { return length_base[length_row[f * ny + j]]; }
 };
 
 template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid, double horizon_factor, int lane_width) {
@@ -71,6 +92,7 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
 
   // Distinct xi_y values per dj (exact comparison), then one row of |xi| per (slot, value).
   g.length_row.assign(std::size_t(g.half) * g.ny, 0);
+  std::vector<int> row_slot;  // the forward slot of each row of `lengths`
   for (int f = 0; f < g.half; ++f) {
     const Offset o = g.forward[f];
     std::vector<S> seen;
@@ -82,6 +104,7 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
       if (k == seen.size()) {
         seen.push_back(yy);
         first_row.push_back(std::int32_t(g.lengths.size() / g.pitch));
+        row_slot.push_back(f);
         g.lengths.resize(g.lengths.size() + g.pitch, S(1));  // padding: any finite value, never used
         S* row = g.lengths.data() + g.lengths.size() - g.pitch + g.lead;
         for (int i = 0; i < g.nx; ++i) {
@@ -91,6 +114,34 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
         }
       }
       g.length_row[f * g.ny + j] = first_row[k];
+    }
+  }
+  if constexpr (std::is_same_v<S, float> || std::is_same_v<S, double>) {
+    using Bits = std::conditional_t<std::is_same_v<S, float>, std::int32_t, std::int64_t>;
+    auto bits = [](S x) {
+      Bits b;
+      std::memcpy(&b, &x, sizeof b);
+      return std::int64_t(b);
+    };
+    const std::size_t rows = row_slot.size();
+    g.length_steps.assign(g.lengths.size(), 0);  // padding and columns without a partner: the base
+    g.length_base.assign(rows, 0);
+    g.steps_exact = true;
+    for (std::size_t r = 0; r < rows; ++r) {
+      const int di = g.forward[row_slot[r]].di;
+      const int begin = std::max(0, -di), end = std::min(g.nx, g.nx - di);  // columns whose partner is on the grid
+      const S* row = g.lengths.data() + r * g.pitch + g.lead;
+      std::int16_t* steps = g.length_steps.data() + r * g.pitch + g.lead;
+      if (begin >= end) continue;
+      const std::int64_t base = bits(row[(begin + end) / 2]);
+      g.length_base[r] = base;
+      for (int i = begin; i < end; ++i) {
+        const std::int64_t step = bits(row[i]) - base;  // |xi| > 0: the patterns order as the values
+        if (step < std::numeric_limits<std::int16_t>::min() || step > std::numeric_limits<std::int16_t>::max())
+          g.steps_exact = false;
+        else
+          steps[i] = std::int16_t(step);
+      }
     }
   }
   return g;

@@ -394,6 +394,31 @@ TEST(FastKernel, SameBitsWithColumnTiles) {
   compare_column_tiles<float, KahanSum<float>>(FractureModel::Constant);
 }
 
+// |xi| as 16-bit steps (stencil_geometry.hpp): the packs that read them do so on the tests'
+// grids, and the fallback that reads the scalar rows gives the reference's bits as well. (Runs
+// with steps are compared with the reference by every other test in this file.)
+template <class S, class Acc> void compare_length_fallback(FractureModel model) {
+  const ScalarKind scalar = ScalarTraits<S>::kind;
+  const nlohmann::json base = scene_json(scalar, Acc::kind, model);
+  const int steps = run_size(scalar).steps;
+  omp_set_num_threads(1);
+  const Outcome reference = run_engine<S, Acc>(test::load(base, {{"numerics.kernel", "reference"}}).scene, steps);
+  EXPECT_GT(reference.broken, 50);  // see compare_all_configurations
+  Engine<S, Acc> engine(test::load(base, {{"numerics.kernel", "fast"}}).scene);
+  auto* kernel = dynamic_cast<FastKernel<S, Acc>*>(&engine.kernel());
+  ASSERT_NE(kernel, nullptr);
+  EXPECT_EQ(kernel->reads_length_steps(), simd::Pack<S>::has_length_steps);
+  kernel->read_lengths_as_scalars();
+  EXPECT_FALSE(kernel->reads_length_steps());
+  for (int k = 0; k < steps; ++k) engine.step();
+  expect_same_bits(outcome_of(engine), reference, std::string(ScalarTraits<S>::name) + " " + Acc::name + ", |xi| as scalars");
+}
+
+TEST(FastKernel, SameBitsWithLengthsReadAsScalars) {
+  compare_length_fallback<double, PlainSum<double>>(FractureModel::Constant);
+  compare_length_fallback<float, KahanSum<float>>(FractureModel::DamageDependent);
+}
+
 // The automatic tile width: one tile up to 512 double columns (the 404-wide paper grid is
 // swept whole), several on the 803- and 1603-wide grids; one on every grid with one-node packs.
 TEST(FastKernel, TilesOnlyWideGrids) {

@@ -8,12 +8,23 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
+#include <type_traits>
 
 namespace brittle {
 namespace {
 
 template <class S> bool same_bits(const S& a, const S& b) {
   return std::memcmp(&a, &b, ScalarTraits<S>::significant_bytes) == 0;
+}
+
+// |xi| rebuilt from its step as the packs do it: the row's base bit pattern plus the step.
+template <class S> S stepped_length(const StencilGeometry<S>& g, int f, int j, int i) {
+  using Bits = std::conditional_t<std::is_same_v<S, float>, std::int32_t, std::int64_t>;
+  const Bits bits = Bits(g.length_step_base(f, j) + g.length_step(f, j)[i]);
+  S x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
 }
 
 template <class S> void check_geometry(const char* frame, int lane_width) {
@@ -40,9 +51,15 @@ template <class S> void check_geometry(const char* frame, int lane_width) {
       const S length = own ? g.length(f, j)[i] : g.length(f, j - o.dj)[i - o.di];
       if (!same_bits(xi_x, family.xi_x[e]) || !same_bits(xi_y, family.xi_y[e]) || !same_bits(length, family.xi_length[e]))
         ++mismatches;
+      if constexpr (std::is_same_v<S, float> || std::is_same_v<S, double>) {
+        const int row = own ? j : j - o.dj, column = own ? i : i - o.di;
+        if (!same_bits(stepped_length(g, f, row, column), family.xi_length[e])) ++mismatches;
+      }
     }
   }
   EXPECT_EQ(mismatches, 0) << ScalarTraits<S>::name << " frame " << frame;
+  // Steps for float and double (stencil_geometry.hpp); the other scalars read |xi| as it is.
+  EXPECT_EQ(g.steps_exact, (std::is_same_v<S, float> || std::is_same_v<S, double>)) << ScalarTraits<S>::name;
 }
 
 TEST(StencilGeometry, ReproducesTheReferenceBondsInEveryScalarAndFrame) {
@@ -52,6 +69,31 @@ TEST(StencilGeometry, ReproducesTheReferenceBondsInEveryScalarAndFrame) {
     check_geometry<long double>(frame, 1);
     check_geometry<float128>(frame, 1);
   }
+}
+
+// The steps fit on the paper's finest grid and on the 1603-wide scaling grid, in both frames.
+// Those are the widest rows stencil_geometry.hpp quotes: 626 ulps in double, 1024 in float. They
+// do not fit where the rounding of x[i+di] - x[i] outgrows 16 bits. On a biased-frame float row
+// of 100000 columns, x reaches 0.1 m, and ulp(x) is 2^16 ulps of |xi| = dx: steps up to 65536
+// (numpy, the same arithmetic). Nothing is stepped, so the time step does not matter.
+TEST(StencilGeometry, LengthStepsFitThePapersGridsAndNotFarWiderOnes) {
+  auto exact = [](int nx, int ny, const char* frame, const char* scalar) {
+    nlohmann::json j = test::small_scene(nx, ny);
+    const double quarter_height = 0.25 * ny * (0.1 / nx);  // the plate is 0.1 m long, rows dx apart
+    j["outputs"]["mirror_pair"] = {{"a", {0.0, quarter_height}}, {"b", {0.0, -quarter_height}}};  // on any plate
+    const Scene scene = test::load(j, {{"grid.frame", frame}, {"numerics.scalar", scalar},
+                                       {"numerics.allow_unstable_time_step", "true"}})
+                            .scene;
+    return std::string(scalar) == "float"
+               ? make_stencil_geometry<float>(make_grid<float>(scene), scene.grid.horizon_factor, 8).steps_exact
+               : make_stencil_geometry<double>(make_grid<double>(scene), scene.grid.horizon_factor, 4).steps_exact;
+  };
+  for (const char* frame : {"symmetric", "biased"})
+    for (const char* scalar : {"float", "double"}) {
+      EXPECT_TRUE(exact(803, 322, frame, scalar)) << frame << " " << scalar;
+      EXPECT_TRUE(exact(1603, 642, frame, scalar)) << frame << " " << scalar;
+    }
+  EXPECT_FALSE(exact(100000, 10, "biased", "float"));
 }
 
 TEST(StencilGeometry, ForwardSlotsAreTheSecondHalfOfTheSearchOrder) {
