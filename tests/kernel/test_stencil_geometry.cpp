@@ -72,7 +72,8 @@ TEST(StencilGeometry, ReproducesTheReferenceBondsInEveryScalarAndFrame) {
 }
 
 // The steps fit on the paper's finest grid and on the 1603-wide scaling grid, in both frames.
-// Those are the widest rows stencil_geometry.hpp quotes: 626 ulps in double, 1024 in float. They
+// Those are the widest rows: steps up to 512 ulps in double and 1024 in float (numpy, the same
+// arithmetic and base; stencil_geometry.hpp's bound of 626 counts from a row's median). They
 // do not fit where the rounding of x[i+di] - x[i] outgrows 16 bits. On a biased-frame float row
 // of 100000 columns, x reaches 0.1 m, and ulp(x) is 2^16 ulps of |xi| = dx: steps up to 65536
 // (numpy, the same arithmetic). Nothing is stepped, so the time step does not matter.
