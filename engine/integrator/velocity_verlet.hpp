@@ -22,7 +22,7 @@ template <class S> struct State {
 // the vectors the compiler must assume a store to vx may change ax or half_dt, and runs the
 // loop one scalar at a time, reloading everything (8 % of a step). Each element's operations
 // are the same either way, so the bits are too.
-template <class S> void kick_drift(State<S>& s, const S& half_dt, const S& dt) {
+template <class S> void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0) {
   const std::int64_t n_nodes = s.nodes();
   const S h = half_dt, d = dt;
   S* __restrict ux = s.ux.data();
@@ -31,7 +31,7 @@ template <class S> void kick_drift(State<S>& s, const S& half_dt, const S& dt) {
   S* __restrict vy = s.vy.data();
   const S* __restrict ax = s.ax.data();
   const S* __restrict ay = s.ay.data();
-#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes)
+#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = 0; n < n_nodes; ++n) {
     const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
     vx[n] = wx;
@@ -42,14 +42,14 @@ template <class S> void kick_drift(State<S>& s, const S& half_dt, const S& dt) {
 }
 
 // v += dt/2 a with the new accelerations (restrict pointers: see kick_drift).
-template <class S> void kick(State<S>& s, const S& half_dt) {
+template <class S> void kick(State<S>& s, const S& half_dt, int threads = 0) {
   const std::int64_t n_nodes = s.nodes();
   const S h = half_dt;
   S* __restrict vx = s.vx.data();
   S* __restrict vy = s.vy.data();
   const S* __restrict ax = s.ax.data();
   const S* __restrict ay = s.ay.data();
-#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes)
+#pragma omp parallel for simd schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = 0; n < n_nodes; ++n) {
     vx[n] += h * ax[n];
     vy[n] += h * ay[n];

@@ -2,24 +2,21 @@
 // What the integrator needs from a bond loop. Two implementations give the same bits: the
 // reference gather kernel (reference_kernel.hpp) and the fast stencil kernel (fast_kernel.hpp).
 #include "core/scalar.hpp"
-#include "model/material.hpp"
-#include "scene/scene.hpp"
+#include "model/law_constants.hpp"
+#include "scene/scene.hpp"  // FamilyOrder
 
 #include <cstdint>
 #include <vector>
 
 namespace brittle {
 
-// The law's constants in the run's scalar type (CabanaPD keeps the law apart from the loop).
-template <class S> struct LawConstants {
-  S c_volume{0};  // c V_j: every partner has the same volume dx^2
-  S volume{0};
-  S density{0};
-  S s0{0};
-  DamageDependentCriticalStretch<S> damage_dependent{};
-  FractureModel model = FractureModel::Constant;
-  bool break_before_force = false;
-  bool precrack_counts_as_damage = false;
+// What a kernel reads of the scene besides the grid and the law: a small value, so that the
+// kernels do not depend on the scene's layout.
+struct KernelSetup {
+  double horizon_factor = 4.01;  // delta / dx: the stencil
+  bool precrack = false;         // bonds crossing the pre-crack (discretization/precrack.hpp) are missing
+  FamilyOrder order = FamilyOrder::Search;
+  int threads = 0;               // the kernel's thread team: 0 is OpenMP's default (all cores unless set)
 };
 
 template <class S> class ForceKernel {

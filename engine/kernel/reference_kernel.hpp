@@ -5,6 +5,7 @@
 #include "discretization/family.hpp"
 #include "core/parallel.hpp"
 #include "kernel/force_kernel.hpp"
+#include "model/fracture_effects.hpp"
 
 #include <omp.h>
 
@@ -14,16 +15,11 @@
 
 namespace brittle {
 
-// Fracture effects as tag types (CabanaPD's Fracture / NoFracture): an elastic scene
-// compiles to a loop with no stretch checks and no bond bookkeeping.
-struct NoFracture {};
-struct ConstantCritical {};
-struct DamageDependentCritical {};
-
 template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S> {
  public:
-  ReferenceKernel(Family<S> family, const LawConstants<S>& law)
-      : family_(std::move(family)), law_(law) {
+  // `threads`: KernelSetup::threads (the family holds the rest of the set-up).
+  ReferenceKernel(Family<S> family, const LawConstants<S>& law, int threads = 0)
+      : family_(std::move(family)), law_(law), threads_(threads) {
     intact_.assign(family_.entries(), 1);
     intact_count_ = family_.initial_bonds;
     broken_energy_.assign(family_.initial_bonds.size(), S(0));
@@ -58,7 +54,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     out.assign(n_nodes, Wide<S>(0));
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
@@ -114,8 +110,6 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     broken_energy_ = broken_energy;
   }
 
-  const Family<S>& family() const { return family_; }
-
  private:
   S node_damage(int n) const {
     const std::int32_t total = family_.initial_bonds[n] + (law_.precrack_counts_as_damage ? family_.precrack_bonds[n] : 0);
@@ -127,7 +121,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   // frozen for the whole force evaluation (LAMMPS's s0_new idea), so loop order cannot matter.
   void update_node_critical_stretch() {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
   }
 
@@ -147,7 +141,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     const S c_volume = law_.c_volume, density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.break_before_force;
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes)
+#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Acc fx, fy;
       std::int32_t broke = 0;
@@ -189,6 +183,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
 
   Family<S> family_;
   LawConstants<S> law_;
+  int threads_;
   std::vector<std::uint8_t> intact_;       // per entry
   std::vector<std::int32_t> intact_count_; // per node
   std::vector<S> broken_energy_;           // per node, this end's share

@@ -44,11 +44,8 @@ template <class S> struct Pack {
     if (count > 0) *p = v;
   }
   static V square_root(const V& x) { return sqrt(x); }
-  static V magnitude(const V& x) { return abs(x); }
   static V minimum(const V& a, const V& b) { return a < b ? a : b; }
   static M greater(const V& a, const V& b) { return a > b; }
-  static M greater_equal(const V& a, const V& b) { return a >= b; }
-  static M equal(const V& a, const V& b) { return a == b; }
   // The rounding error a + b - t of t = a + b, exactly (see LaneSum<P, Kahan>): KahanSum's rule.
   static V addition_error(const V& a, const V& b, const V& t) { return abs(a) >= abs(b) ? (a - t) + b : (b - t) + a; }
   // The rounding error a - b - t of t = a - b (LaneSum<P, Kahan>::add_negated).
@@ -95,11 +92,8 @@ template <> struct Pack<double> {
   // The masked form with all lanes on is VSQRTPD itself; the unmasked intrinsic trips GCC 12's
   // -Wmaybe-uninitialized on its internal _mm512_undefined_pd().
   static V square_root(V x) { return _mm512_mask_sqrt_pd(x, M(0xFF), x); }
-  static V magnitude(V x) { return _mm512_abs_pd(x); }
   static V minimum(V a, V b) { return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
-  static M greater_equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
-  static M equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
   // VRANGEPD, "max absolute value" with the chosen operand's own sign (imm 0b0111): an exact
   // selection, no arithmetic.
   static V larger_magnitude(V a, V b) { return _mm512_range_pd(a, b, 7); }
@@ -150,11 +144,8 @@ template <> struct Pack<float> {
     else _mm512_mask_storeu_ps(p, M(lane_range(0, count, width)), v);
   }
   static V square_root(V x) { return _mm512_mask_sqrt_ps(x, M(0xFFFF), x); }  // see Pack<double>
-  static V magnitude(V x) { return _mm512_abs_ps(x); }
   static V minimum(V a, V b) { return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
-  static M greater_equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
-  static M equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
   static V larger_magnitude(V a, V b) { return _mm512_range_ps(a, b, 7); }  // see Pack<double>
   static V other_of(V a, V b, V one) {  // see Pack<double>
     return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(_mm512_castps_si512(a), _mm512_castps_si512(b),
@@ -222,11 +213,8 @@ template <> struct Pack<double> {
     else _mm256_maskstore_pd(p, lanes_on_64(0, count), v);
   }
   static V square_root(V x) { return _mm256_sqrt_pd(x); }
-  static V magnitude(V x) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x); }  // the sign bit cleared
   static V minimum(V a, V b) { return _mm256_blendv_pd(b, a, _mm256_cmp_pd(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
-  static M greater_equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
-  static M equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
   // TwoSum (Knuth): five operations, none of them a selection. Without VRANGEPD and VPTERNLOGQ,
   // Fast2Sum takes seven: two magnitudes, a compare, two blends, its subtraction and addition
   // (LaneSum<P, Kahan>).
@@ -282,11 +270,8 @@ template <> struct Pack<float> {
     else _mm256_maskstore_ps(p, lanes_on_32(0, count), v);
   }
   static V square_root(V x) { return _mm256_sqrt_ps(x); }
-  static V magnitude(V x) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x); }
   static V minimum(V a, V b) { return _mm256_blendv_ps(b, a, _mm256_cmp_ps(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
-  static M greater_equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
-  static M equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
   static V addition_error(V a, V b, V t) {  // see Pack<double>
     const V z = t - a;
     return (a - (t - z)) + (b - z);

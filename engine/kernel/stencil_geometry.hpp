@@ -38,10 +38,9 @@ template <class S> struct StencilGeometry {
   int half = 0;                  // F = K / 2: forward slots
   std::vector<Offset> stencil;   // search order
   std::vector<Offset> forward;   // forward[f] = stencil[half + f]
-  int lane_width = 1;
-  int blocks = 0;                // packs per row: ceil(nx / lane_width)
-  int lead = 0;                  // padding columns before column 0: >= radius, a multiple of lane_width
-  int pitch = 0;                 // padded row length: lead + blocks * lane_width + lead
+  int blocks = 0;                // packs per row: ceil(nx / W), W lanes per pack
+  int lead = 0;                  // padding columns before column 0: >= radius, a multiple of W
+  int pitch = 0;                 // padded row length: lead + blocks * W + lead
   std::vector<S> column_x;       // column_x[lead + i]: x of column i (padding: nearest column's x)
   std::vector<S> row_y;          // y of row j
   std::vector<S> lengths;        // rows of `pitch` values of |xi|
@@ -76,7 +75,6 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
       throw std::logic_error("search-order stencil is not antisymmetric");
   }
   g.forward.assign(g.stencil.begin() + g.half, g.stencil.end());
-  g.lane_width = lane_width;
   g.blocks = (g.nx + lane_width - 1) / lane_width;
   g.lead = (g.radius + lane_width - 1) / lane_width * lane_width;
   g.pitch = g.lead + g.blocks * lane_width + g.lead;

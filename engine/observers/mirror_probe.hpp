@@ -25,14 +25,14 @@ struct MirrorSample {
 // ratio of bond counts, so mirror nodes with the same intact bonds have the same bits: any
 // difference means a bond broke on one side and not on the other. (Chunks in parallel: an
 // "and" does not depend on the order.)
-template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage) {
+template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage, int threads = 0) {
   const auto chunks = chunk_partials<char>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
     char mirrored = 1;
     g.for_each_node(begin, end, [&](int n, int i, int j) {
       if (g.row_below_crack_line(j) && !(damage[n] == damage[g.index(i, g.mirror_row(j))])) mirrored = 0;
     });
     return mirrored;
-  });
+  }, threads);
   for (char mirrored : chunks)
     if (!mirrored) return false;
   return true;
@@ -49,7 +49,7 @@ template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
 // the order, so the bits do not depend on the chunks or the threads. The largest |u| is the
 // square root of the largest |u|^2: a correctly rounded square root is monotonic, so
 // max sqrt(q_n) and sqrt(max q_n) are the same bits, and one square root replaces one per node.
-template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st) {
+template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st, int threads = 0) {
   using W = Wide<S>;
   struct Maxima {
     W worst{0}, largest_squared{0};
@@ -76,7 +76,7 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
       if (lane.worst > m.worst) m.worst = lane.worst;
     }
     return m;
-  });
+  }, threads);
   W worst(0), largest_squared(0);
   for (const Maxima& m : chunks) {
     if (m.largest_squared > largest_squared) largest_squared = m.largest_squared;
@@ -87,14 +87,15 @@ template <class S> double whole_field_divergence(const GridShape& g, const State
 }
 
 template <class S>
-MirrorSample sample_mirror(double time, int a, int b, const GridShape& g, const State<S>& st, const std::vector<S>& damage) {
+MirrorSample sample_mirror(double time, int a, int b, const GridShape& g, const State<S>& st, const std::vector<S>& damage,
+                           int threads = 0) {
   MirrorSample out;
-  out.damage_mirrored = damage_is_mirrored(g, damage);
+  out.damage_mirrored = damage_is_mirrored(g, damage, threads);
   out.time = time;
   out.uy_a = to_double(st.uy[a]);
   out.uy_b = to_double(st.uy[b]);
   out.divergence = mirror_pair_divergence(st.uy[a], st.uy[b]);
-  out.whole_field = whole_field_divergence(g, st);
+  out.whole_field = whole_field_divergence(g, st, threads);
   return out;
 }
 

@@ -16,9 +16,20 @@ namespace brittle {
 
 template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx);
 
+// What the kernels read of the scene (KernelSetup), with the run's thread count (0: OpenMP's default).
+inline KernelSetup kernel_setup(const Scene& scene, int threads = 0) {
+  KernelSetup k;
+  k.horizon_factor = scene.grid.horizon_factor;
+  k.precrack = scene.precrack.enabled;
+  k.order = scene.numerics.order;
+  k.threads = threads;
+  return k;
+}
+
 template <class S, class Acc> class Engine {
  public:
-  explicit Engine(const Scene& scene);
+  // `threads`: the thread team of every parallel loop of the engine (0: OpenMP's default).
+  explicit Engine(const Scene& scene, int threads = 0);
 
   void step();  // advance by dt
   std::int64_t steps_done() const { return step_; }
@@ -33,6 +44,7 @@ template <class S, class Acc> class Engine {
   ForceKernel<S>& kernel() { return *kernel_; }
   const ForceKernel<S>& kernel() const { return *kernel_; }
   std::int64_t bond_entries() const { return kernel_->bond_entries(); }
+  int threads() const { return threads_; }
 
   // Recomputes a = F(u) / rho for the current u (tests use it after setting u by hand).
   void evaluate_accelerations();
@@ -48,6 +60,7 @@ template <class S, class Acc> class Engine {
   std::unique_ptr<ForceKernel<S>> kernel_;
   State<S> state_;
   std::vector<S> body_force_y_;  // +sigma/dx on the top row, -sigma/dx on the bottom row
+  int threads_ = 0;
   S dt_{0}, half_dt_{0};
   std::int64_t step_ = 0;
 };

@@ -23,12 +23,13 @@ template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx
 }
 
 template <class S, class Acc>
-std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law);
+std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law,
+                                            int threads);
 
 template <class S, class Acc>
-Engine<S, Acc>::Engine(const Scene& scene)
-    : scene_(scene), grid_(make_grid<S>(scene)), law_(law_constants<S>(scene, grid_.dx)) {
-  kernel_ = make_kernel<S, Acc>(scene_, grid_, law_);
+Engine<S, Acc>::Engine(const Scene& scene, int threads)
+    : scene_(scene), grid_(make_grid<S>(scene)), law_(law_constants<S>(scene, grid_.dx)), threads_(threads) {
+  kernel_ = make_kernel<S, Acc>(scene_, grid_, law_, threads_);
   const std::int64_t n_nodes = grid_.shape.nodes();
   state_.resize(n_nodes);
   body_force_y_.assign(n_nodes, S(0));
@@ -53,9 +54,9 @@ template <class S, class Acc> void Engine<S, Acc>::restore(State<S> state, std::
 }
 
 template <class S, class Acc> void Engine<S, Acc>::step() {
-  kick_drift(state_, half_dt_, dt_);
+  kick_drift(state_, half_dt_, dt_, threads_);
   evaluate_accelerations();
-  kick(state_, half_dt_);
+  kick(state_, half_dt_, threads_);
   ++step_;
 }
 

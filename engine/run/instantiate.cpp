@@ -5,9 +5,11 @@
 namespace brittle {
 
 template <class S, class Acc>
-std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law) {
-  if (scene.numerics.kernel == KernelKind::Fast) return std::make_unique<FastKernel<S, Acc>>(scene, grid, law);
-  return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law);
+std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law,
+                                            int threads) {
+  if (scene.numerics.kernel == KernelKind::Fast)
+    return std::make_unique<FastKernel<S, Acc>>(kernel_setup(scene, threads), grid, law);
+  return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law, threads);
 }
 
 #define BRITTLE_INSTANTIATE(S)                   \

@@ -73,7 +73,7 @@ template <class S, class Acc> class Recorder {
       have_damage = true;
       return damage_;
     };
-    if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage()));
+    if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage(), engine_.threads()));
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_));
     if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});

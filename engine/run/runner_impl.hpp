@@ -12,7 +12,6 @@
 #include "run/runner.hpp"
 #include "scene/derived.hpp"
 
-#include <omp.h>
 
 #include <chrono>
 #include <cstdio>
@@ -22,13 +21,13 @@
 
 namespace brittle {
 
-template <class S> bool state_is_finite(const State<S>& st) {
+template <class S> bool state_is_finite(const State<S>& st, int threads) {
   const auto chunks = chunk_partials<char>(st.nodes(), [&](std::int64_t begin, std::int64_t end) {
     for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
       for (std::int64_t n = begin; n < end; ++n)
         if (!(abs((*field)[n]) <= std::numeric_limits<S>::max())) return char(0);
     return char(1);
-  });
+  }, threads);
   for (char finite : chunks)
     if (!finite) return false;
   return true;
@@ -41,7 +40,7 @@ template <class S> bool state_is_finite(const State<S>& st) {
 // even while every value is still finite. Summed in fixed chunks (chunk_partials), so the
 // decision is the same for any thread count.
 template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<S>& body_force_y, const S& density,
-                                          const S& volume) {
+                                          const S& volume, int threads) {
   using W = Wide<S>;
   struct Sums {
     W kinetic{0}, work{0};
@@ -53,7 +52,7 @@ template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<
       s.work += W(body_force_y[n]) * W(st.uy[n]);
     }
     return s;
-  });
+  }, threads);
   W kinetic(0), work(0);
   for (const Sums& s : chunks) {
     kinetic += s.kinetic;
@@ -117,9 +116,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   if (!options.force)
     for (const auto& p : {paths.h5, paths.xmf, paths.summary})
       if (std::filesystem::exists(p)) throw InputError("--out", "'" + p + "' exists; pass --force to overwrite it");
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-
-  Engine<S, Acc> engine(scene);
+  Engine<S, Acc> engine(scene, options.threads);
   Recorder<S, Acc> recorder(scene, derived, engine);
   Recording<S> rec;
   const CheckpointIdentity id{loaded.resolved, ScalarTraits<S>::name, current_build_identity()};
@@ -160,8 +157,9 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     engine.step();
     const std::int64_t step = engine.steps_done();
     if (step % kFiniteCheckEvery == 0 || step == total_steps) {
-      const bool finite = state_is_finite(engine.state());
-      if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume)) {
+      const bool finite = state_is_finite(engine.state(), options.threads);
+      if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume,
+                                        options.threads)) {
         std::ostringstream msg;
         msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
             << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
@@ -189,7 +187,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
 
   RunTiming timing;
   timing.loop_seconds = loop_seconds();
-  timing.threads = omp_get_max_threads();
+  timing.threads = team_size(options.threads);
   timing.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   const nlohmann::json summary = writing_outputs(
       options.out_dir, [&] { return write_run_outputs(paths, loaded, derived, engine, recorder, rec, timing); });

@@ -228,7 +228,7 @@ TEST(FastKernel, KahanPathAddsTheTermsInFamilyOrder) {
     const State<S>& st = engine.state();
     const Grid<S> grid = make_grid<S>(scene);
     const LawConstants<S> law = law_constants<S>(scene, grid.dx);
-    FastKernel<S, Acc> fast(scene, grid, law);
+    FastKernel<S, Acc> fast(kernel_setup(scene), grid, law);
     ReferenceKernel<S, Acc> reference(make_family<S>(scene, grid), law);
     const std::size_t n = st.ux.size();
     const std::vector<S> by(n, S(0));
@@ -324,9 +324,9 @@ template <class S, class Acc> void compare_moving_bands(FractureModel model, int
     for (int t = 1; t < threads; ++t) starts.push_back(next_row());
     std::sort(starts.begin(), starts.end());
     starts.push_back(ny);
-    kernel->set_band_starts(starts);
+    kernel->schedule().set_band_starts(starts);
     engine.step();
-    ASSERT_EQ(kernel->band_starts(), starts) << "step " << k << ": the evaluation used other bands";
+    ASSERT_EQ(kernel->schedule().band_starts(), starts) << "step " << k << ": the evaluation used other bands";
   }
   const Outcome moved = outcome_of(engine);
   EXPECT_GT(one.broken, 50);
@@ -365,8 +365,8 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
           Engine<S, Acc> engine(scene);
           auto* kernel = dynamic_cast<FastKernel<S, Acc>*>(&engine.kernel());
           ASSERT_NE(kernel, nullptr);
-          kernel->set_tile_blocks(tile);
-          ASSERT_GT(kernel->tile_count(), 1);
+          kernel->schedule().set_tile_blocks(tile);
+          ASSERT_GT(kernel->schedule().tile_count(), 1);
           for (int k = 0; k < steps; ++k) engine.step();
           std::ostringstream what;
           what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " " << order
@@ -427,7 +427,7 @@ TEST(FastKernel, TilesOnlyWideGrids) {
     j["numerics"]["time_step"] = 1e-9;  // below every grid's stability bound; nothing is stepped
     const Scene scene = test::load(j, {{"numerics.kernel", "fast"}}).scene;
     Engine<double, PlainSum<double>> engine(scene);
-    return dynamic_cast<FastKernel<double, PlainSum<double>>&>(engine.kernel()).tile_count();
+    return dynamic_cast<FastKernel<double, PlainSum<double>>&>(engine.kernel()).schedule().tile_count();
   };
   EXPECT_EQ(tiles(404, 162), 1);
   EXPECT_EQ(tiles(803, 322), packs_can_tile() ? 2 : 1);

@@ -1,0 +1,19 @@
+#pragma once
+// The law's constants in the run's scalar type (CabanaPD keeps the law apart from the loop).
+#include "model/material.hpp"
+#include "scene/scene.hpp"  // FractureModel
+
+namespace brittle {
+
+template <class S> struct LawConstants {
+  S c_volume{0};  // c V_j: every partner has the same volume dx^2
+  S volume{0};
+  S density{0};
+  S s0{0};
+  DamageDependentCriticalStretch<S> damage_dependent{};
+  FractureModel model = FractureModel::Constant;
+  bool break_before_force = false;
+  bool precrack_counts_as_damage = false;
+};
+
+}  // namespace brittle
