@@ -13,11 +13,9 @@
 // For float and double the same rows are also kept as 16-bit steps: each |xi|'s bit pattern minus
 // a base pattern per row. Within a row |xi| differs only by the rounding of x[i+di] - x[i], at most
 // 626 ulps (double) and 1024 ulps (float) on the paper's grids. An integer addition rebuilds every
-// bit, and a pack of |xi| then reads a quarter (double) or a half (float) of the bytes. On Zen 3,
-// where the loop waits on its row streams, a double fracture step took 7 % less time in search
-// order, 5 % in mirrored order, and a float one 2 % (bench/notes.md). If a step
-// does not fit in 16 bits, which needs a far wider grid, `steps_exact` is false and the kernel
-// reads `lengths`.
+// bit, and a pack of |xi| then reads a quarter (double) or a half (float) of the bytes, which
+// pays where the loop waits on its row streams (bench/notes.md). If a step does not fit in 16
+// bits, which needs a far wider grid, `steps_exact` is false and the kernel reads `lengths`.
 #include "discretization/grid.hpp"
 #include "discretization/stencil.hpp"
 
