@@ -59,9 +59,9 @@ template <class S> class EnergyDensity {
           const NodePack<S> np = load_nodes(geo, bonds, j, block, ux, uy, false);
           for (int p = 0; p < K; ++p) {
             const RowTerm<S>& rt = plan.terms[p];
-            if (rt.kind == Kind::OwnCompute || rt.kind == Kind::OwnLoad)
+            if (rt.kind == TermKind::OwnCompute || rt.kind == TermKind::OwnLoad)
               P::store(rt.wx + np.i0, term(np, rt, np.forward[rt.word]));
-            else if (rt.kind == Kind::CrossCompute)
+            else if (rt.kind == TermKind::CrossCompute)
               P::store(cross.data() + std::size_t(p) * pitch + geo.lead + np.i0, term(np, rt, np.backward[rt.word]));
           }
         }
@@ -69,11 +69,11 @@ template <class S> class EnergyDensity {
         for (int p = 0; p < K; ++p) {
           const RowTerm<S>& rt = plan.terms[p];
           switch (rt.kind) {
-            case Kind::Skip: break;
-            case Kind::OwnCompute:
-            case Kind::OwnLoad: source.push_back(rt.wx); break;
-            case Kind::PartnerLoad: source.push_back(rt.tx); break;
-            case Kind::CrossCompute: source.push_back(cross.data() + std::size_t(p) * pitch + geo.lead); break;
+            case TermKind::Skip: break;
+            case TermKind::OwnCompute:
+            case TermKind::OwnLoad: source.push_back(rt.wx); break;
+            case TermKind::PartnerLoad: source.push_back(rt.tx); break;
+            case TermKind::CrossCompute: source.push_back(cross.data() + std::size_t(p) * pitch + geo.lead); break;
           }
         }
         Wd* row_out = out.data() + std::int64_t(j) * nx;

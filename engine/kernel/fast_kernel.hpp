@@ -130,7 +130,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
             else loop.template same_row_ahead<Effect, BreakFirst, false>(sc, plan, j, j1, block + 1, ux, uy, k);
           }
           const int edge = schedule_.tile_edge(block, tile);
-          const std::vector<Run>& runs = edge < 0 ? plan.runs : plan.edge_runs[edge];
+          const std::vector<TermRun>& runs = edge < 0 ? plan.runs : plan.edge_runs[edge];
           if (schedule_.interior_pack(block))
             loop.template sum_pack<Effect, BreakFirst, true>(sc, plan, runs, j, j1, block, ux, uy, by, ax, ay, k);
           else loop.template sum_pack<Effect, BreakFirst, false>(sc, plan, runs, j, j1, block, ux, uy, by, ax, ay, k);

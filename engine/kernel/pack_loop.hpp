@@ -197,7 +197,7 @@ template <class S, class Acc> class PackLoop {
 
   // One pack of row j: every node's force sum in its family order, then a = F / rho.
   template <class Effect, bool BreakFirst, bool Interior>
-  BRITTLE_ALWAYS_INLINE void sum_pack(ThreadScratch<S>& sc, const RowPlan<S>& plan, const std::vector<Run>& runs, int j,
+  BRITTLE_ALWAYS_INLINE void sum_pack(ThreadScratch<S>& sc, const RowPlan<S>& plan, const std::vector<TermRun>& runs, int j,
                                       int j1, int block, const S* ux, const S* uy, const S* by, S* ax, S* ay,
                                       const Constants& k) {
     constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
@@ -205,18 +205,18 @@ template <class S, class Acc> class PackLoop {
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
-    for (const Run& run : runs) {
+    for (const TermRun& run : runs) {
       const Term* t = plan.terms.data() + run.begin;
       const Term* const end = plan.terms.data() + run.end;
       switch (run.kind) {
-        case Kind::Skip: break;  // not in runs; listed for the switch's completeness
-        case Kind::OwnLoad:
+        case TermKind::Skip: break;  // not in runs; listed for the switch's completeness
+        case TermKind::OwnLoad:
           for (; t != end; ++t) {
             sx.add(P::load(t->tx + np.i0));
             sy.add(P::load(t->tx + y_offset + np.i0));
           }
           break;
-        case Kind::PartnerLoad:
+        case TermKind::PartnerLoad:
           // Unrolled: a partner term is a load and an add on the sum's chain, so the loop's own
           // pointer step and branch were a third of its instructions (bench/notes.md).
 #pragma GCC unroll 4
@@ -225,7 +225,7 @@ template <class S, class Acc> class PackLoop {
             sy.add_negated(P::load(t->tx + y_offset + np.i0));
           }
           break;
-        case Kind::OwnCompute:
+        case TermKind::OwnCompute:
         {
           const Words bits = np.forward[run.word];
           // Eight square roots first, then their bonds' divisions and terms in order (the same
@@ -248,7 +248,7 @@ template <class S, class Acc> class PackLoop {
           record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
                                                         np.forward[run.word], false, k);
           break;
-        case Kind::CrossCompute:
+        case TermKind::CrossCompute:
           for (const Words bits = np.backward[run.word]; t != end; ++t) {
             const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior>(geo_, np, *t), bits, k);
             sx.add(b.fx);

@@ -6,7 +6,7 @@
 // the sign of dj below the crack line). Rows are processed bottom to top; the terms of the
 // bonds a row owns (its forward slots) wait in small ring buffers, one per forward slot,
 // dj + 1 rows deep, until the partner row, at most `radius` rows up, adds them negated. A
-// row's plan says for each position what the pack loop does (Kind) and where it reads.
+// row's plan says for each position what the pack loop does (TermKind) and where it reads.
 #include "kernel/bond_state.hpp"
 #include "kernel/cache_aligned.hpp"
 #include "kernel/force_kernel.hpp"
@@ -20,7 +20,7 @@
 namespace brittle {
 
 // What one position of a row's family order does for a pack of nodes.
-enum class Kind : std::uint8_t {
+enum class TermKind : std::uint8_t {
   Skip,          // the partner row is off the grid: no entry
   OwnCompute,    // forward slot, partner in a row above: evaluate, keep the term for the partner
   OwnLoad,       // forward slot in the same row: evaluated just ahead (same_row_ahead), reload it
@@ -29,7 +29,7 @@ enum class Kind : std::uint8_t {
 };
 
 template <class S> struct RowTerm {
-  Kind kind = Kind::Skip;
+  TermKind kind = TermKind::Skip;
   int f = 0;                 // forward slot of the bond
   int column = 0;            // partner column - this column
   int partner_row = 0;
@@ -51,19 +51,19 @@ template <class S> struct RowTerm {
 // Consecutive positions of one kind and one bond-bit word: the pack loop switches once per run,
 // not per position, so that its branches are loop branches the predictor learns and a run's
 // bond bits stay in a register (bench/notes.md).
-struct Run {
-  Kind kind;
+struct TermRun {
+  TermKind kind;
   unsigned word;   // the positions' word of bond bits (RowTerm::word)
   int begin, end;  // positions [begin, end) of RowPlan::terms
 };
 
 template <class S> struct RowPlan {
   std::vector<RowTerm<S>> terms, same_row;
-  std::vector<Run> runs;     // the row's positions in order, Skip positions left out
+  std::vector<TermRun> runs;     // the row's positions in order, Skip positions left out
   // The same for a pack at a column tile's edge (Schedule): partner terms whose owners may lie
   // in another tile are evaluated here. [0] the tile's first pack (owners to the left),
   // [1] its last pack (owners to the right), [2] a one-pack tile (both).
-  std::vector<Run> edge_runs[3];
+  std::vector<TermRun> edge_runs[3];
 };
 
 // One thread's working memory, kept from evaluation to evaluation.
@@ -116,7 +116,7 @@ template <class S> class RowPlanner {
       t.column = own ? o.di : -o.di;
       t.partner_row = own ? j + o.dj : j - o.dj;
       if (t.partner_row < 0 || t.partner_row >= ny) {
-        t.kind = Kind::Skip;
+        t.kind = TermKind::Skip;
         continue;
       }
       t.word = unsigned(t.f) / 32;
@@ -128,7 +128,7 @@ template <class S> class RowPlanner {
       t.critical = critical ? critical + partner0 : nullptr;
       t.xi_y = geo_.xi_y(j, t.partner_row - j);
       if (own) {
-        t.kind = o.dj == 0 ? Kind::OwnLoad : Kind::OwnCompute;
+        t.kind = o.dj == 0 ? TermKind::OwnLoad : TermKind::OwnCompute;
         set_length(t, j, 0);
         t.wx = ring_x(sc, t.f, j);
         t.tx = t.wx;
@@ -139,19 +139,19 @@ template <class S> class RowPlanner {
           plan.same_row.push_back(t);
         }
       } else if (t.partner_row < j0) {
-        t.kind = Kind::CrossCompute;
+        t.kind = TermKind::CrossCompute;
         set_length(t, t.partner_row, -o.di);
       } else {
-        t.kind = Kind::PartnerLoad;
+        t.kind = TermKind::PartnerLoad;
         t.tx = ring_x(sc, t.f, t.partner_row) - o.di;
         set_length(t, t.partner_row, -o.di);  // for tile edges, where it is evaluated here
       }
     }
-    auto runs_of = [&](std::vector<Run>& runs, int edge) {
+    auto runs_of = [&](std::vector<TermRun>& runs, int edge) {
       runs.clear();
       for (int p = 0; p < K; ++p) {
-        const Kind kind = edge < 0 ? plan.terms[p].kind : tile_edge_kind(plan.terms[p], edge);
-        if (kind == Kind::Skip) continue;
+        const TermKind kind = edge < 0 ? plan.terms[p].kind : tile_edge_kind(plan.terms[p], edge);
+        if (kind == TermKind::Skip) continue;
         const unsigned word = plan.terms[p].word;
         if (!runs.empty() && runs.back().kind == kind && runs.back().word == word && runs.back().end == p) ++runs.back().end;
         else runs.push_back({kind, word, p, p + 1});
@@ -176,8 +176,8 @@ template <class S> class RowPlanner {
       t.length_base = geo_.length_step_base(t.f, row);
     }
   }
-  static Kind tile_edge_kind(const RowTerm<S>& t, int edge) {
-    return t.kind == Kind::PartnerLoad && evaluated_at_tile_edge(edge, t.column) ? Kind::CrossCompute : t.kind;
+  static TermKind tile_edge_kind(const RowTerm<S>& t, int edge) {
+    return t.kind == TermKind::PartnerLoad && evaluated_at_tile_edge(edge, t.column) ? TermKind::CrossCompute : t.kind;
   }
 
   const StencilGeometry<S>& geo_;
