@@ -304,7 +304,28 @@ TEST(FastKernel, SameBitsForAnyThreadCount) {
   compare_thread_counts<long double, PlainSum<long double>>(FractureModel::DamageDependent, "search", false, {2});
 }
 
-// The bands follow the threads' speeds during a run (FastKernel::rebalance). Bands moved to
+// The thread count is passed down (Engine(scene, threads) -> KernelSetup::threads), not set
+// process-wide: an engine on 2 threads, with OpenMP's default at 1, fits its kernel's bands to 2
+// threads, gives the one-thread bits, and leaves OpenMP's default as it was.
+TEST(FastKernel, UsesTheThreadsItIsGiven) {
+  using S = double;
+  using Acc = PlainSum<double>;
+  const Scene scene =
+      test::load(scene_json(ScalarKind::Double, AccumulatorKind::Plain, FractureModel::Constant), {{"numerics.kernel", "fast"}})
+          .scene;
+  omp_set_num_threads(1);
+  const int steps = run_size(ScalarKind::Double).steps;
+  const Outcome one = run_engine<S, Acc>(scene, steps);
+  Engine<S, Acc> engine(scene, 2);
+  for (int k = 0; k < steps; ++k) engine.step();
+  EXPECT_EQ(omp_get_max_threads(), 1);
+  auto* kernel = dynamic_cast<FastKernel<S, Acc>*>(&engine.kernel());
+  ASSERT_NE(kernel, nullptr);
+  EXPECT_EQ(kernel->schedule().band_starts().size(), 3u);  // 0, the second band's first row, ny
+  expect_same_bits(outcome_of(engine), one, "engine on 2 threads");
+}
+
+// The bands follow the threads' speeds during a run (Schedule::rebalance). Bands moved to
 // random rows before every step, thin ones (one row, fewer than the stencil radius) included,
 // give the bits of the one-thread run.
 template <class S, class Acc> void compare_moving_bands(FractureModel model, int threads) {
@@ -340,7 +361,7 @@ TEST(FastKernel, SameBitsWhenTheBandsMoveEveryStep) {
   compare_moving_bands<float, PlainSum<float>>(FractureModel::Constant, 2);
 }
 
-// Column tiles (FastKernel::tile_blocks): wide grids sweep their rows once per tile, and a
+// Column tiles (Schedule::tile_blocks): wide grids sweep their rows once per tile, and a
 // tile's first and last packs evaluate the bonds whose owners lie in the next tile. Tiles of
 // 1, 2 and 3 packs on the 61-wide grid (8 double packs, 4 float packs: one-pack tiles, first and
 // last packs, a short last tile) give the reference's bits, for both orders and break
@@ -377,7 +398,7 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
   omp_set_num_threads(1);
 }
 
-// Tiles need packs at least as wide as the stencil's radius (FastKernel::tile_blocks; 4 columns
+// Tiles need packs at least as wide as the stencil's radius (Schedule::tile_blocks; 4 columns
 // at the default m = 4.01 of these tests' scenes): AVX-512 packs are 8 doubles, AVX2 packs 4. A
 // build for neither (BRITTLE_NATIVE=OFF without -march, or another CPU) has one-node packs: every
 // grid is then one tile (TilesOnlyWideGrids checks that), and there are no tile edges to test.
