@@ -13,11 +13,9 @@
 // For float and double the same rows are also kept as 16-bit steps: each |xi|'s bit pattern minus
 // a base pattern per row. Within a row |xi| differs only by the rounding of x[i+di] - x[i], at most
 // 626 ulps (double) and 1024 ulps (float) on the paper's grids. An integer addition rebuilds every
-// bit, and a pack of |xi| then reads a quarter (double) or a half (float) of the bytes. On Zen 3,
-// where the loop waits on its row streams, a double fracture step took 7 % less time in search
-// order, 5 % in mirrored order, and a float one 2 % (bench/notes.md). If a step
-// does not fit in 16 bits, which needs a far wider grid, `steps_exact` is false and the kernel
-// reads `lengths`.
+// bit, and a pack of |xi| then reads a quarter (double) or a half (float) of the bytes, which
+// pays where the loop waits on its row streams (bench/notes.md). If a step does not fit in 16
+// bits, which needs a far wider grid, `steps_exact` is false and the kernel reads `lengths`.
 #include "discretization/grid.hpp"
 #include "discretization/stencil.hpp"
 
@@ -38,10 +36,9 @@ template <class S> struct StencilGeometry {
   int half = 0;                  // F = K / 2: forward slots
   std::vector<Offset> stencil;   // search order
   std::vector<Offset> forward;   // forward[f] = stencil[half + f]
-  int lane_width = 1;
-  int blocks = 0;                // packs per row: ceil(nx / lane_width)
-  int lead = 0;                  // padding columns before column 0: >= radius, a multiple of lane_width
-  int pitch = 0;                 // padded row length: lead + blocks * lane_width + lead
+  int blocks = 0;                // packs per row: ceil(nx / W), W lanes per pack
+  int lead = 0;                  // padding columns before column 0: >= radius, a multiple of W
+  int pitch = 0;                 // padded row length: lead + blocks * W + lead
   std::vector<S> column_x;       // column_x[lead + i]: x of column i (padding: nearest column's x)
   std::vector<S> row_y;          // y of row j
   std::vector<S> lengths;        // rows of `pitch` values of |xi|
@@ -76,7 +73,6 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
       throw std::logic_error("search-order stencil is not antisymmetric");
   }
   g.forward.assign(g.stencil.begin() + g.half, g.stencil.end());
-  g.lane_width = lane_width;
   g.blocks = (g.nx + lane_width - 1) / lane_width;
   g.lead = (g.radius + lane_width - 1) / lane_width * lane_width;
   g.pitch = g.lead + g.blocks * lane_width + g.lead;
