@@ -4,19 +4,11 @@
 //   v(n+1) = v(n+1/2) + dt/2 a(n+1).
 // Each node updates only itself, so the loops are parallel without any reduction.
 #include "core/parallel.hpp"
+#include "core/state.hpp"
 
 #include <cstdint>
-#include <vector>
 
 namespace brittle {
-
-template <class S> struct State {
-  std::vector<S> ux, uy, vx, vy, ax, ay;
-  void resize(std::int64_t nodes) {
-    for (auto* f : {&ux, &uy, &vx, &vy, &ax, &ay}) f->assign(nodes, S(0));
-  }
-  std::int64_t nodes() const { return std::int64_t(ux.size()); }
-};
 
 // v += dt/2 a, then u += dt v. Raw restrict pointers and the step sizes in locals: through
 // the vectors the compiler must assume a store to vx may change ax or half_dt, and runs the

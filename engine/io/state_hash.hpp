@@ -2,7 +2,7 @@
 // state_sha256: SHA-256 of the final displacement, velocity and bond state bytes. Values
 // contribute only their significant bytes (no long double padding), bonds their canonical
 // bits, so equal states give equal hashes whatever kernel or family order produced them.
-#include "integrator/velocity_verlet.hpp"
+#include "core/state.hpp"
 #include "io/sha256.hpp"
 #include "kernel/force_kernel.hpp"
 

@@ -3,7 +3,7 @@
 // reductions): kinetic, elastic (eq. 7 summed over the plate), work of the external loads,
 // and the energy the broken bonds held when they broke.
 #include "core/scalar.hpp"
-#include "integrator/velocity_verlet.hpp"
+#include "core/state.hpp"
 #include "kernel/force_kernel.hpp"
 
 #include <vector>

@@ -4,8 +4,8 @@
 // then converted to double for writing.
 #include "core/parallel.hpp"
 #include "core/scalar.hpp"
+#include "core/state.hpp"
 #include "discretization/grid.hpp"
-#include "integrator/velocity_verlet.hpp"
 
 #include <cmath>
 #include <limits>
