@@ -6,8 +6,8 @@
 // against the scene before it is read, so a crafted file cannot make the reader allocate or
 // index out of bounds.
 #include "core/errors.hpp"
-#include "integrator/velocity_verlet.hpp"
-#include "run/recording.hpp"
+#include "core/state.hpp"
+#include "io/recording.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,10 +1,6 @@
 #pragma once
-// What a run has recorded so far: the time series and the field snapshots, kept in memory in
-// the run's scalar type until the outputs are written (so a checkpoint can carry them too).
-#include "io/hdf5_file.hpp"
-#include "observers/crack_tracker.hpp"
-#include "observers/energies.hpp"
-#include "observers/mirror_probe.hpp"
+// The recorder: samples what the schedule asks for into a Recording (io/recording.hpp).
+#include "io/recording.hpp"
 #include "run/engine.hpp"
 #include "run/run_series.hpp"
 #include "run/schedule.hpp"
@@ -13,23 +9,6 @@
 #include <vector>
 
 namespace brittle {
-
-template <class S> struct SnapshotField {
-  std::string name;            // damage, displacement, velocity, energy_density
-  std::vector<S> data;
-  std::vector<hsize_t> dims;   // (ny, nx) or (ny, nx, 2)
-};
-
-template <class S> struct SnapshotRecord {
-  double time = 0;
-  std::int64_t step = 0;
-  std::vector<SnapshotField<S>> fields;
-};
-
-template <class S> struct Recording {
-  RunSeries series;
-  std::vector<SnapshotRecord<S>> snapshots;
-};
 
 template <class S> std::vector<double> as_double(const std::vector<S>& v) {
   std::vector<double> out(v.size());

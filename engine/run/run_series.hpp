@@ -2,9 +2,7 @@
 // The time series a run records (mirror pair, energies, crack) and how they are written:
 // as datasets in NAME.h5 and as the summary's JSON sections.
 #include "io/hdf5_file.hpp"
-#include "observers/crack_tracker.hpp"
-#include "observers/energies.hpp"
-#include "observers/mirror_probe.hpp"
+#include "io/recording.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,17 +12,6 @@
 
 namespace brittle {
 
-struct CrackSample {
-  double time = 0;
-  CrackState state;
-};
-
-struct RunSeries {
-  std::vector<MirrorSample> mirror;
-  std::vector<EnergySample> energies;
-  std::vector<CrackSample> crack;
-};
-
 nlohmann::json mirror_json(const RunSeries& series, const GridShape& grid, int probe_a, int probe_b);
 // The first mirror-pair sample at which the damage fields of mirror nodes differ; none if never.
 std::optional<double> mirror_damage_first_difference(const RunSeries& series);
@@ -33,10 +20,6 @@ std::optional<double> mirror_damage_first_difference(const RunSeries& series);
 nlohmann::json crack_json(const RunSeries& series, const Scene::Outputs::Crack& options, double persistence_radius);
 nlohmann::json energies_json(const RunSeries& series);
 void write_series(H5File& file, const RunSeries& series);
-
-// Lossless JSON form of everything recorded (doubles round-trip exactly), for checkpoints.
-nlohmann::json series_to_json(const RunSeries& series);
-RunSeries series_from_json(const nlohmann::json& j);  // throws nlohmann::json::exception if malformed
 
 // Tip speed (m/s) from path lengths sampled at `times`: the increment per time, then a moving
 // average over a window of `smoothing` seconds centred on each sample.
