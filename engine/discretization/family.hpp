@@ -31,10 +31,12 @@ inline const std::vector<Offset>& node_order(const GridShape& shape, FamilyOrder
   return order == FamilyOrder::Mirrored && shape.below_crack_line(n) ? mirrored : search;
 }
 
-template <class S> Family<S> make_family(const Scene& scene, const Grid<S>& grid) {
+// `precrack`: leave out the bonds that cross the pre-crack (precrack.hpp).
+template <class S>
+Family<S> make_family(const Grid<S>& grid, double horizon_factor, FamilyOrder order, bool precrack) {
   Family<S> f;
   const GridShape& g = grid.shape;
-  f.stencil = search_order_stencil(scene.grid.horizon_factor);
+  f.stencil = search_order_stencil(horizon_factor);
   const auto mirrored = mirrored_stencil(f.stencil);
   std::vector<std::uint8_t> search_slot(f.stencil.size()), mirrored_slot(f.stencil.size());
   for (size_t k = 0; k < f.stencil.size(); ++k) {
@@ -48,13 +50,13 @@ template <class S> Family<S> make_family(const Scene& scene, const Grid<S>& grid
   f.partner.reserve(n_nodes * f.stencil.size());
   for (int n = 0; n < n_nodes; ++n) {
     const int i = g.column(n), j = g.row(n);
-    const auto& offsets = node_order(g, scene.numerics.order, n, f.stencil, mirrored);
+    const auto& offsets = node_order(g, order, n, f.stencil, mirrored);
     const auto& slots = &offsets == &mirrored ? mirrored_slot : search_slot;
     for (size_t k = 0; k < offsets.size(); ++k) {
       const Offset o = offsets[k];
       const int i2 = i + o.di, j2 = j + o.dj;
       if (i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
-      if (scene.precrack.enabled && bond_crosses_precrack(g.nx, g.ny, i, j, i2, j2)) {
+      if (precrack && bond_crosses_precrack(g.nx, g.ny, i, j, i2, j2)) {
         ++f.precrack_bonds[n];
         continue;
       }

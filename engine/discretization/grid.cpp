@@ -4,11 +4,11 @@
 
 namespace brittle {
 
-GridShape grid_shape(const Scene& scene) {
+GridShape grid_shape(const GridSpec& spec) {
   GridShape g;
-  g.nx = scene.grid.nx;
-  g.ny = scene.grid.ny;
-  g.dx = scene.grid.length / scene.grid.nx;
+  g.nx = spec.nx;
+  g.ny = spec.ny;
+  g.dx = spec.length / spec.nx;
   return g;
 }
 

@@ -1,7 +1,6 @@
 #pragma once
 // The uniform grid and its coordinate frame. Node n = j * nx + i (rows along x).
 #include "core/scalar.hpp"
-#include "scene/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,16 @@
 #include <vector>
 
 namespace brittle {
+
+// The frame of the reference coordinates: symmetric about the plate centre (mirror rows have
+// exactly opposite y) or biased, with the origin at a corner.
+enum class Frame { Symmetric, Biased };
+
+// A point in metres, in the symmetric frame.
+struct Point {
+  double x = 0;
+  double y = 0;
+};
 
 struct GridShape {
   int nx = 0;
@@ -40,7 +49,15 @@ struct GridShape {
   int nearest(const Point& p) const;
 };
 
-GridShape grid_shape(const Scene& scene);
+// What fixes a grid: nodes along x and y, the plate length along x (dx = length / nx), the frame.
+struct GridSpec {
+  int nx = 0;
+  int ny = 0;
+  double length = 0;  // m
+  Frame frame = Frame::Symmetric;
+};
+
+GridShape grid_shape(const GridSpec& spec);
 
 // Reference coordinates in the run's frame and scalar type. In the symmetric frame
 // x_i = (i - (nx-1)/2) dx, so mirror rows have exactly opposite y; in the biased frame
@@ -52,12 +69,12 @@ template <class S> struct Grid {
   std::vector<S> x, y;  // per node
 };
 
-template <class S> Grid<S> make_grid(const Scene& scene) {
+template <class S> Grid<S> make_grid(const GridSpec& spec) {
   Grid<S> g;
-  g.shape = grid_shape(scene);
-  g.frame = scene.grid.frame;
+  g.shape = grid_shape(spec);
+  g.frame = spec.frame;
   const int nx = g.shape.nx, ny = g.shape.ny;
-  g.dx = S(scene.grid.length) / S(nx);
+  g.dx = S(spec.length) / S(nx);
   const S x0 = g.frame == Frame::Symmetric ? S(nx - 1) / S(2) : S(-1) / S(2);
   const S y0 = g.frame == Frame::Symmetric ? S(ny - 1) / S(2) : S(-1) / S(2);
   g.x.resize(g.shape.nodes());

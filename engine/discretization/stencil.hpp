@@ -6,6 +6,10 @@
 
 namespace brittle {
 
+// The order in which a node visits its partners: the search order at every node, or the
+// mirrored order (below) at the nodes below the crack line.
+enum class FamilyOrder { Search, Mirrored };
+
 struct Offset {
   int di = 0;
   int dj = 0;

@@ -27,7 +27,7 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
 
 template <class S, class Acc>
 Engine<S, Acc>::Engine(const Scene& scene)
-    : scene_(scene), grid_(make_grid<S>(scene)), law_(law_constants<S>(scene, grid_.dx)) {
+    : scene_(scene), grid_(make_grid<S>(scene.grid)), law_(law_constants<S>(scene, grid_.dx)) {
   kernel_ = make_kernel<S, Acc>(scene_, grid_, law_);
   const std::int64_t n_nodes = grid_.shape.nodes();
   state_.resize(n_nodes);

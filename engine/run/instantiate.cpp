@@ -7,7 +7,8 @@ namespace brittle {
 template <class S, class Acc>
 std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law) {
   if (scene.numerics.kernel == KernelKind::Fast) return std::make_unique<FastKernel<S, Acc>>(scene, grid, law);
-  return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law);
+  return std::make_unique<ReferenceKernel<S, Acc>>(
+      make_family<S>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled), law);
 }
 
 #define BRITTLE_INSTANTIATE(S)                   \

@@ -3,6 +3,8 @@
 // passed the schema (scene/schema.cpp); nothing downstream re-checks user input.
 #include "core/scalar.hpp"
 #include "core/summation.hpp"
+#include "discretization/grid.hpp"
+#include "discretization/stencil.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,16 +14,9 @@
 
 namespace brittle {
 
-enum class Frame { Symmetric, Biased };
-enum class FamilyOrder { Search, Mirrored };
 enum class FractureModel { None, Constant, DamageDependent };
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
-
-struct Point {
-  double x = 0;
-  double y = 0;
-};
 
 struct Scene {
   std::string name;
@@ -33,11 +28,7 @@ struct Scene {
     double fracture_energy = 0;  // J/m^2
   } material;
 
-  struct Grid {
-    int nx = 0;
-    int ny = 0;
-    double length = 0;           // plate length along x, m; dx = length / nx
-    Frame frame = Frame::Symmetric;
+  struct Grid : GridSpec {       // nx, ny, length (m, along x; dx = length / nx), frame
     double horizon_factor = 0;   // m: delta = m * dx
   } grid;
 

@@ -10,8 +10,8 @@ using namespace brittle;
 
 TEST(Family, EveryBondIsListedAtBothEnds) {
   const auto scene = test::load(test::small_scene(41, 16)).scene;
-  const auto grid = make_grid<double>(scene);
-  const auto f = make_family<double>(scene, grid);
+  const auto grid = make_grid<double>(scene.grid);
+  const auto f = make_family<double>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled);
   for (std::int64_t n = 0; n < grid.shape.nodes(); ++n)
     for (auto e = f.first[n]; e < f.first[n + 1]; ++e) {
       const int m = f.partner[e];
@@ -31,8 +31,8 @@ TEST(Family, EveryBondIsListedAtBothEnds) {
 TEST(Family, MirroredOrderListsMirrorImages) {
   for (auto order : {"mirrored", "search"}) {
     const auto scene = test::load(test::small_scene(41, 16), {{"numerics.order", order}}).scene;
-    const auto grid = make_grid<double>(scene);
-    const auto f = make_family<double>(scene, grid);
+    const auto grid = make_grid<double>(scene.grid);
+    const auto f = make_family<double>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled);
     const GridShape& g = grid.shape;
     int mismatches = 0;
     for (int n = 0; n < g.nodes(); ++n) {
@@ -50,7 +50,7 @@ TEST(Family, MirroredOrderListsMirrorImages) {
 TEST(Family, SymmetricFrameHasExactlyOppositeMirrorCoordinates) {
   for (auto frame : {"symmetric", "biased"}) {
     const auto scene = test::load(test::small_scene(41, 16), {{"grid.frame", frame}}).scene;
-    const auto grid = make_grid<double>(scene);
+    const auto grid = make_grid<double>(scene.grid);
     int exact = 0;
     for (int n = 0; n < grid.shape.nodes(); ++n) exact += grid.y[grid.shape.mirror(n)] == -grid.y[n];
     if (std::string(frame) == "symmetric") EXPECT_EQ(exact, grid.shape.nodes());

@@ -36,8 +36,9 @@ TEST(Precrack, RemovesExactlyTheCrossingBonds) {
           expected += geometric;
         }
     const auto scene = test::load(test::small_scene(nx, ny)).scene;
-    const auto grid = make_grid<double>(scene);
-    const auto family = make_family<double>(scene, grid);
+    const auto grid = make_grid<double>(scene.grid);
+    const auto family = make_family<double>(grid, scene.grid.horizon_factor,
+        scene.numerics.order, scene.precrack.enabled);
     for (auto c : family.precrack_bonds) found += c;
     EXPECT_EQ(found, expected) << nx << "x" << ny;
     EXPECT_GT(found, 0);

@@ -226,10 +226,11 @@ TEST(FastKernel, KahanPathAddsTheTermsInFamilyOrder) {
     Engine<S, PlainSum<S>> engine(scene);
     for (int k = 0; k < size.steps; ++k) engine.step();
     const State<S>& st = engine.state();
-    const Grid<S> grid = make_grid<S>(scene);
+    const Grid<S> grid = make_grid<S>(scene.grid);
     const LawConstants<S> law = law_constants<S>(scene, grid.dx);
     FastKernel<S, Acc> fast(scene, grid, law);
-    ReferenceKernel<S, Acc> reference(make_family<S>(scene, grid), law);
+    ReferenceKernel<S, Acc> reference(make_family<S>(grid, scene.grid.horizon_factor,
+        scene.numerics.order, scene.precrack.enabled), law);
     const std::size_t n = st.ux.size();
     const std::vector<S> by(n, S(0));
     std::vector<S> ax_fast(n), ay_fast(n), ax_reference(n), ay_reference(n);

@@ -32,8 +32,9 @@ template <class S> void check_geometry(const char* frame, int lane_width) {
   // take several values per dj (the reason |xi| is tabulated per value, not per dj).
   const Scene scene =
       test::load(test::small_scene(203, 82), {{"grid.frame", frame}, {"numerics.scalar", ScalarTraits<S>::name}}).scene;
-  const Grid<S> grid = make_grid<S>(scene);
-  const Family<S> family = make_family<S>(scene, grid);
+  const Grid<S> grid = make_grid<S>(scene.grid);
+  const Family<S> family = make_family<S>(grid, scene.grid.horizon_factor,
+      scene.numerics.order, scene.precrack.enabled);
   const StencilGeometry<S> g = make_stencil_geometry<S>(grid, scene.grid.horizon_factor, lane_width);
   ASSERT_EQ(g.slots, int(family.stencil.size()));
   std::int64_t mismatches = 0;
@@ -86,8 +87,8 @@ TEST(StencilGeometry, LengthStepsFitThePapersGridsAndNotFarWiderOnes) {
                                        {"numerics.allow_unstable_time_step", "true"}})
                             .scene;
     return std::string(scalar) == "float"
-               ? make_stencil_geometry<float>(make_grid<float>(scene), scene.grid.horizon_factor, 8).steps_exact
-               : make_stencil_geometry<double>(make_grid<double>(scene), scene.grid.horizon_factor, 4).steps_exact;
+               ? make_stencil_geometry<float>(make_grid<float>(scene.grid), scene.grid.horizon_factor, 8).steps_exact
+               : make_stencil_geometry<double>(make_grid<double>(scene.grid), scene.grid.horizon_factor, 4).steps_exact;
   };
   for (const char* frame : {"symmetric", "biased"})
     for (const char* scalar : {"float", "double"}) {
@@ -99,7 +100,7 @@ TEST(StencilGeometry, LengthStepsFitThePapersGridsAndNotFarWiderOnes) {
 
 TEST(StencilGeometry, ForwardSlotsAreTheSecondHalfOfTheSearchOrder) {
   const Scene scene = test::load(test::small_scene(41, 16)).scene;
-  const StencilGeometry<double> g = make_stencil_geometry<double>(make_grid<double>(scene), scene.grid.horizon_factor, 8);
+  const StencilGeometry<double> g = make_stencil_geometry<double>(make_grid<double>(scene.grid), scene.grid.horizon_factor, 8);
   // m = 4.01: the 48 lattice offsets with di^2 + dj^2 <= 16.08 (BENCHMARK.md), 24 per half.
   EXPECT_EQ(g.slots, 48);
   EXPECT_EQ(g.half, 24);
