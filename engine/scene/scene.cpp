@@ -1,13 +1,13 @@
 #include "scene/scene.hpp"
 
 #include "core/errors.hpp"
+#include "core/json_input.hpp"
 #include "discretization/stencil.hpp"
 #include "scene/derived.hpp"
 #include "scene/schema.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace brittle {
@@ -282,34 +282,11 @@ LoadedScene load_scene_json(const json& document, const Overrides& overrides) {
 }
 
 LoadedScene load_scene_text(const std::string& text, const std::string& origin, const Overrides& overrides) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into a line and column a person can find.
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError("scene", "malformed JSON in '" + origin + "' at line " + std::to_string(line) + ", column " +
-                                  std::to_string(column) + ": " + e.what());
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e999)
-    throw InputError("scene", "invalid JSON in '" + origin + "': " + e.what());
-  }
-  return load_scene_json(doc, overrides);
+  return load_scene_json(parse_json_input(text, origin, "scene"), overrides);
 }
 
 LoadedScene load_scene_file(const std::string& path, const Overrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("scene", "cannot read '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_scene_text(buffer.str(), path, overrides);
+  return load_scene_json(read_json_input(path, "scene"), overrides);
 }
 
 const char* frame_name(Frame f) { return f == Frame::Symmetric ? "symmetric" : "biased"; }
