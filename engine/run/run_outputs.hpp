@@ -4,11 +4,11 @@
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/provenance.hpp"
-#include "io/sha256.hpp"
 #include "io/state_hash.hpp"
 #include "io/xdmf.hpp"
 #include "run/recording.hpp"
 #include "run/runner.hpp"
+#include "run/scene_hash.hpp"
 #include "scene/derived.hpp"
 
 #include <filesystem>
@@ -30,7 +30,7 @@ nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, c
   nlohmann::json s;
   s["name"] = scene.name;
   s["description"] = scene.description;
-  s["scene_sha256"] = sha256_hex(loaded.resolved.dump());
+  s["scene_sha256"] = scene_sha256(loaded);
   s["scalar"] = ScalarTraits<S>::name;
   s["order"] = order_name(scene.numerics.order);
   s["accumulator"] = Acc::name;

@@ -13,10 +13,6 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::vector<std::string> kTests = {"equals",     "at_least",  "at_most",       "between",
-                                         "increasing", "decreasing", "less_than",    "within_factor",
-                                         "relative_spread_at_most"};
-
 // One operand object expands to one operand per (run, time) or per function argument.
 std::vector<Operand> expand(const json& object, const std::string& path, const std::string& where) {
   const JsonFields f(object, path, {"run", "runs", "quantity", "time", "times", "figure", "at", "at_values"}, where);
@@ -106,23 +102,22 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     c.interpretation = f.text_or("interpretation", "");
     c.source = f.text_or("source", "");
     c.values = operands(f, "values", where);
-    c.test = f.text("test");
-    if (std::find(kTests.begin(), kTests.end(), c.test) == kTests.end())
-      f.fail("test", "unknown test '" + c.test + "'; " + did_you_mean(c.test, kTests));
-    if (c.test == "equals" || c.test == "at_least" || c.test == "at_most" || c.test == "relative_spread_at_most")
+    using T = ClaimTest;
+    c.test = f.choice("test", claim_tests(), "test");
+    if (c.test == T::Equals || c.test == T::AtLeast || c.test == T::AtMost || c.test == T::RelativeSpreadAtMost)
       c.value = f.number("value");
-    if (c.test == "between") {
+    if (c.test == T::Between) {
       const auto r = f.numbers("range");
       if (r.size() != 2 || !(r[0] <= r[1])) f.fail("range", "expected [lo, hi] with lo <= hi");
       c.range[0] = r[0];
       c.range[1] = r[1];
     }
-    if (c.test == "less_than") {
+    if (c.test == T::LessThan) {
       c.than = operands(f, "than", where);
       if (c.than.size() != c.values.size())
         f.fail("than", "has " + std::to_string(c.than.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
     }
-    if (c.test == "within_factor") {
+    if (c.test == T::WithinFactor) {
       c.factor = f.number("factor");
       if (!(c.factor >= 1)) f.fail("factor", "must be at least 1");
       const json& p = f.at("paper");
@@ -130,11 +125,20 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
       if (c.paper.size() != c.values.size())
         f.fail("paper", "has " + std::to_string(c.paper.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
     }
-    if ((c.test == "increasing" || c.test == "decreasing") && c.values.size() < 2)
+    if ((c.test == T::Increasing || c.test == T::Decreasing) && c.values.size() < 2)
       f.fail("values", "a trend needs at least two values");
     out.push_back(std::move(c));
   }
   return out;
+}
+
+const NameTable<ClaimTest>& claim_tests() {
+  using T = ClaimTest;
+  static const NameTable<ClaimTest> table = {
+      {T::Equals, "equals"},         {T::AtLeast, "at_least"},           {T::AtMost, "at_most"},
+      {T::Between, "between"},       {T::Increasing, "increasing"},      {T::Decreasing, "decreasing"},
+      {T::LessThan, "less_than"},    {T::WithinFactor, "within_factor"}, {T::RelativeSpreadAtMost, "relative_spread_at_most"}};
+  return table;
 }
 
 const char* outcome_name(Outcome o) {
@@ -189,30 +193,31 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
   Verdict out;
   std::string test_text;
   bool holds = true;
-  if (c.test == "equals") {
+  using T = ClaimTest;
+  if (c.test == T::Equals) {
     test_text = "expected " + show(c.value);
     for (double x : v) holds = holds && close(x, c.value);
-  } else if (c.test == "at_least") {
+  } else if (c.test == T::AtLeast) {
     test_text = "expected >= " + show(c.value);
     for (double x : v) holds = holds && x >= c.value;
-  } else if (c.test == "at_most") {
+  } else if (c.test == T::AtMost) {
     test_text = "expected <= " + show(c.value);
     for (double x : v) holds = holds && x <= c.value;
-  } else if (c.test == "between") {
+  } else if (c.test == T::Between) {
     test_text = "expected in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
     for (double x : v) holds = holds && x >= c.range[0] && x <= c.range[1];
-  } else if (c.test == "increasing" || c.test == "decreasing") {
-    const bool up = c.test == "increasing";
+  } else if (c.test == T::Increasing || c.test == T::Decreasing) {
+    const bool up = c.test == T::Increasing;
     test_text = std::string("expected strictly ") + (up ? "increasing" : "decreasing") + " in this order";
     for (size_t k = 1; k < v.size(); ++k) holds = holds && (up ? v[k] > v[k - 1] : v[k] < v[k - 1]);
-  } else if (c.test == "less_than") {
+  } else if (c.test == T::LessThan) {
     for (size_t k = 0; k < v.size(); ++k) holds = holds && v[k] < than[k];
     if (v.size() == 1) {
       out.numbers = full(shown[0]) + ", " + full(shown_than[0]) + "; expected the first below the second";
     } else {
       out.numbers = grouped(shown) + "; " + grouped(shown_than) + "; expected each of the first below its partner in the second";
     }
-  } else if (c.test == "within_factor") {
+  } else if (c.test == T::WithinFactor) {
     std::vector<std::string> paper, ratios;
     for (size_t k = 0; k < v.size(); ++k) {
       const double ratio = v[k] / c.paper[k];
@@ -222,7 +227,7 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
     }
     out.numbers = grouped(shown) + "; paper " + join(paper, ", ") + "; ratios " + join(ratios, ", ") +
                   ", expected each within a factor " + display_number(c.factor);
-  } else if (c.test == "relative_spread_at_most") {
+  } else if (c.test == T::RelativeSpreadAtMost) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     double mean = 0;
     for (double x : v) mean += x / double(v.size());

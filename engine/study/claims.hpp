@@ -15,6 +15,7 @@
 // ((max - min) / |mean| <= "value"). Values are SI, as the quantities measure them.
 // Operands: {"run" | "runs", "quantity", "time" | "times"} expand to one value per run and
 // time; {"figure": NAME, "at": x | "at_values": [...]} evaluate a function figure.
+#include "study/name_table.hpp"
 #include "study/run_outputs.hpp"
 
 #include <nlohmann/json.hpp>
@@ -34,10 +35,16 @@ struct Operand {
   std::string path;             // where it was written, for messages
 };
 
+enum class ClaimTest {
+  Equals, AtLeast, AtMost, Between, Increasing, Decreasing, LessThan, WithinFactor, RelativeSpreadAtMost
+};
+// "equals", "at_least", ...: the names a paper file uses.
+const NameTable<ClaimTest>& claim_tests();
+
 struct Claim {
   std::string id, statement, interpretation, source;
   std::vector<Operand> values, than;
-  std::string test;
+  ClaimTest test = ClaimTest::Equals;
   double value = 0;
   double range[2] = {0, 0};
   double factor = 1;

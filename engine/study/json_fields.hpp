@@ -2,6 +2,8 @@
 // Reading one JSON object of a study or reference file against the keys it may have: an unknown
 // key fails with the nearest known key suggested, a wrong type names the key's full path
 // (e.g. "runs[2].scene") and what was expected. Every failure is an InputError (exit status 2).
+#include "study/name_table.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -9,6 +11,11 @@
 #include <vector>
 
 namespace brittle {
+
+// "array[3]" style element path.
+std::string element_path(const std::string& array_path, size_t index);
+// The known name nearest to `name`, as "did you mean 'x'?" text (empty if none is known).
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known);
 
 class JsonFields {
  public:
@@ -29,6 +36,13 @@ class JsonFields {
   std::vector<double> numbers(const std::string& key) const;        // required non-empty list of numbers
   const nlohmann::json& array(const std::string& key) const;        // required list
   const nlohmann::json& array_or_empty(const std::string& key) const;
+  // Required string, one of the table's names: "unknown WHAT 'x'; did you mean 'y'?" otherwise.
+  template <class E> E choice(const std::string& key, const NameTable<E>& table, const std::string& what) const {
+    const std::string name = text(key);
+    for (const auto& entry : table)
+      if (entry.second == name) return entry.first;
+    fail(key, "unknown " + what + " '" + name + "'; " + did_you_mean(name, names_of(table)));
+  }
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -36,10 +50,5 @@ class JsonFields {
   const nlohmann::json& object_;
   std::string path_, where_;
 };
-
-// "array[3]" style element path.
-std::string element_path(const std::string& array_path, size_t index);
-// The known name nearest to `name`, as "did you mean 'x'?" text (empty if none is known).
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& known);
 
 }  // namespace brittle

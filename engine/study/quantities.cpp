@@ -16,65 +16,66 @@ using Value = std::optional<double>;
 
 std::vector<QuantityInfo> build() {
   using T = TimeUse;
+  using Q = Quantity;
   return {
-      {"lasting_branches", "lasting branches", "", 1, T::Optional, false,
+      {Q::LastingBranches, "lasting_branches", "lasting branches", "", 1, T::Optional, false,
        "crack branches at least outputs.crack.min_branch_length long (crack tracker); at a time: from the run's crack series"},
-      {"side_branches", "branch points", "", 1, T::Optional, true,
+      {Q::SideBranches, "side_branches", "branch points", "", 1, T::Optional, true,
        "branch points, one per lasting side branch (lasting branches - 1)"},
-      {"attempts", "arrested attempts", "", 1, T::Optional, true,
+      {Q::Attempts, "attempts", "arrested attempts", "", 1, T::Optional, true,
        "side branches shorter than the lasting length: attempted branchings"},
-      {"tips_and_attempts", "tips + attempts", "", 1, T::Required, true,
+      {Q::TipsAndAttempts, "tips_and_attempts", "tips + attempts", "", 1, T::Required, true,
        "lasting branches plus attempts at a damage snapshot: 2 or more once a branching is attempted"},
-      {"first_branch_x", "first branch x", "mm", 1e3, T::None, false,
+      {Q::FirstBranchX, "first_branch_x", "first branch x", "mm", 1e3, T::None, false,
        "x of the earliest lasting branch point (symmetric frame, pre-crack tip at x = 0)"},
-      {"first_branch_y", "first branch y", "mm", 1e3, T::None, false, "y of the earliest lasting branch point"},
-      {"first_branch_time", "first branch time", "µs", 1e6, T::None, false,
+      {Q::FirstBranchY, "first_branch_y", "first branch y", "mm", 1e3, T::None, false, "y of the earliest lasting branch point"},
+      {Q::FirstBranchTime, "first_branch_time", "first branch time", "µs", 1e6, T::None, false,
        "time of the earliest lasting branch point (from when it stays within two horizons)"},
-      {"branch_times_span", "branch times span", "µs", 1e6, T::None, false,
+      {Q::BranchTimesSpan, "branch_times_span", "branch times span", "µs", 1e6, T::None, false,
        "time between the first and the last lasting branch point"},
-      {"mirror_symmetry", "mirror symmetry", "", 1, T::Optional, true,
+      {Q::MirrorSymmetry, "mirror_symmetry", "mirror symmetry", "", 1, T::Optional, true,
        "fraction of damaged nodes (D >= threshold) whose mirror node about y = 0 is damaged too; 1 = symmetric"},
-      {"damaged_nodes", "damaged nodes", "", 1, T::Optional, true, "nodes with D >= the crack threshold"},
-      {"mirror_distance", "mirror distance", "mm", 1e3, T::Optional, true,
+      {Q::DamagedNodes, "damaged_nodes", "damaged nodes", "", 1, T::Optional, true, "nodes with D >= the crack threshold"},
+      {Q::MirrorDistance, "mirror_distance", "mirror distance", "mm", 1e3, T::Optional, true,
        "largest distance from the mirror image of a damaged node to the nearest damaged node (0 = symmetric): "
        "how far apart the two halves' cracks are at worst, where the mirror-symmetry score only counts exact matches; "
        "without a time, at the run's last snapshot if it is at the end"},
-      {"max_tip_x", "max tip x", "mm", 1e3, T::None, false, "largest x of a lasting branch tip at the end"},
-      {"tip_spread_y", "tip y spread", "mm", 1e3, T::None, false,
+      {Q::MaxTipX, "max_tip_x", "max tip x", "mm", 1e3, T::None, false, "largest x of a lasting branch tip at the end"},
+      {Q::TipSpreadY, "tip_spread_y", "tip y spread", "mm", 1e3, T::None, false,
        "largest minus smallest y of the lasting branch tips at the end"},
-      {"crack_length", "main crack length", "mm", 1e3, T::Optional, false,
+      {Q::CrackLength, "crack_length", "main crack length", "mm", 1e3, T::Optional, false,
        "path length of the longest branch from the pre-crack tip"},
-      {"crack_start_time", "crack start", "µs", 1e6, T::None, false, "first crack sample with damage at the pre-crack tip"},
-      {"edge_arrival_time", "edge reached", "µs", 1e6, T::None, false,
+      {Q::CrackStartTime, "crack_start_time", "crack start", "µs", 1e6, T::None, false, "first crack sample with damage at the pre-crack tip"},
+      {Q::EdgeArrivalTime, "edge_arrival_time", "edge reached", "µs", 1e6, T::None, false,
        "first crack sample with a tip within two horizons of the right, top or bottom edge"},
-      {"mean_tip_speed", "mean tip speed", "m/s", 1, T::None, false,
+      {Q::MeanTipSpeed, "mean_tip_speed", "mean tip speed", "m/s", 1, T::None, false,
        "growth of the main path length from crack start to edge arrival (or the end), over that time"},
-      {"peak_tip_speed", "peak tip speed", "m/s", 1, T::None, false,
+      {Q::PeakTipSpeed, "peak_tip_speed", "peak tip speed", "m/s", 1, T::None, false,
        "largest smoothed tip speed of the main branch (outputs.crack.smoothing), from crack start to edge arrival"},
-      {"divergence", "mirror-pair divergence", "", 1, T::Required, false,
+      {Q::Divergence, "divergence", "mirror-pair divergence", "", 1, T::Required, false,
        "|d_y(a) + d_y(b)| / |d_y(a)| of the Table 1 probe nodes"},
-      {"whole_field", "whole-field divergence", "", 1, T::Required, false,
+      {Q::WholeField, "whole_field", "whole-field divergence", "", 1, T::Required, false,
        "max over mirror pairs of |u_y(a) + u_y(b)|, |u_x(a) - u_x(b)|, over max |u|"},
-      {"secondary_cracks", "secondary cracks", "", 1, T::Optional, true,
+      {Q::SecondaryCracks, "secondary_cracks", "secondary cracks", "", 1, T::Optional, true,
        "lasting side branches leaving their parent at 60 degrees or more"},
-      {"first_secondary_crack_time", "first secondary crack", "µs", 1e6, T::None, false,
+      {Q::FirstSecondaryCrackTime, "first_secondary_crack_time", "first secondary crack", "µs", 1e6, T::None, false,
        "earliest damage snapshot with a secondary crack"},
-      {"energy_balance_error", "energy balance error", "", 1, T::None, false,
+      {Q::EnergyBalanceError, "energy_balance_error", "energy balance error", "", 1, T::None, false,
        "max |kinetic + elastic + broken - external work| over max |external work|"},
-      {"wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
-      {"ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
+      {Q::WallSeconds, "wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
+      {Q::NsPerBondUpdate, "ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
        "stepping time over (steps x bond entries): the cost of one bond's force, both ends counted"},
-      {"reference_error", "error vs float128", "", 1, T::Required, false,
+      {Q::ReferenceError, "reference_error", "error vs float128", "", 1, T::Required, false,
        "||u - u_ref||_2 / ||u_ref||_2 of the displacement snapshot against the run's reference (float128, same grid, "
        "order and frame), both read in their own type and compared in float128; n/a for the reference itself"},
-      {"max_divergence", "max pair divergence", "", 1, T::None, false,
+      {Q::MaxDivergence, "max_divergence", "max pair divergence", "", 1, T::None, false,
        "largest mirror-pair divergence over every sample of the run (samples with d_y(a) = 0 skipped)"},
-      {"max_whole_field", "max whole-field divergence", "", 1, T::None, false,
+      {Q::MaxWholeField, "max_whole_field", "max whole-field divergence", "", 1, T::None, false,
        "largest whole-field mirror divergence over every sample of the run; 0 = mirrored to the bit throughout"},
-      {"mirror_samples", "mirror samples", "", 1, T::None, false, "number of mirror-pair samples (every outputs.mirror_pair.every)"},
-      {"exact_mirror_samples", "exactly mirrored samples", "", 1, T::None, false,
+      {Q::MirrorSamples, "mirror_samples", "mirror samples", "", 1, T::None, false, "number of mirror-pair samples (every outputs.mirror_pair.every)"},
+      {Q::ExactMirrorSamples, "exact_mirror_samples", "exactly mirrored samples", "", 1, T::None, false,
        "samples with whole-field divergence exactly 0: every mirror pair's displacement mirrored to the bit"},
-      {"mirror_damage_first_difference", "damage first asymmetric", "µs", 1e6, T::None, false,
+      {Q::MirrorDamageFirstDifference, "mirror_damage_first_difference", "damage first asymmetric", "µs", 1e6, T::None, false,
        "first mirror-pair sample at which D(i, j) != D(i, ny-1-j) for some node, exactly; never = mirrored at every sample",
        "never"},
   };
@@ -208,17 +209,20 @@ Value mirror_distance(const RunOutputs& run, double time) {
   return std::sqrt(double(worst)) * g.dx;
 }
 
-Value from_snapshot(const RunOutputs& run, const std::string& name, double time) {
+Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
   if (!run.snapshot_index(time)) return std::nullopt;
-  if (name == "mirror_distance") return mirror_distance(run, time);
+  if (q.id == Quantity::MirrorDistance) return mirror_distance(run, time);
   const CrackState& st = run.crack_at(time);
-  if (name == "side_branches") return double(st.branch_points.size());
-  if (name == "attempts") return double(st.attempts.size());
-  if (name == "tips_and_attempts") return double(st.tips.size() + st.attempts.size());
-  if (name == "mirror_symmetry") return st.mirror_symmetry;
-  if (name == "damaged_nodes") return double(st.damaged_nodes);
-  if (name == "secondary_cracks") return double(secondary_crack_count(st, kSecondaryCrackAngle));
-  throw std::logic_error("quantity " + name + " has no snapshot form");
+  switch (q.id) {
+    case Quantity::SideBranches: return double(st.branch_points.size());
+    case Quantity::Attempts: return double(st.attempts.size());
+    case Quantity::TipsAndAttempts: return double(st.tips.size() + st.attempts.size());
+    case Quantity::MirrorSymmetry: return st.mirror_symmetry;
+    case Quantity::DamagedNodes: return double(st.damaged_nodes);
+    case Quantity::SecondaryCracks: return double(secondary_crack_count(st, kSecondaryCrackAngle));
+    default: break;
+  }
+  throw std::logic_error("quantity " + q.name + " has no snapshot form");
 }
 
 Value series_value(const RunOutputs& run, const char* section, const char* column, double time) {
@@ -233,18 +237,18 @@ Value series_value(const RunOutputs& run, const char* section, const char* colum
 }
 
 // Statistics over the whole mirror-pair series (JSON null: a divergence with d_y(a) = 0).
-Value mirror_series_statistic(const RunOutputs& run, const std::string& name) {
+Value mirror_series_statistic(const RunOutputs& run, Quantity q) {
   const auto& s = run.summary();
   if (!s.contains("mirror_pair") || !s.at("mirror_pair").contains("times")) return std::nullopt;
   const auto& m = s.at("mirror_pair");
-  if (name == "mirror_samples") return double(m.at("times").size());
-  if (name == "exact_mirror_samples") {
+  if (q == Quantity::MirrorSamples) return double(m.at("times").size());
+  if (q == Quantity::ExactMirrorSamples) {
     double count = 0;
     for (const auto& v : m.at("whole_field")) count += v.is_number() && v.get<double>() == 0.0;
     return count;
   }
   Value worst;
-  for (const auto& v : m.at(name == "max_divergence" ? "divergence" : "whole_field"))
+  for (const auto& v : m.at(q == Quantity::MaxDivergence ? "divergence" : "whole_field"))
     if (v.is_number() && (!worst || v.get<double>() > *worst)) worst = v.get<double>();
   return worst;
 }
@@ -271,84 +275,92 @@ std::vector<std::string> quantity_names() {
 Value measure(const RunOutputs& run, const std::string& name, std::optional<double> time) {
   const QuantityInfo* q = find_quantity(name);
   if (!q) throw InputError("quantity", "unknown quantity '" + name + "'");
-  if (time && q->from_snapshot) return from_snapshot(run, name, *time);
-  if (name == "mirror_distance") {
-    const double end = run.summary().at("end_time").get<double>();
-    return run.snapshot_index(end) ? from_snapshot(run, name, end) : std::nullopt;
-  }
+  if (time && q->from_snapshot) return from_snapshot(run, *q, *time);
+  using Q = Quantity;
   const auto& s = run.summary();
   const json* c = crack(run);
-  if (name == "divergence") return series_value(run, "mirror_pair", "divergence", *time);
-  if (name == "whole_field") return series_value(run, "mirror_pair", "whole_field", *time);
-  if (name == "lasting_branches") {
-    if (time) return series_value(run, "crack", "lasting_branches", *time);
-    return c ? Value(c->at("lasting_branches").get<double>()) : Value(0.0);
-  }
-  if (name == "crack_length") {
-    if (time) return series_value(run, "crack", "main_path_length", *time);
-    if (!c || c->at("tip_path_lengths").empty()) return 0.0;
-    return c->at("tip_path_lengths")[0].get<double>();
-  }
-  if (name == "reference_error") {
-    if (!run.reference() || !run.snapshot_index(*time) || !run.reference()->snapshot_index(*time)) return std::nullopt;
-    return reference_error(run, *run.reference(), *time);
-  }
-  if (name == "max_divergence" || name == "max_whole_field" || name == "mirror_samples" || name == "exact_mirror_samples")
-    return mirror_series_statistic(run, name);
-  if (!c && name != "energy_balance_error" && name != "wall_seconds" && name != "ns_per_bond_update" &&
-      name != "mirror_damage_first_difference")
-    return std::nullopt;
-  if (name == "side_branches") return double(c->at("branch_points").size());
-  if (name == "attempts") return double(c->at("attempts").size());
-  if (name == "mirror_symmetry") return c->contains("mirror_symmetry") ? number_or_null(c->at("mirror_symmetry")) : Value(1.0);
-  if (name == "damaged_nodes") return c->contains("damaged_nodes") ? number_or_null(c->at("damaged_nodes")) : Value(0.0);
-  if (name == "first_branch_x" || name == "first_branch_y" || name == "first_branch_time") {
-    const json* bp = first_branch(run);
-    if (!bp) return std::nullopt;
-    return bp->at(name == "first_branch_x" ? "x" : name == "first_branch_y" ? "y" : "time").get<double>();
-  }
-  if (name == "branch_times_span") {
-    const auto& bps = c->at("branch_points");
-    if (bps.empty()) return std::nullopt;
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& bp : bps) {
-      lo = std::min(lo, bp.at("time").get<double>());
-      hi = std::max(hi, bp.at("time").get<double>());
+  // Quantities that do not read the summary's crack section.
+  switch (q->id) {
+    case Q::MirrorDistance: {
+      const double end = s.at("end_time").get<double>();
+      return run.snapshot_index(end) ? from_snapshot(run, *q, end) : std::nullopt;
     }
-    return hi - lo;
+    case Q::Divergence: return series_value(run, "mirror_pair", "divergence", *time);
+    case Q::WholeField: return series_value(run, "mirror_pair", "whole_field", *time);
+    case Q::LastingBranches:
+      if (time) return series_value(run, "crack", "lasting_branches", *time);
+      return c ? Value(c->at("lasting_branches").get<double>()) : Value(0.0);
+    case Q::CrackLength:
+      if (time) return series_value(run, "crack", "main_path_length", *time);
+      if (!c || c->at("tip_path_lengths").empty()) return 0.0;
+      return c->at("tip_path_lengths")[0].get<double>();
+    case Q::ReferenceError:
+      if (!run.reference() || !run.snapshot_index(*time) || !run.reference()->snapshot_index(*time)) return std::nullopt;
+      return reference_error(run, *run.reference(), *time);
+    case Q::MaxDivergence:
+    case Q::MaxWholeField:
+    case Q::MirrorSamples:
+    case Q::ExactMirrorSamples: return mirror_series_statistic(run, q->id);
+    case Q::EnergyBalanceError:
+      return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
+    case Q::WallSeconds: return number_or_null(s.at("wall_seconds"));
+    case Q::NsPerBondUpdate: return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
+    case Q::MirrorDamageFirstDifference:
+      return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
+    default: break;
   }
-  if (name == "max_tip_x" || name == "tip_spread_y") {
-    const auto& tips = c->at("tips");
-    if (tips.empty()) return std::nullopt;
-    double x = -std::numeric_limits<double>::infinity(), ylo = -x, yhi = x;
-    for (const auto& t : tips) {
-      x = std::max(x, t[0].get<double>());
-      ylo = std::min(ylo, t[1].get<double>());
-      yhi = std::max(yhi, t[1].get<double>());
+  // The rest read the crack section: a run without fracture has none of them.
+  if (!c) return std::nullopt;
+  switch (q->id) {
+    case Q::SideBranches: return double(c->at("branch_points").size());
+    case Q::Attempts: return double(c->at("attempts").size());
+    case Q::MirrorSymmetry: return c->contains("mirror_symmetry") ? number_or_null(c->at("mirror_symmetry")) : Value(1.0);
+    case Q::DamagedNodes: return c->contains("damaged_nodes") ? number_or_null(c->at("damaged_nodes")) : Value(0.0);
+    case Q::FirstBranchX:
+    case Q::FirstBranchY:
+    case Q::FirstBranchTime: {
+      const json* bp = first_branch(run);
+      if (!bp) return std::nullopt;
+      return bp->at(q->id == Q::FirstBranchX ? "x" : q->id == Q::FirstBranchY ? "y" : "time").get<double>();
     }
-    return name == "max_tip_x" ? x : yhi - ylo;
+    case Q::BranchTimesSpan: {
+      const auto& bps = c->at("branch_points");
+      if (bps.empty()) return std::nullopt;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto& bp : bps) {
+        lo = std::min(lo, bp.at("time").get<double>());
+        hi = std::max(hi, bp.at("time").get<double>());
+      }
+      return hi - lo;
+    }
+    case Q::MaxTipX:
+    case Q::TipSpreadY: {
+      const auto& tips = c->at("tips");
+      if (tips.empty()) return std::nullopt;
+      double x = -std::numeric_limits<double>::infinity(), ylo = -x, yhi = x;
+      for (const auto& t : tips) {
+        x = std::max(x, t[0].get<double>());
+        ylo = std::min(ylo, t[1].get<double>());
+        yhi = std::max(yhi, t[1].get<double>());
+      }
+      return q->id == Q::MaxTipX ? x : yhi - ylo;
+    }
+    case Q::CrackStartTime: return crack_start(run);
+    case Q::EdgeArrivalTime: return edge_arrival(run);
+    case Q::MeanTipSpeed: return mean_tip_speed(run);
+    case Q::PeakTipSpeed: return peak_tip_speed(run);
+    case Q::SecondaryCracks: {
+      double count = 0;
+      for (const auto& bp : c->at("branch_points"))
+        if (bp.value("angle", 0.0) >= kSecondaryCrackAngle) ++count;
+      return count;
+    }
+    case Q::FirstSecondaryCrackTime:
+      for (double t : run.snapshot_times())
+        if (secondary_crack_count(run.crack_at(t), kSecondaryCrackAngle) > 0) return t;
+      return std::nullopt;
+    default: break;
   }
-  if (name == "crack_start_time") return crack_start(run);
-  if (name == "edge_arrival_time") return edge_arrival(run);
-  if (name == "mean_tip_speed") return mean_tip_speed(run);
-  if (name == "peak_tip_speed") return peak_tip_speed(run);
-  if (name == "secondary_cracks") {
-    double count = 0;
-    for (const auto& bp : c->at("branch_points"))
-      if (bp.value("angle", 0.0) >= kSecondaryCrackAngle) ++count;
-    return count;
-  }
-  if (name == "first_secondary_crack_time") {
-    for (double t : run.snapshot_times())
-      if (secondary_crack_count(run.crack_at(t), kSecondaryCrackAngle) > 0) return t;
-    return std::nullopt;
-  }
-  if (name == "energy_balance_error")
-    return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
-  if (name == "wall_seconds") return number_or_null(s.at("wall_seconds"));
-  if (name == "ns_per_bond_update") return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
-  if (name == "mirror_damage_first_difference")
-    return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
   throw std::logic_error("quantity " + name + " is listed but not measured");
 }
 

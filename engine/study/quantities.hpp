@@ -15,7 +15,17 @@ enum class TimeUse {
   Required,  // only at a given time
 };
 
+// What a study can measure; the table quantities() gives each its study-file name.
+enum class Quantity {
+  LastingBranches, SideBranches, Attempts, TipsAndAttempts, FirstBranchX, FirstBranchY, FirstBranchTime,
+  BranchTimesSpan, MirrorSymmetry, DamagedNodes, MirrorDistance, MaxTipX, TipSpreadY, CrackLength,
+  CrackStartTime, EdgeArrivalTime, MeanTipSpeed, PeakTipSpeed, Divergence, WholeField, SecondaryCracks,
+  FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,
+  MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference
+};
+
 struct QuantityInfo {
+  Quantity id;
   std::string name;
   std::string label;         // table heading
   std::string unit;          // display unit ("" for counts and ratios)

@@ -162,9 +162,9 @@ void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable
 void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) {
   for (const auto& t : s.tables) {
     if (!t.title.empty()) md << "**" << cell(t.title) << "**\n\n";
-    if (t.kind == "versus_paper") {
+    if (t.kind == TableKind::VersusPaper) {
       versus_paper_table(md, s, t, runs);
-    } else if (t.kind == "runs") {
+    } else if (t.kind == TableKind::Runs) {
       const bool ratios = !t.baseline.empty();
       md << "| run |";
       for (const auto& c : t.quantities) {

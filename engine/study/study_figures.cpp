@@ -72,10 +72,14 @@ struct SeriesInfo {
   double y_scale;
 };
 
-SeriesInfo series_info(const std::string& series) {
-  if (series == "tip_speed") return {"crack", "series.times", "series.tip_speed", "tip speed of the longest branch (m/s)", 1};
-  if (series == "crack_length") return {"crack", "series.times", "series.main_path_length", "main crack path length (mm)", 1e3};
-  if (series == "divergence") return {"mirror_pair", "times", "divergence", "|d_y(a) + d_y(b)| / |d_y(a)|", 1};
+SeriesInfo series_info(SeriesKind series) {
+  switch (series) {
+    case SeriesKind::TipSpeed: return {"crack", "series.times", "series.tip_speed", "tip speed of the longest branch (m/s)", 1};
+    case SeriesKind::CrackLength:
+      return {"crack", "series.times", "series.main_path_length", "main crack path length (mm)", 1e3};
+    case SeriesKind::Divergence: return {"mirror_pair", "times", "divergence", "|d_y(a) + d_y(b)| / |d_y(a)|", 1};
+    case SeriesKind::WholeField: break;
+  }
   return {"mirror_pair", "times", "whole_field", "whole-field mirror divergence", 1};
 }
 
@@ -326,10 +330,13 @@ double function_value(const StudyFigure& fig, double x) {
 
 RenderedFigure draw_figure(const Study& study, const StudyFigure& fig, const RunSet& runs, const std::string& dir) {
   fs::create_directories(dir);
-  if (fig.kind == "maps") return draw_maps_figure(study, fig, runs, dir);
-  if (fig.kind == "curves") return draw_curves_figure(study, fig, runs, dir);
-  if (fig.kind == "energies") return draw_energies_figure(study, fig, runs, dir);
-  if (fig.kind == "scatter") return draw_scatter_figure(study, fig, runs, dir);
+  switch (fig.kind) {
+    case FigureKind::Maps: return draw_maps_figure(study, fig, runs, dir);
+    case FigureKind::Curves: return draw_curves_figure(study, fig, runs, dir);
+    case FigureKind::Energies: return draw_energies_figure(study, fig, runs, dir);
+    case FigureKind::Scatter: return draw_scatter_figure(study, fig, runs, dir);
+    case FigureKind::Function: break;
+  }
   return draw_function_figure(study, fig, dir);
 }
 

@@ -1,8 +1,9 @@
 #include "study/study_file.hpp"
 
 #include "core/errors.hpp"
-#include "io/sha256.hpp"
+#include "core/json_input.hpp"
 #include "model/material.hpp"
+#include "run/scene_hash.hpp"
 #include "scene/schema.hpp"
 #include "study/json_fields.hpp"
 #include "study/quantities.hpp"
@@ -10,31 +11,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace brittle {
 namespace {
 
 using json = nlohmann::json;
 namespace fs = std::filesystem;
-
-json read_json(const std::string& path, const std::string& key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(key, "cannot read '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    size_t line = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) line += text[i] == '\n';
-    throw InputError(key, "malformed JSON in '" + path + "' near line " + std::to_string(line) + ": " + e.what());
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e999); found by the study fuzzer
-    throw InputError(key, "invalid JSON in '" + path + "': " + e.what());
-  }
-}
 
 void check_name(const std::string& name, const std::string& key, const std::string& where) {
   bool ok = !name.empty() && name.find("..") == std::string::npos;
@@ -48,7 +30,6 @@ std::string scene_error_context(const StudyRun& r, size_t index) {
 }
 
 const std::vector<std::string> kMapFields = {"damage", "energy_density"};
-const std::vector<std::string> kCurveSeries = {"tip_speed", "divergence", "whole_field", "crack_length"};
 const std::vector<std::string> kFunctions = {"critical_stretch_ratio"};
 
 class Loader {
@@ -67,7 +48,7 @@ class Loader {
         for (const auto& k : scene_schema()) keys.push_back(k.path);
         throw InputError("--set " + key, "unknown scene key; " + did_you_mean(key, keys));
       }
-    const json doc = read_json(s_.file, "study");
+    const json doc = read_json_input(s_.file, "study");
     const JsonFields top(doc, "", {"name", "title", "description", "order", "discussion", "paper", "runs", "tables", "figures"},
                          where_);
     s_.name = top.text("name");
@@ -124,7 +105,7 @@ class Loader {
       throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
                                 display_number(r.scene.scene.time.end) + "] s, in " + where_);
     if (time && q->from_snapshot) check_snapshot(r, *time, key);
-    if (quantity == "reference_error") {
+    if (q->id == Quantity::ReferenceError) {
       if (r.reference.empty()) {
         if (r.scene.scene.numerics.scalar == ScalarKind::Float128) return;  // the reference itself: shown as n/a
         throw InputError(key, "quantity 'reference_error' needs run '" + run + "' to name a \"reference\" run, in " + where_);
@@ -168,7 +149,7 @@ class Loader {
       } catch (const InputError& e) {
         throw InputError(scene_error_context(r, i), e.what());
       }
-      r.scene_sha256 = sha256_hex(r.scene.resolved.dump());  // as run/runner_impl.hpp records it
+      r.scene_sha256 = scene_sha256(r.scene);
       s_.runs.push_back(std::move(r));
     }
     for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], element_path("runs", i) + ".reference");
@@ -207,29 +188,35 @@ class Loader {
       fig.name = f.text("name");
       check_name(fig.name, f.path("name"), where_);
       if (s_.figure(fig.name)) f.fail("name", "duplicate figure name '" + fig.name + "' (it names the image file)");
-      fig.kind = f.text("kind");
-      const std::vector<std::string> kinds = {"maps", "curves", "energies", "function", "scatter"};
-      if (std::find(kinds.begin(), kinds.end(), fig.kind) == kinds.end())
-        f.fail("kind", "unknown figure kind '" + fig.kind + "'; " + did_you_mean(fig.kind, kinds));
+      fig.kind = f.choice("kind", figure_kinds(), "figure kind");
       fig.title = f.text_or("title", "");
       fig.caption = f.text_or("caption", "");
       fig.columns = f.integer_or("columns", 0);
       if (fig.columns < 0) f.fail("columns", "must be >= 0");
-      auto only_for = [&](std::initializer_list<const char*> keys, const std::string& kind) {
-        for (const char* k : keys)
-          if (f.has(k) && fig.kind != kind) f.fail(k, "only '" + kind + "' figures take this key");
+      using K = FigureKind;
+      // Keys only some kinds take: "only 'curves' and 'scatter' figures take this key" otherwise.
+      auto only_for = [&](std::initializer_list<const char*> keys, std::initializer_list<K> kinds) {
+        std::string names;
+        size_t k = 0;
+        for (K kind : kinds)
+          names += (k++ == 0 ? "" : k == kinds.size() ? " and " : ", ") + ("'" + name_of(figure_kinds(), kind) + "'");
+        for (const char* key : keys)
+          if (f.has(key) && std::find(kinds.begin(), kinds.end(), fig.kind) == kinds.end())
+            f.fail(key, "only " + names + " figures take this key");
       };
-      only_for({"panels", "field"}, "maps");
-      only_for({"series", "paper"}, "curves");
-      only_for({"x", "y", "log_x"}, "scatter");
-      if (f.has("log_y") && fig.kind != "curves" && fig.kind != "scatter") f.fail("log_y", "only 'curves' and 'scatter' figures take this key");
-      only_for({"function", "parameters"}, "function");
-      if (f.has("runs") && fig.kind != "curves" && fig.kind != "energies" && fig.kind != "scatter")
-        f.fail("runs", "only 'curves', 'energies' and 'scatter' figures take this key");
-      if (fig.kind == "scatter") load_scatter(f, fig);
-      if (fig.kind == "maps") load_maps(f, fig);
-      if (fig.kind == "curves" || fig.kind == "energies") load_curve_runs(f, fig);
-      if (fig.kind == "function") load_function(f, fig);
+      only_for({"panels", "field"}, {K::Maps});
+      only_for({"series", "paper"}, {K::Curves});
+      only_for({"x", "y", "log_x"}, {K::Scatter});
+      only_for({"log_y"}, {K::Curves, K::Scatter});
+      only_for({"function", "parameters"}, {K::Function});
+      only_for({"runs"}, {K::Curves, K::Energies, K::Scatter});
+      switch (fig.kind) {
+        case K::Maps: load_maps(f, fig); break;
+        case K::Curves:
+        case K::Energies: load_curve_runs(f, fig); break;
+        case K::Function: load_function(f, fig); break;
+        case K::Scatter: load_scatter(f, fig); break;
+      }
       s_.figures.push_back(std::move(fig));
     }
   }
@@ -278,10 +265,8 @@ class Loader {
   void load_curve_runs(const JsonFields& f, StudyFigure& fig) {
     fig.runs = f.texts_or("runs");
     if (fig.runs.empty()) f.fail("runs", "expected a non-empty list of run names");
-    if (fig.kind == "curves") {
-      fig.series = f.text("series");
-      if (std::find(kCurveSeries.begin(), kCurveSeries.end(), fig.series) == kCurveSeries.end())
-        f.fail("series", "unknown series '" + fig.series + "'; " + did_you_mean(fig.series, kCurveSeries));
+    if (fig.kind == FigureKind::Curves) {
+      fig.series = f.choice("series", series_kinds(), "series");
       fig.log_y = f.flag_or("log_y", false);
       const json& paper = f.array_or_empty("paper");
       for (size_t k = 0; k < paper.size(); ++k) {
@@ -292,11 +277,13 @@ class Loader {
     for (size_t k = 0; k < fig.runs.size(); ++k) {
       const std::string key = element_path(f.path("runs"), k);
       const Scene& sc = run_named(fig.runs[k], key).scene.scene;
-      if (fig.kind == "energies" && !(sc.outputs.energies.every > 0))
+      if (fig.kind == FigureKind::Energies && !(sc.outputs.energies.every > 0))
         throw InputError(key, "run '" + fig.runs[k] + "' records no energies (outputs.energies.every = 0), in " + where_);
-      if ((fig.series == "divergence" || fig.series == "whole_field") && !sc.outputs.mirror_pair.enabled)
+      const bool curves = fig.kind == FigureKind::Curves;
+      if (curves && (fig.series == SeriesKind::Divergence || fig.series == SeriesKind::WholeField) &&
+          !sc.outputs.mirror_pair.enabled)
         throw InputError(key, "run '" + fig.runs[k] + "' records no mirror pair (outputs.mirror_pair.enabled = false), in " + where_);
-      if ((fig.series == "tip_speed" || fig.series == "crack_length") && !sc.has_fracture())
+      if (curves && (fig.series == SeriesKind::TipSpeed || fig.series == SeriesKind::CrackLength) && !sc.has_fracture())
         throw InputError(key, "run '" + fig.runs[k] + "' has no fracture (fracture.model = none), in " + where_);
     }
   }
@@ -340,17 +327,15 @@ class Loader {
                          {"kind", "title", "runs", "quantities", "times", "columns", "baseline", "quantity", "paper", "factor"},
                          where_);
       StudyTable t;
-      t.kind = f.text("kind");
-      if (t.kind != "runs" && t.kind != "at_times" && t.kind != "versus_paper")
-        f.fail("kind", "unknown table kind '" + t.kind + "'; " + did_you_mean(t.kind, {"runs", "at_times", "versus_paper"}));
+      t.kind = f.choice("kind", table_kinds(), "table kind");
       t.title = f.text_or("title", "");
-      if (t.kind != "runs" && f.has("baseline")) f.fail("baseline", "only 'runs' tables take this key");
-      if (t.kind != "versus_paper")
+      if (t.kind != TableKind::Runs && f.has("baseline")) f.fail("baseline", "only 'runs' tables take this key");
+      if (t.kind != TableKind::VersusPaper)
         for (const char* k : {"quantity", "paper", "factor"})
           if (f.has(k)) f.fail(k, "only 'versus_paper' tables take this key");
-      if (t.kind == "versus_paper") {
+      if (t.kind == TableKind::VersusPaper) {
         load_versus_paper(f, t);
-      } else if (t.kind == "runs") {
+      } else if (t.kind == TableKind::Runs) {
         t.runs = f.texts_or("runs");
         if (t.runs.empty())
           for (const auto& r : s_.runs) t.runs.push_back(r.name);
@@ -425,7 +410,7 @@ class Loader {
     const JsonFields p(top.at("paper"), "paper", {"file", "section"}, where_);
     s_.paper_file = relative(p.text("file"));
     s_.paper_section = p.text("section");
-    const json doc = read_json(s_.paper_file, "paper.file");
+    const json doc = read_json_input(s_.paper_file, "paper.file");
     if (!doc.is_object() || !doc.contains(s_.paper_section))
       p.fail("section", "'" + s_.paper_file + "' has no section '" + s_.paper_section + "'");
     s_.paper = doc.at(s_.paper_section);
@@ -437,7 +422,7 @@ class Loader {
         for (const auto& op : *list) {
           if (!op.figure.empty()) {
             const StudyFigure* fig = s_.figure(op.figure);
-            if (!fig || fig->kind != "function")
+            if (!fig || fig->kind != FigureKind::Function)
               throw InputError(op.path + ".figure", "study '" + s_.name + "' has no function figure '" + op.figure + "' (claim " +
                                                         c.id + " in " + paper_where + ")");
             continue;
@@ -474,6 +459,29 @@ const StudyRun* Study::run(const std::string& n) const {
   for (const auto& r : runs)
     if (r.name == n) return &r;
   return nullptr;
+}
+
+const NameTable<TableKind>& table_kinds() {
+  static const NameTable<TableKind> table = {
+      {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}};
+  return table;
+}
+
+const NameTable<SeriesKind>& series_kinds() {
+  static const NameTable<SeriesKind> table = {{SeriesKind::TipSpeed, "tip_speed"},
+                                              {SeriesKind::Divergence, "divergence"},
+                                              {SeriesKind::WholeField, "whole_field"},
+                                              {SeriesKind::CrackLength, "crack_length"}};
+  return table;
+}
+
+const NameTable<FigureKind>& figure_kinds() {
+  static const NameTable<FigureKind> table = {{FigureKind::Maps, "maps"},
+                                              {FigureKind::Curves, "curves"},
+                                              {FigureKind::Energies, "energies"},
+                                              {FigureKind::Function, "function"},
+                                              {FigureKind::Scatter, "scatter"}};
+  return table;
 }
 
 const StudyFigure* Study::figure(const std::string& n) const {

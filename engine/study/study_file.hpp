@@ -21,6 +21,7 @@
 // Paths (scenes, the paper file) are relative to the study file's directory.
 #include "scene/scene.hpp"
 #include "study/claims.hpp"
+#include "study/name_table.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -45,8 +46,12 @@ struct QuantityColumn {
   std::string label;  // heading; default: the quantity's label (and the time)
 };
 
+enum class TableKind { Runs, AtTimes, VersusPaper };
+// "runs", "at_times", "versus_paper": the names a study file uses.
+const NameTable<TableKind>& table_kinds();
+
 struct StudyTable {
-  std::string kind;   // "runs", "at_times" or "versus_paper"
+  TableKind kind = TableKind::Runs;
   std::string title;
   std::vector<std::string> runs;         // runs, versus_paper: rows (default every run)
   std::vector<QuantityColumn> quantities;  // runs: columns
@@ -75,11 +80,21 @@ struct MapPanelSpec {
   std::optional<double> by_time;
 };
 
+enum class FigureKind { Maps, Curves, Energies, Function, Scatter };
+// "maps", "curves", "energies", "function", "scatter": the names a study file uses.
+const NameTable<FigureKind>& figure_kinds();
+
+// What a curves figure draws against time.
+enum class SeriesKind { TipSpeed, Divergence, WholeField, CrackLength };
+// "tip_speed", "divergence", "whole_field", "crack_length".
+const NameTable<SeriesKind>& series_kinds();
+
 struct StudyFigure {
-  std::string name, kind, title, caption;
+  std::string name, title, caption;
+  FigureKind kind = FigureKind::Maps;
   int columns = 0;                       // maps, energies: panels per row (0: all in one row)
   std::vector<MapPanelSpec> panels;      // maps
-  std::string series;                    // curves: tip_speed | divergence | whole_field | crack_length
+  SeriesKind series = SeriesKind::TipSpeed;  // curves
   std::vector<std::string> runs;         // curves, energies
   bool log_y = false;                    // curves
   struct PaperSeries {
