@@ -9,7 +9,8 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
                                             int threads) {
   if (scene.numerics.kernel == KernelKind::Fast)
     return std::make_unique<FastKernel<S, Acc>>(kernel_setup(scene, threads), grid, law);
-  return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law, threads);
+  return std::make_unique<ReferenceKernel<S, Acc>>(
+      make_family<S>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled), law, threads);
 }
 
 #define BRITTLE_INSTANTIATE(S)                   \
