@@ -1,16 +1,11 @@
 // The README's key table is the schema's (prose that restates the code drifts; this cannot).
 #include "scene/schema.hpp"
+#include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 TEST(Readme, KeyTableMatchesTheSchema) {
-  std::ifstream in(std::string(BRITTLE_SOURCE_DIR) + "/README.md");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string readme = text.str();
+  const std::string readme = brittle::test::read_file(std::string(BRITTLE_SOURCE_DIR) + "/README.md");
   const std::string begin = "<!-- keys:begin", end = "<!-- keys:end -->";
   const auto b = readme.find(begin), e = readme.find(end);
   ASSERT_NE(b, std::string::npos);

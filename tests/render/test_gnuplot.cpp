@@ -8,15 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 namespace brittle {
 namespace {
-
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 TEST(Gnuplot, CurvesFigureIsRepeatable) {
   ASSERT_TRUE(gnuplot_available());
@@ -24,9 +17,9 @@ TEST(Gnuplot, CurvesFigureIsRepeatable) {
   write_csv(dir.file("d.csv"), {{"t", "v"}, {{0, 1}, {1e-6, 2}, {2e-6, NAN}, {3e-6, 4}}});
   const CurvePanel panel{"t", "x", "y", false, {{"v", "d.csv", 1, 2, 1e6, 1, false}}};
   draw_curves(dir.path(), "a.png", {panel}, 1);
-  const std::string first = bytes(dir.file("a.png"));
+  const std::string first = test::read_file(dir.file("a.png"));
   draw_curves(dir.path(), "a.png", {panel}, 1);
-  EXPECT_EQ(bytes(dir.file("a.png")), first);
+  EXPECT_EQ(test::read_file(dir.file("a.png")), first);
   EXPECT_EQ(first.substr(1, 3), "PNG");
   EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"a.gp", "a.png", "d.csv"}));
 }

@@ -8,15 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 namespace brittle {
 namespace {
-
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 TEST(PngImage, RoundTripAndRepeatableBytes) {
   test::TempDir dir;
@@ -29,7 +22,7 @@ TEST(PngImage, RoundTripAndRepeatableBytes) {
   EXPECT_EQ(back.width, 3);
   EXPECT_EQ(back.height, 2);
   EXPECT_EQ(back.pixels, image.pixels);
-  EXPECT_EQ(bytes(dir.file("a.png")), bytes(dir.file("b.png")));
+  EXPECT_EQ(test::read_file(dir.file("a.png")), test::read_file(dir.file("b.png")));
   EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"a.png", "b.png"}));  // no temporaries left
 }
 

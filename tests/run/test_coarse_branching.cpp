@@ -7,15 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 namespace {
 
 using namespace brittle;
 
 TEST(CoarseBranching, BranchesOnceIntoTwoLastingBranches) {
   test::TempDir dir;
-  auto scene = test::load(nlohmann::json::parse(std::ifstream(std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/fig4a.json")),
+  auto scene = test::load(test::read_json(std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/fig4a.json"),
                           {{"grid.nx", "203"}, {"grid.ny", "82"}, {"name", "coarse"}, {"outputs.energies.every", "0"}});
   const auto s = run_scene(scene, {dir.path(), 0, true, false});
   const auto& crack = s["crack"];

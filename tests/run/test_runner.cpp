@@ -7,17 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 namespace {
 
 using namespace brittle;
 using nlohmann::json;
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
 
 TEST(Runner, WritesTheThreeOutputsAndNothingElse) {
   test::TempDir dir;
@@ -26,7 +20,7 @@ TEST(Runner, WritesTheThreeOutputsAndNothingElse) {
   scene["outputs"]["snapshots"] = {5e-6, 1.1e-5};
   const auto summary = run_scene(test::load(scene), {dir.path(), 1, true, false});
   EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"tiny.h5", "tiny.summary.json", "tiny.xmf"}));
-  EXPECT_EQ(read_json(dir.file("tiny.summary.json")), summary);
+  EXPECT_EQ(test::read_json(dir.file("tiny.summary.json")), summary);
 }
 
 TEST(Runner, SummaryHasTheDocumentedFields) {

@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <type_traits>
 
 namespace {
@@ -30,9 +29,8 @@ using namespace brittle;
 using nlohmann::json;
 
 json paper_scene(const std::string& name, const Overrides& overrides = {}) {
-  std::ifstream in(std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/" + name + ".json");
-  json s = json::parse(in);
-  return test::load(s, overrides).resolved;
+  return test::load(test::read_json(std::string(BRITTLE_SOURCE_DIR) + "/studies/scenes/" + name + ".json"), overrides)
+      .resolved;
 }
 
 // One OpenMP thread each (the ctest default): ctest runs two tests at once on two cores.

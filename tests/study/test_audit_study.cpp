@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 namespace brittle {
 namespace {
 
@@ -93,8 +91,7 @@ TEST(AuditStudyFile, PickedPanelNeedsKnownRunsAndQuantity) {
 
 TEST(AuditStudyFile, PaperNumbersAreTable1s) {
   // The audit section repeats Table 1's numbers (a study reads one section): they must not drift.
-  std::ifstream in(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json");
-  const json paper = json::parse(in);
+  const json paper = test::read_json(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json");
   EXPECT_EQ(paper.at("audit").at("data"), paper.at("table1").at("data"));
 }
 

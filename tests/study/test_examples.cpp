@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 namespace brittle {
@@ -17,10 +16,7 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+std::string read(const fs::path& p) { return test::read_file(p.string()); }
 
 class StudyExample : public ::testing::TestWithParam<std::string> {};
 
@@ -39,8 +35,8 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   EXPECT_NE(page.find("`grid.nx=" + nx + "` `grid.ny=" + ny + "`"), std::string::npos)
       << "the page must say the grid was overridden";
 
-  const json results = json::parse(read(reports / name / "results.json"));
-  const json study_file = json::parse(read(study));
+  const json results = test::read_json((reports / name / "results.json").string());
+  const json study_file = test::read_json(study);
   ASSERT_EQ(results["figures"].size(), study_file["figures"].size());
   for (const auto& figure : results["figures"]) {
     const std::string png = read(reports / figure.get<std::string>());
@@ -48,7 +44,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
     EXPECT_EQ(png.substr(1, 3), "PNG") << figure;
   }
   // One verdict per claim of the study's section of the paper file.
-  const json paper = json::parse(read(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json"));
+  const json paper = test::read_json(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json");
   EXPECT_EQ(results["verdicts"].size(), paper[name]["claims"].size());
   EXPECT_NE(read(reports / "README.md").find("(" + name + ".md)"), std::string::npos);
 }

@@ -43,10 +43,7 @@ struct Fixture {
     return outcome;
   }
   std::string summary(const std::string& run) const { return dir.file("runs/skip/" + run + ".summary.json"); }
-  std::string text(const std::string& path) const {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  std::string text(const std::string& path) const { return test::read_file(path); }
 };
 
 TEST(UpToDate, SecondRunSkipsEverything) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 
 namespace brittle::test {
 namespace fs = std::filesystem;
@@ -82,10 +83,13 @@ int wait_child(int pid) {
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "'");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
+
+nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_file(path)); }
 
 std::vector<std::string> list_files(const std::string& dir) {
   std::vector<std::string> out;
@@ -93,6 +97,12 @@ std::vector<std::string> list_files(const std::string& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::map<std::string, std::string> directory_contents(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& name : list_files(dir)) out[name] = read_file(dir + "/" + name);
   return out;
 }
 

@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
+#include <vector>
 
 namespace brittle::test {
 
@@ -37,9 +39,14 @@ std::string write_json(const TempDir& dir, const std::string& name, const nlohma
 int spawn_brittle(const std::vector<std::string>& args, const std::string& log);
 // Waits for the child; returns its exit status, or 128 + signal if a signal ended it.
 int wait_child(int pid);
+// The whole file as bytes; throws std::runtime_error if it cannot be opened. The one way the
+// tests read a file.
 std::string read_file(const std::string& path);
+nlohmann::json read_json(const std::string& path);
 
 // Files in a directory (recursively), names only, sorted.
 std::vector<std::string> list_files(const std::string& dir);
+// The same files with their bytes: equal before and after means nothing was created or changed.
+std::map<std::string, std::string> directory_contents(const std::string& dir);
 
 }  // namespace brittle::test
