@@ -8,9 +8,11 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace brittle {
 namespace fs = std::filesystem;
@@ -65,12 +67,23 @@ void ensure_writable_directory(const std::string& dir, const std::string& key) {
     throw InputError(key, "output directory '" + dir + "' is not writable: " + std::strerror(errno));
 }
 
-void ensure_free_space(const std::string& dir, std::uint64_t bytes, const std::string& key) {
+namespace {
+// The bytes available to an unprivileged writer in `dir`'s file system, or nothing if unknown.
+// Test hook: BRITTLE_TEST_FREE_BYTES, when set, is taken as that number instead of asking the
+// file system, so that the "too little free space" error is tested on any machine.
+std::optional<std::uint64_t> available_bytes(const std::string& dir) {
+  if (const char* pretend = std::getenv("BRITTLE_TEST_FREE_BYTES")) return std::strtoull(pretend, nullptr, 10);
   struct statvfs fs_info {};
-  if (::statvfs(dir.c_str(), &fs_info) != 0) return;  // cannot tell: the writes will report it
-  const std::uint64_t available = std::uint64_t(fs_info.f_bavail) * fs_info.f_frsize;
-  if (available < bytes)
-    throw InputError(key, "output directory '" + dir + "' has " + std::to_string(available / 1024) +
+  if (::statvfs(dir.c_str(), &fs_info) != 0) return std::nullopt;
+  return std::uint64_t(fs_info.f_bavail) * fs_info.f_frsize;
+}
+}  // namespace
+
+void ensure_free_space(const std::string& dir, std::uint64_t bytes, const std::string& key) {
+  const std::optional<std::uint64_t> available = available_bytes(dir);
+  if (!available) return;  // cannot tell: the writes will report it
+  if (*available < bytes)
+    throw InputError(key, "output directory '" + dir + "' has " + std::to_string(*available / 1024) +
                               " KiB free; this run's outputs need about " + std::to_string(bytes / 1024) + " KiB");
 }
 

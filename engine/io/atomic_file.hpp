@@ -34,7 +34,8 @@ void write_file_atomically(const std::string& path, const std::string& text);
 // throws InputError naming `key` otherwise.
 void ensure_writable_directory(const std::string& dir, const std::string& key);
 
-// Throws InputError naming `key` if `dir`'s file system has less than `bytes` available.
+// Throws InputError naming `key` if `dir`'s file system has less than `bytes` available
+// (BRITTLE_TEST_FREE_BYTES, a test hook, stands in for the file system's answer).
 void ensure_free_space(const std::string& dir, std::uint64_t bytes, const std::string& key);
 
 }  // namespace brittle

@@ -54,6 +54,13 @@ std::vector<BadInput> bad_inputs() {
   };
 }
 
+// A refused command: exit status 2 and one line carrying `message`.
+void expect_refused(const test::CommandResult& r, const std::string& message, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what << ": " << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << what << ": " << r.output;
+  EXPECT_EQ(r.output.find("\n", r.output.find("error")), r.output.size() - 1) << what << ", one line: " << r.output;
+}
+
 TEST(Cli, EveryBadInputExitsTwoWithItsMessageAndWritesNothing) {
   for (const auto& bad : bad_inputs()) {
     test::TempDir dir;
@@ -66,9 +73,7 @@ TEST(Cli, EveryBadInputExitsTwoWithItsMessageAndWritesNothing) {
       if (std::string(command) == "run" && bad.extra_args.find("--out") == std::string::npos) args += " --out " + out;
       const auto r = test::run_brittle(args);
       if (std::string(command) == "check" && bad.extra_args.find("--out") != std::string::npos) continue;  // run-only
-      EXPECT_EQ(r.status, 2) << bad.what << " (" << command << "): " << r.output;
-      EXPECT_NE(r.output.find(bad.message), std::string::npos) << bad.what << " (" << command << "): " << r.output;
-      EXPECT_EQ(r.output.find("\n", r.output.find("error")), r.output.size() - 1) << "one line: " << r.output;
+      expect_refused(r, bad.message, std::string(bad.what) + " (" + command + ")");
       EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"}) << bad.what;
     }
   }
@@ -97,20 +102,21 @@ TEST(Cli, ReadmeErrorTableNamesTestedCases) {
 }
 
 TEST(Cli, MissingSceneFile) {
-  const auto r = test::run_brittle("check /nonexistent/scene.json");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("cannot read"), std::string::npos) << r.output;
+  test::TempDir dir;
+  const std::string missing = dir.file("nothing.json");
+  expect_refused(test::run_brittle("check " + missing), "scene: cannot read '" + missing + "'", "check");
+  expect_refused(test::run_brittle("run " + missing + " --out " + dir.file("out")), "scene: cannot read '" + missing + "'", "run");
+  EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{});
 }
 
 TEST(Cli, ExistingOutputsNeedForce) {
   test::TempDir dir;
   const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "twice"));
   ASSERT_EQ(test::run_brittle("run " + scene + " --quiet --out " + dir.file("out")).status, 0);
-  const auto before = test::list_files(dir.path());
-  const auto r = test::run_brittle("run " + scene + " --quiet --out " + dir.file("out"));
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
-  EXPECT_EQ(test::list_files(dir.path()), before);
+  const auto before = test::directory_contents(dir.path());
+  expect_refused(test::run_brittle("run " + scene + " --quiet --out " + dir.file("out")),
+                 "--out: '" + dir.file("out") + "/twice.h5' exists; pass --force to overwrite it", "second run");
+  EXPECT_EQ(test::directory_contents(dir.path()), before);  // same files, same bytes
   EXPECT_EQ(test::run_brittle("run " + scene + " --quiet --force --out " + dir.file("out")).status, 0);
 }
 
@@ -173,22 +179,25 @@ TEST(Cli, AFullOutputDirectoryExitsTwoAndLeavesNothing) {
   const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "full"));
   const auto r = shell("sh -c 'ulimit -f 8; exec " + std::string(BRITTLE_BIN) + " run " + scene + " --quiet --out " +
                        dir.file("out") + " --set outputs.snapshots=[2.5e-7]'");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--out: cannot write the outputs"), std::string::npos) << r.output;
-  EXPECT_EQ(test::list_files(dir.file("out")), std::vector<std::string>{});
+  expect_refused(r, "--out: cannot write the outputs in '" + dir.file("out") + "' (is it full?)", "ulimit -f 8");
+  EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"});
 }
 
 TEST(Cli, TooLittleFreeSpaceIsRefusedBeforeRunning) {
+  // BRITTLE_TEST_FREE_BYTES stands in for the file system's free space (the engine's test hook
+  // in io/atomic_file.cpp), so this runs on any machine: 64 KiB free. The need is the runner's
+  // estimate (run/runner_impl.hpp, output_bytes_estimate) for 41 x 16 = 656 nodes in double with
+  // one snapshot of damage and displacement: 656 x 3 x 8 (snapshot) + 656 x 32 (grid, double and
+  // native) + 1 MiB of margin = 1085312 bytes = 1059 KiB (rounded down, as the message rounds).
   test::TempDir dir;
-  const std::string mount = dir.file("tiny");
-  std::filesystem::create_directories(mount);
-  if (shell("mount -t tmpfs -o size=64k tmpfs " + mount).status != 0)
-    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root in a mount namespace that allows it)";
-  const auto scene = test::write_json(dir, "scene.json", test::small_scene(101, 40, "big"));
-  const auto r = test::run_brittle("run " + scene + " --quiet --out " + mount + " --set outputs.snapshots=[2.5e-7]");
-  shell("umount " + mount);
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("KiB free"), std::string::npos) << r.output;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "big"));
+  const std::string run = " run " + scene + " --quiet --out " + dir.file("out") + " --set outputs.snapshots=[2.5e-7]";
+  expect_refused(shell("BRITTLE_TEST_FREE_BYTES=65536 " + std::string(BRITTLE_BIN) + run),
+                 "--out: output directory '" + dir.file("out") + "' has 64 KiB free; this run's outputs need about 1059 KiB",
+                 "64 KiB free");
+  EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"});
+  // With the file system's own answer the same run goes ahead: the hook, not the scene, refused it.
+  EXPECT_EQ(shell(std::string(BRITTLE_BIN) + run).status, 0);
 }
 
 }  // namespace

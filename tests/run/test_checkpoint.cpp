@@ -139,10 +139,12 @@ TEST(CheckpointSignals, TruncatedCheckpointsAreRefusedWithAClearMessage) {
   ASSERT_EQ(status, 130) << log;
   for (const char* name : {"/cp.checkpoint.h5", "/cp.checkpoint.previous.h5"})
     fs::resize_file(out + name, fs::file_size(out + name) / 3);
+  const auto before = test::directory_contents(dir.path());
   const auto r = test::run_brittle("run --resume " + out + "/cp --quiet");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("no usable checkpoint"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out + "/cp.h5"));
+  EXPECT_NE(r.output.find("--resume: no usable checkpoint for " + out + "/cp"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
+  EXPECT_EQ(test::directory_contents(dir.path()), before);  // nothing created, the bad checkpoints left as they were
 }
 
 TEST(CheckpointSignals, ResumeRefusesASceneFileOrOverrides) {
