@@ -28,7 +28,13 @@ TEST(Stencil, MembershipIsDecidedOnTheLattice) {
   const auto s = search_order_stencil(6.0);
   EXPECT_GE(stencil_index(s, 6, 0), 0);
   EXPECT_EQ(stencil_index(s, 6, 1), -1);
-  EXPECT_EQ(s.size(), 112u);  // counted independently in Python
+  // Lattice points of the closed disc of radius 6 other than the origin, counted here with
+  // integers only (the stencil decides membership its own way): 112.
+  size_t in_disc = 0;
+  for (int dj = -6; dj <= 6; ++dj)
+    for (int di = -6; di <= 6; ++di) in_disc += (di != 0 || dj != 0) && di * di + dj * dj <= 36;
+  EXPECT_EQ(in_disc, 112u);
+  EXPECT_EQ(s.size(), in_disc);
   EXPECT_EQ(search_order_stencil(1.0).size(), 4u);  // nearest neighbours only
 }
 

@@ -12,12 +12,22 @@ using namespace brittle;
 
 TEST(Derived, StableTimeStepIsSillingAskari) {
   // dt_crit = sqrt(2 rho / sum_p V c / |xi_p|) with V = dx^2, |xi_p| = |offset| dx:
-  // = sqrt(2 rho / (c dx sum_p 1/|offset_p|)). For m = 4.01 the 48 offsets give
-  // sum 1/|offset| = 20.90230569748789 (summed independently in Python).
+  // = sqrt(2 rho / (c dx sum_p 1/|offset_p|)). For m = 4.01 the sum runs over the 48 integer
+  // offsets with di^2 + dj^2 <= 4.01^2, found here by brute force: 20.90230569748789.
+  double inverse_lengths = 0;
+  int offsets = 0;
+  for (int dj = -4; dj <= 4; ++dj)
+    for (int di = -4; di <= 4; ++di)
+      if ((di != 0 || dj != 0) && di * di + dj * dj <= 4.01 * 4.01) {
+        inverse_lengths += 1 / std::sqrt(double(di * di + dj * dj));
+        ++offsets;
+      }
+  ASSERT_EQ(offsets, 48);
+  EXPECT_NEAR(inverse_lengths, 20.90230569748789, 1e-13);
   const auto s = test::load(test::small_scene(404, 162)).scene;
   const double dx = 0.1 / 404, delta = 4.01 * dx;
   const double c = 9 * 65e9 / (M_PI * delta * delta * delta);
-  const double expected = std::sqrt(2 * 2235.0 / (c * dx * 20.90230569748789));
+  const double expected = std::sqrt(2 * 2235.0 / (c * dx * inverse_lengths));
   EXPECT_NEAR(stable_time_step(s) / expected, 1.0, 1e-14);
   // The paper's 25 ns is stable on every grid it uses, the finest (803 x 322) included.
   EXPECT_LT(25e-9, stable_time_step(test::load(test::small_scene(803, 322)).scene));

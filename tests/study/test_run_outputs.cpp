@@ -33,6 +33,7 @@ TEST(RunOutputs, EnergyDensityFieldSumsToTheElasticEnergy) {
   const RunOutputs run = tiny_run(dir);
   const auto& e = run.summary().at("energies");
   const double area = run.grid().dx * run.grid().dx;  // node volume per unit thickness
+  int compared = 0;
   for (size_t k = 0; k < e.at("times").size(); ++k) {
     const double t = e.at("times")[k].get<double>();
     if (!run.snapshot_index(t)) continue;  // t = 0 has no snapshot
@@ -45,7 +46,10 @@ TEST(RunOutputs, EnergyDensityFieldSumsToTheElasticEnergy) {
     ASSERT_GT(elastic, 0.0);  // the load has been on for 10 or 20 steps
     // Same terms, summed in a different order and width: equal to round-off (1e-12 relative).
     EXPECT_NEAR(sum, elastic, 1e-12 * elastic) << "t = " << t;
+    ++compared;
   }
+  // Energies at 0, 0.25 and 0.5 us; snapshots at the last two: both of those must be compared.
+  EXPECT_EQ(compared, 2);
 }
 
 TEST(RunOutputs, SnapshotsByTime) {
