@@ -1,6 +1,7 @@
 # brittle: the two commands of the README, and the pieces they are made of.
 #   make reproduce   set up, build, run every study, write reports/ (up-to-date runs are skipped)
 #   make test        set up, build, run the whole test suite
+#   make test-portable  the golden hashes and kernel comparisons in a build without -march=native (one-node packs)
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
 #   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
@@ -20,7 +21,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test reproduce audit quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable reproduce audit quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -37,6 +38,15 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The same bits on every instruction set, as a test: a build without -march=native (one-node
+# packs) must give the golden hashes (reference/golden_hashes.json) that the native build gives.
+PORTABLE_BUILD ?= build-portable
+PORTABLE_TESTS ?= GoldenHash*:FastKernel*:Packs.*:LaneSums.*:BuildFlags.*
+test-portable: deps
+	cmake -S . -B $(PORTABLE_BUILD) -DCMAKE_BUILD_TYPE=Release -DBRITTLE_NATIVE=OFF
+	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
+	$(PORTABLE_BUILD)/tests/brittle_tests --gtest_filter='$(PORTABLE_TESTS)'
 
 # One target per study; each writes REPORTS/STUDY.md and REPORTS/STUDY/ and refreshes REPORTS/README.md.
 $(STUDIES): build
