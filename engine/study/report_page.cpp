@@ -273,8 +273,23 @@ std::string report_markdown(const StudyReport& r) {
   if (!s.description.empty()) md << s.description << "\n\n";
   md << "Study file `studies/" << fs::path(s.file).filename().string() << "`; regenerate with `make " << s.name
      << "`. Back to the [index](README.md).\n\n";
-  md << "## Runs\n\n";
-  runs_section(md, s);
+  // Answer first: the verdicts and the key figure (the study's first), then what they rest on;
+  // the runs and their provenance last.
+  md << "## Verdicts\n\n";
+  if (r.claims.empty()) md << "No claims to judge.\n\n";
+  else {
+    md << "| claim | the paper says | verdict | numbers |\n|---|---|---|---|\n";
+    for (const auto& c : r.claims)
+      md << "| " << c.claim->id << " | " << cell(c.claim->statement) << " | **" << outcome_name(c.verdict.outcome) << "** | "
+         << cell(c.verdict.numbers) << " |\n";
+    md << "\n";
+  }
+  const std::string dir = s.name + "/";
+  auto image = [&](const RenderedFigure& f) {
+    md << "![" << f.name << "](" << dir << f.image << ")\n\n";
+    if (!f.caption.empty()) md << "*" << f.caption << "*\n\n";
+  };
+  if (!r.figures.empty()) image(r.figures.front());
 
   md << "## What the paper reports\n\n";
   if (s.paper.contains("source")) md << "Source: " << s.paper.at("source").get<std::string>() << ".\n\n";
@@ -282,35 +297,29 @@ std::string report_markdown(const StudyReport& r) {
   for (const auto& c : r.claims) {
     md << "- **" << c.claim->id << "**: " << c.claim->statement;
     if (!c.claim->source.empty()) md << " (" << c.claim->source << ")";
+    if (!c.claim->interpretation.empty()) md << ". Tested as: " << c.claim->interpretation;
     md << "\n";
   }
   md << "\n## Our figures\n\n";
-  for (const auto& f : r.figures) {
-    const std::string dir = s.name + "/";
-    md << "![" << f.name << "](" << dir << f.image << ")\n\n";
-    if (!f.caption.empty()) md << "*" << f.caption << "*\n\n";
+  for (size_t k = 0; k < r.figures.size(); ++k) {
+    const auto& f = r.figures[k];
+    if (k == 0) md << "**" << f.name << "** (shown with the verdicts above).\n\n";
+    else image(f);
     md << "Data:";
-    for (size_t k = 0; k < f.data.size(); ++k)
-      md << (k ? "," : "") << " [" << fs::path(f.data[k]).filename().string() << "](" << dir << f.data[k] << ")";
+    for (size_t d = 0; d < f.data.size(); ++d)
+      md << (d ? "," : "") << " [" << fs::path(f.data[d]).filename().string() << "](" << dir << f.data[d] << ")";
     md << (f.data.empty() ? " none" : "") << "; gnuplot script [" << f.name << ".gp](" << dir << f.name << ".gp).\n\n";
   }
   md << "## Our numbers\n\n";
   if (s.tables.empty()) md << "No tables.\n\n";
   tables_section(md, s, *r.runs);
 
-  md << "## Verdicts\n\n";
-  if (r.claims.empty()) md << "No claims to judge.\n\n";
-  else {
-    md << "| claim | verdict | numbers | how the claim is tested |\n|---|---|---|---|\n";
-    for (const auto& c : r.claims)
-      md << "| " << c.claim->id << " | **" << outcome_name(c.verdict.outcome) << "** | " << cell(c.verdict.numbers) << " | "
-         << cell(c.claim->interpretation) << " |\n";
-    md << "\n";
-  }
   if (!s.discussion.empty()) {
     md << "## Discussion\n\n";
     for (const auto& paragraph : s.discussion) md << paragraph << "\n\n";
   }
+  md << "## Runs\n\n";
+  runs_section(md, s);
   provenance_section(md, s, *r.runs);
   return md.str();
 }

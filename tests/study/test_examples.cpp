@@ -34,8 +34,16 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path reports(dir.file("reports"));
   const std::string page = read(reports / (name + ".md"));
-  for (const char* section : {"## What the paper reports", "## Our figures", "## Our numbers", "## Verdicts", "## Provenance"})
-    EXPECT_NE(page.find(section), std::string::npos) << section << " missing from " << name << ".md";
+  // Answer first (the developers' guide): the verdicts lead, the runs and provenance close the page.
+  std::size_t previous = 0;
+  for (const char* section : {"## Verdicts", "## What the paper reports", "## Our figures", "## Our numbers", "## Runs",
+                              "## Provenance"}) {
+    const std::size_t at = page.find(section);
+    EXPECT_NE(at, std::string::npos) << section << " missing from " << name << ".md";
+    if (at == std::string::npos) continue;
+    EXPECT_GT(at, previous) << section << " out of order in " << name << ".md";
+    previous = at;
+  }
   EXPECT_NE(page.find("`grid.nx=" + nx + "` `grid.ny=" + ny + "`"), std::string::npos)
       << "the page must say the grid was overridden";
 
