@@ -75,10 +75,15 @@ void write_h5(const std::string& path, const nlohmann::json& summary, const Engi
     file.attribute("/", key, summary[key].template get<std::string>());
   file.attribute("/", "threads", std::int64_t(summary["threads"].template get<int>()));
   const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)};
-  file.write("/grid/x", as_double(engine.grid().x), plane);
-  file.write("/grid/y", as_double(engine.grid().y), plane);
+  const std::vector<double> x = as_double(engine.grid().x), y = as_double(engine.grid().y);
+  file.write("/grid/x", x, plane);
+  file.write("/grid/y", y, plane);
   file.write("/grid/x_native", engine.grid().x, plane);
   file.write("/grid/y_native", engine.grid().y, plane);
+  const std::vector<hsize_t> xyz{hsize_t(g.ny), hsize_t(g.nx), 3};
+  std::vector<double> points;
+  for (size_t n = 0; n < x.size(); ++n) points.insert(points.end(), {x[n], y[n], 0.0});
+  file.write(xdmf_geometry_dataset(), points, xyz);
   constexpr bool wide = sizeof(S) > sizeof(double);  // viewers cannot read long double or binary128
   for (size_t k = 0; k < rec.snapshots.size(); ++k) {
     const auto& snap = rec.snapshots[k];
@@ -87,10 +92,17 @@ void write_h5(const std::string& path, const nlohmann::json& summary, const Engi
     file.write<double>(group + "/time", {snap.time}, {1});
     XdmfSnapshot view{snap.time, {}};
     for (const auto& f : snap.fields) {
-      file.write(group + "/" + f.name, f.data, f.dims);
-      if constexpr (wide) file.write(group + "/" + f.name + "_f64", as_double(f.data), f.dims);
-      view.fields.push_back({f.name, group + "/" + f.name + (wide ? "_f64" : ""), f.dims.size() == 3 ? 2 : 1,
-                             int(std::min(sizeof(S), sizeof(double)))});
+      const std::string dataset = group + "/" + f.name;
+      file.write(dataset, f.data, f.dims);
+      if constexpr (wide) file.write(dataset + "_f64", as_double(f.data), f.dims);
+      const int precision = int(std::min(sizeof(S), sizeof(double)));
+      if (f.dims.size() == 3) {  // a vector: viewers get an (x, y, 0) copy in a type they read
+        if constexpr (wide) file.write(dataset + "_xyz", with_zero_z(as_double(f.data)), xyz);
+        else file.write(dataset + "_xyz", with_zero_z(f.data), xyz);
+        view.fields.push_back({f.name, dataset + "_xyz", 3, precision});
+      } else {
+        view.fields.push_back({f.name, dataset + (wide ? "_f64" : ""), 1, precision});
+      }
     }
     xdmf.push_back(view);
   }

@@ -14,6 +14,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -84,13 +85,15 @@ Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const Chec
 }
 
 // About how many bytes NAME.h5 will take: the grid, every snapshot field in the run's type
-// (plus double copies for wider types), and the series.
+// (plus double copies for wider types, and the viewers' 3-component copy of each vector), and the series.
 template <class S> std::uint64_t output_bytes_estimate(const Scene& scene, const Derived& d) {
-  std::uint64_t per_node = 0;
-  for (Field f : scene.outputs.fields) per_node += (f == Field::Displacement || f == Field::Velocity) ? 2 : 1;
+  const std::uint64_t viewer = std::min(sizeof(S), sizeof(double));
   const std::uint64_t value = sizeof(S) > sizeof(double) ? sizeof(S) + sizeof(double) : sizeof(S);
-  const std::uint64_t snapshots = scene.outputs.snapshots.size() * per_node * value * std::uint64_t(d.nodes);
-  const std::uint64_t grid = std::uint64_t(d.nodes) * (2 * sizeof(double) + 2 * sizeof(S));
+  std::uint64_t per_node = 0;
+  for (Field f : scene.outputs.fields)
+    per_node += (f == Field::Displacement || f == Field::Velocity) ? 2 * value + 3 * viewer : value;
+  const std::uint64_t snapshots = scene.outputs.snapshots.size() * per_node * std::uint64_t(d.nodes);
+  const std::uint64_t grid = std::uint64_t(d.nodes) * (5 * sizeof(double) + 2 * sizeof(S));
   return snapshots + grid + (1u << 20);
 }
 
