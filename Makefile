@@ -5,6 +5,7 @@
 #   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
+#   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
 # threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).
 #   make bench       benchmarks of the bond loop and whole runs -> reports/performance.md
@@ -20,7 +21,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test reproduce audit quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-clients reproduce audit quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -60,7 +61,7 @@ report-html:
 	@scripts/install-deps.sh html
 	@test -f $(REPORTS)/README.md || { echo "no $(REPORTS)/README.md: run make reproduce (or REPORTS=reports-quick make quick) first" >&2; exit 2; }
 	rm -rf $(REPORTS)-html && mkdir -p $(REPORTS)-html
-	for dir in $(REPORTS)/*/; do cp -r $$dir $(REPORTS)-html/; done
+	for item in $(REPORTS)/*; do case $$item in *.md) ;; *) cp -r $$item $(REPORTS)-html/ ;; esac; done  # figures, data
 	for page in $(REPORTS)/*.md; do \
 	  name=$$(basename $$page .md); out=$$([ $$name = README ] && echo index || echo $$name); \
 	  pandoc --standalone --lua-filter scripts/md-links-to-html.lua --metadata pagetitle="brittle: $$name" \
@@ -68,6 +69,12 @@ report-html:
 	done
 	cp scripts/report-style.css $(REPORTS)-html/style.css
 	@echo "open $(REPORTS)-html/index.html"
+
+# Opens coarse runs of every scalar in ParaView's XDMF and XDMF3 readers and in h5py, renders a
+# damage map to clients/, and checks make report-html's site in headless Chromium (issue 24).
+test-clients: build
+	@scripts/install-deps.sh core clients html
+	scripts/test-clients/run.sh $(BRITTLE) clients
 
 # Benchmarks: never part of `make test`. Results in bench/results/, the report from them.
 bench: build

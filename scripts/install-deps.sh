@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages brittle needs (when run as root), or prints the exact
-# apt-get line and stops. Usage: scripts/install-deps.sh [core|bench|peer|fuzz|html]...
+# apt-get line and stops. Usage: scripts/install-deps.sh [core|bench|peer|fuzz|html|clients]...
 set -euo pipefail
 core="g++ cmake make git pkg-config libeigen3-dev libhdf5-dev nlohmann-json3-dev libgtest-dev \
 libboost-dev libcli11-dev libssl-dev libpng-dev gnuplot-nox"
@@ -9,6 +9,7 @@ declare -A extra=(
   [peer]="lammps time openmpi-bin python3-numpy"  # numpy: the deck's pre-crack generator
   [fuzz]="clang libclang-rt-14-dev"
   [html]="pandoc"
+  [clients]="paraview python3-paraview xvfb xauth python3-h5py python3-numpy chromium"  # make test-clients
 )
 wanted="$core"
 for group in "$@"; do
