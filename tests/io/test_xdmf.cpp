@@ -107,7 +107,9 @@ TEST(Xdmf, FollowsTheRulesTheParaViewReadersNeed) {
         EXPECT_EQ(d[1].str(), "Float");
         const int precision = std::stoi(d[2].str());
         EXPECT_EQ(readable_precision(run.dir.file("view.h5"), dataset), precision);
-        if (dataset != kGeometry) EXPECT_EQ(precision, expected_precision);
+        if (dataset != kGeometry) {
+          EXPECT_EQ(precision, expected_precision);
+        }
       }
       EXPECT_EQ(items, 5) << body;  // geometry + 4 fields
     }
