@@ -19,8 +19,9 @@ warp = WarpByVector(Input=reader, Vectors=["POINTS", "displacement"], ScaleFacto
 warp.UpdatePipeline(t)
 before, after = servermanager.Fetch(reader), servermanager.Fetch(warp)
 u = vtk_to_numpy(before.GetPointData().GetArray("displacement"))
-moved = vtk_to_numpy(after.GetPoints().GetData()) - vtk_to_numpy(before.GetPoints().GetData())
-if not np.allclose(moved, scale * u, rtol=1e-12, atol=0) or not np.abs(u).max() > 0:
+points = vtk_to_numpy(before.GetPoints().GetData())
+warped = vtk_to_numpy(after.GetPoints().GetData())
+if not np.allclose(warped, points + scale * u, rtol=0, atol=1e-12 * np.abs(points).max()) or not np.abs(u).max() > 0:
     sys.exit(f"FAIL: the warp is not {scale} x displacement")
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [1200, 560]

@@ -22,7 +22,8 @@ step "coarse runs"
 runs=()
 for scalar in float double "long double" float128; do
   dir="$out/runs/${scalar// /_}"
-  "$brittle" run "$repo/studies/scenes/fig4a.json" --out "$dir" --quiet \
+  # One thread each: small runs, and on a loaded machine OpenMP waits cost more than they save.
+  "$brittle" run "$repo/studies/scenes/fig4a.json" --out "$dir" --quiet --threads 1 \
     --set grid.nx=203 --set grid.ny=82 --set time.end=2e-5 --set 'outputs.snapshots=[1e-5,2e-5]' \
     --set 'outputs.fields=["damage","displacement","velocity","energy_density"]' --set "numerics.scalar=$scalar"
   runs+=("$dir/fig4a.xmf")
