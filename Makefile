@@ -77,7 +77,7 @@ bench: build
 	python3 bench/run_bench.py --build $(BUILD)
 	python3 bench/report.py
 
-# The LAMMPS deck is not part of this repository: PEER_DIR (default ../shared/peers/lammps).
+# The LAMMPS deck is bench/lammps/ (Debian's lammps package runs it); checked against brittle first.
 bench-peer: build
 	@scripts/install-deps.sh core peer
 	python3 bench/peer.py --build $(BUILD)

@@ -293,7 +293,10 @@ plot '{csv_path}' every ::1 using 3:5 with linespoints lw 2 pt 7 title '1 thread
 def peer_lines(peer):
     if not peer:
         return ["Not measured yet: run `make bench-peer`."]
-    lines = [f"Case: {peer['case']}; deck `{peer['peer_dir']}`; medians of {peer['reps']} back-to-back repetitions "
+    check = peer.get("check")
+    checked = (f" (checked: {check['entries']:,} family entries in both, crack tips at 46 us within "
+               f"{check['max_tip_distance_m'] * 1e3:.2f} mm of brittle's)" if check else "")
+    lines = [f"Case: {peer['case']}; deck `{peer.get('deck', peer.get('peer_dir'))}`{checked}; medians of {peer['reps']} back-to-back repetitions "
              "(LAMMPS, brittle, brittle-lean at 1 core, then at 2). brittle = `fig4a.json` as written (energy "
              "series every 1 us, mirror probe and crack every 0.5 us, one snapshot); brittle-lean = the same without "
              "the energy series (the deck prints kinetic energy and damage every 230 steps).", "",
