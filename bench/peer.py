@@ -80,6 +80,7 @@ def brittle_entries(brittle):
 def check_against_brittle(lammps, brittle_run, expected_entries):
     """The deck is the same problem as brittle's, or its times mean nothing: raise if not."""
     sys.path.insert(0, DECK)
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
     import crack_tips
     if lammps["entries"] != expected_entries:
         raise SystemExit(f"LAMMPS has {lammps['entries']} family entries, brittle {expected_entries}")
