@@ -4,6 +4,7 @@
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
 #   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
+#   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
 # threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).
@@ -20,7 +21,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test reproduce audit quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test reproduce audit sensitivity quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -47,6 +48,10 @@ reproduce: $(STUDIES)
 # The precision audit (issue 4): 52 runs, float128 among them, so it is its own target.
 audit: build
 	$(BRITTLE) study studies/audit.json $(STUDY_FLAGS)
+
+# Controlled perturbations of the exactly symmetric computation (issue 20): 26 runs on 404 x 162.
+sensitivity: build
+	$(BRITTLE) study studies/sensitivity.json $(STUDY_FLAGS)
 
 # The same studies on the coarse grid, into their own directories (the committed reports/ stay as they are).
 $(addprefix quick-,$(STUDIES)): build

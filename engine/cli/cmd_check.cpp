@@ -46,6 +46,10 @@ void register_check(CLI::App& app) {
     std::printf("  arithmetic      %s, %s order, %s accumulator, %s kernel, fracture %s\n",
                 scalar_name(s.numerics.scalar), order_name(s.numerics.order), accumulator_name(s.numerics.accumulator),
                 kernel_name(s.numerics.kernel), fracture_model_name(s.fracture.model));
+    if (!kernel_reason(s).empty()) std::printf("  kernel          %s: %s\n", kernel_name(s.numerics.kernel), kernel_reason(s).c_str());
+    if (s.perturbation.kind != PerturbationKind::None)
+      std::printf("  perturbation    %s, epsilon = %g, upper half only (mirror-asymmetric)\n",
+                  perturbation_kind_name(s.perturbation.kind), s.perturbation.epsilon);
     std::printf("  memory          about %.1f MiB\n", double(d.memory_bytes) / (1024.0 * 1024.0));
   });
 }

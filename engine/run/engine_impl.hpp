@@ -1,6 +1,7 @@
 #pragma once
 // Definitions of Engine<S, Acc>; included only by run/instantiate.cpp.
 #include "core/errors.hpp"
+#include "discretization/perturbation.hpp"
 #include "kernel/reference_kernel.hpp"
 #include "model/material.hpp"
 #include "run/engine.hpp"
@@ -28,15 +29,18 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
 template <class S, class Acc>
 Engine<S, Acc>::Engine(const Scene& scene)
     : scene_(scene), grid_(make_grid<S>(scene)), law_(law_constants<S>(scene, grid_.dx)) {
+  perturb_coordinates(scene_, grid_);  // before the kernel takes its bond vectors from the grid
   kernel_ = make_kernel<S, Acc>(scene_, grid_, law_);
   const std::int64_t n_nodes = grid_.shape.nodes();
   state_.resize(n_nodes);
+  perturb_velocity(scene_, grid_.shape, state_.vx, state_.vy);
   body_force_y_.assign(n_nodes, S(0));
   const S traction_force = S(scene.loading.traction) / grid_.dx;  // b = sigma / dx on one row
   for (int i = 0; i < grid_.shape.nx; ++i) {
     body_force_y_[grid_.shape.index(i, grid_.shape.ny - 1)] = traction_force;
     body_force_y_[grid_.shape.index(i, 0)] = -traction_force;
   }
+  perturb_traction(scene_, grid_.shape, body_force_y_);
   dt_ = S(scene.numerics.time_step);
   half_dt_ = dt_ / S(2);
   evaluate_accelerations();  // a(0) = F(u = 0) / rho = b / rho

@@ -6,6 +6,10 @@ namespace brittle {
 
 template <class S, class Acc>
 std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law) {
+  // The scene resolves perturbed coordinates to the reference kernel (scene.cpp); the fast one
+  // would silently use the unperturbed uniform spacing.
+  if (scene.numerics.kernel == KernelKind::Fast && scene.perturbation.kind == PerturbationKind::Coordinates)
+    throw std::logic_error("the fast kernel cannot run perturbed coordinates");
   if (scene.numerics.kernel == KernelKind::Fast) return std::make_unique<FastKernel<S, Acc>>(scene, grid, law);
   return std::make_unique<ReferenceKernel<S, Acc>>(make_family<S>(scene, grid), law);
 }

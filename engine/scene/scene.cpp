@@ -206,6 +206,10 @@ void cross_validate(Scene& s, const json& doc) {
   std::sort(s.outputs.snapshots.begin(), s.outputs.snapshots.end());
   s.outputs.snapshots.erase(std::unique(s.outputs.snapshots.begin(), s.outputs.snapshots.end()),
                             s.outputs.snapshots.end());
+  // The fast kernel keeps |xi| per row and slot and x per column of a uniform grid, which
+  // per-node coordinate changes break; the reference kernel stores every bond's xi. The two
+  // give the same bits wherever both run, so the choice changes the speed, not the result.
+  if (s.perturbation.kind == PerturbationKind::Coordinates) s.numerics.kernel = KernelKind::Reference;
   if (s.outputs.mirror_pair.enabled) {
     check_on_plate("outputs.mirror_pair.a", s.outputs.mirror_pair.a, s);
     check_on_plate("outputs.mirror_pair.b", s.outputs.mirror_pair.b, s);
@@ -277,6 +281,7 @@ LoadedScene load_scene_json(const json& document, const Overrides& overrides) {
   }
   cross_validate(out.scene, doc);
   set_path(out.resolved, "time.end", out.scene.time.end);
+  set_path(out.resolved, "numerics.kernel", kernel_name(out.scene.numerics.kernel));
   out.resolved["outputs"]["snapshots"] = out.scene.outputs.snapshots;
   return out;
 }
@@ -318,6 +323,22 @@ const char* fracture_model_name(FractureModel m) {
   return m == FractureModel::None ? "none" : m == FractureModel::Constant ? "constant" : "damage_dependent";
 }
 const char* kernel_name(KernelKind k) { return k == KernelKind::Reference ? "reference" : "fast"; }
+const char* perturbation_kind_name(PerturbationKind k) {
+  switch (k) {
+    case PerturbationKind::None: return "none";
+    case PerturbationKind::Coordinates: return "coordinates";
+    case PerturbationKind::Traction: return "traction";
+    case PerturbationKind::Velocity: return "velocity";
+  }
+  return "?";
+}
+
+std::string kernel_reason(const Scene& s) {
+  if (s.perturbation.kind == PerturbationKind::Coordinates)
+    return "perturbation.kind = coordinates moves nodes off the uniform grid the fast kernel assumes";
+  return "";
+}
+
 const char* field_name(Field f) {
   switch (f) {
     case Field::Damage: return "damage";

@@ -17,6 +17,7 @@ enum class FamilyOrder { Search, Mirrored };
 enum class FractureModel { None, Constant, DamageDependent };
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
+enum class PerturbationKind { None, Coordinates, Traction, Velocity };
 
 struct Point {
   double x = 0;
@@ -64,6 +65,12 @@ struct Scene {
     double time_step = 0;                   // s
     bool allow_unstable_time_step = false;  // explicit override of the stability check
   } numerics;
+
+  // A mirror-asymmetric perturbation of relative size epsilon (discretization/perturbation.hpp).
+  struct Perturbation {
+    PerturbationKind kind = PerturbationKind::None;
+    double epsilon = 0;
+  } perturbation;
 
   struct Time {
     double end = 0;  // s; the scene's time.end, or the last time an output needs
@@ -113,5 +120,9 @@ const char* order_name(FamilyOrder o);
 const char* fracture_model_name(FractureModel m);
 const char* kernel_name(KernelKind k);
 const char* field_name(Field f);
+const char* perturbation_kind_name(PerturbationKind k);
+// Why the scene runs on its kernel, if not by its own choice ("" otherwise): perturbed
+// coordinates need the reference kernel, which cross-validation has chosen.
+std::string kernel_reason(const Scene& s);
 
 }  // namespace brittle

@@ -183,6 +183,22 @@ std::vector<KeySpec> build_schema() {
                       "accept a time step above the Silling-Askari stability bound",
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
 
+  // Controlled perturbations (issue 20), discretization/perturbation.hpp.
+  t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity"},
+                     "mirror-asymmetric perturbation of the upper half: none; coordinates (x, y += epsilon dx p; "
+                     "runs on the reference kernel); traction (top row b_y *= 1 + epsilon p); velocity (v(0) = epsilon "
+                     "sigma / sqrt(rho E) p); p: a fixed hash of the node index, max |p| = 1",
+                     [](Scene& s, const std::string& v) {
+                       s.perturbation.kind = v == "coordinates" ? PerturbationKind::Coordinates
+                                             : v == "traction"  ? PerturbationKind::Traction
+                                             : v == "velocity"  ? PerturbationKind::Velocity
+                                                                : PerturbationKind::None;
+                     }));
+  t.push_back(number("perturbation.epsilon", 1e-12, 1e-16, true, 1e-2, true,
+                     "relative size of the perturbation: largest change over its scale (dx, sigma / dx or "
+                     "sigma / sqrt(rho E)); unused with kind none",
+                     [](Scene& s, double v) { s.perturbation.epsilon = v; }));
+
   t.push_back(number("time.end", nullptr, 0, false, kInf, false,
                      "end time, s; if absent, the last snapshot time",
                      [](Scene& s, double v) { s.time.end = v; }));

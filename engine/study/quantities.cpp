@@ -77,6 +77,20 @@ std::vector<QuantityInfo> build() {
       {"mirror_damage_first_difference", "damage first asymmetric", "µs", 1e6, T::None, false,
        "first mirror-pair sample at which D(i, j) != D(i, ny-1-j) for some node, exactly; never = mirrored at every sample",
        "never"},
+      {"perturbation_epsilon", "epsilon", "", 1, T::None, false,
+       "the run's perturbation.epsilon; n/a without a perturbation (kind none)"},
+      {"whole_field_per_epsilon", "whole field / epsilon", "", 1, T::Required, false,
+       "whole-field mirror divergence over perturbation.epsilon: the same at every epsilon while the response is linear"},
+      {"growth_before_crack", "growth before crack", "1/µs", 1e-6, T::None, false,
+       "rate r of w(t) ~ exp(r t), w the whole-field divergence, least squares on ln w over the samples before crack "
+       "start (samples with w = 0 left out; n/a with fewer than 3)"},
+      {"growth_straight", "growth, straight crack", "1/µs", 1e-6, T::None, false,
+       "the same fit from crack start to the first lasting branch point"},
+      {"growth_after_branching", "growth after branching", "1/µs", 1e-6, T::None, false,
+       "the same fit from the first lasting branch point to the end"},
+      {"growth_before_crack_r2", "R² before crack", "", 1, T::None, false, "coefficient of determination of that fit"},
+      {"growth_straight_r2", "R² straight", "", 1, T::None, false, "coefficient of determination of that fit"},
+      {"growth_after_branching_r2", "R² after branching", "", 1, T::None, false, "coefficient of determination of that fit"},
   };
 }
 
@@ -249,7 +263,56 @@ Value mirror_series_statistic(const RunOutputs& run, const std::string& name) {
   return worst;
 }
 
+Value perturbation_epsilon(const RunOutputs& run) {
+  const auto& p = run.summary().at("scene").value("perturbation", json::object());
+  if (p.value("kind", "none") == "none") return std::nullopt;
+  return p.at("epsilon").get<double>();
+}
+
+// The window of a growth quantity, from the run's own crack history.
+std::optional<std::pair<double, double>> growth_window(const RunOutputs& run, const std::string& name) {
+  const Value start = crack_start(run);
+  const json* bp = first_branch(run);
+  if (name.rfind("growth_before_crack", 0) == 0) {
+    if (!start) return std::nullopt;
+    return std::make_pair(0.0, *start - 0.5 * run.time_step());  // strictly before
+  }
+  if (!bp) return std::nullopt;
+  const double branch = bp->at("time").get<double>();
+  if (name.rfind("growth_straight", 0) == 0) {
+    if (!start) return std::nullopt;
+    return std::make_pair(*start, branch);
+  }
+  return std::make_pair(branch, run.summary().at("end_time").get<double>());
+}
+
 }  // namespace
+
+std::optional<GrowthFit> fit_growth(const std::vector<double>& times, const std::vector<double>& values) {
+  double n = 0, st = 0, sl = 0;
+  for (size_t k = 0; k < times.size(); ++k)
+    if (values[k] > 0) {
+      n += 1;
+      st += times[k];
+      sl += std::log(values[k]);
+    }
+  if (n < 3) return std::nullopt;
+  const double mt = st / n, ml = sl / n;
+  double stt = 0, stl = 0, sll = 0;
+  for (size_t k = 0; k < times.size(); ++k)
+    if (values[k] > 0) {
+      const double dt = times[k] - mt, dl = std::log(values[k]) - ml;
+      stt += dt * dt;
+      stl += dt * dl;
+      sll += dl * dl;
+    }
+  if (stt == 0) return std::nullopt;
+  GrowthFit fit;
+  fit.rate = stl / stt;
+  fit.r2 = sll > 0 ? stl * stl / (stt * sll) : 1.0;  // ln w constant: a perfect fit of rate 0
+  fit.samples = int(n);
+  return fit;
+}
 
 const std::vector<QuantityInfo>& quantities() {
   static const std::vector<QuantityInfo> table = build();
@@ -292,6 +355,27 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
   if (name == "reference_error") {
     if (!run.reference() || !run.snapshot_index(*time) || !run.reference()->snapshot_index(*time)) return std::nullopt;
     return reference_error(run, *run.reference(), *time);
+  }
+  if (name == "perturbation_epsilon") return perturbation_epsilon(run);
+  if (name == "whole_field_per_epsilon") {
+    const Value w = series_value(run, "mirror_pair", "whole_field", *time), e = perturbation_epsilon(run);
+    if (!w || !e) return std::nullopt;
+    return *w / *e;
+  }
+  if (name.rfind("growth_", 0) == 0) {
+    const auto window = growth_window(run, name);
+    if (!window || !s.contains("mirror_pair") || !s.at("mirror_pair").contains("times")) return std::nullopt;
+    const auto& m = s.at("mirror_pair");
+    std::vector<double> times, values;
+    for (size_t k = 0; k < m.at("times").size(); ++k) {
+      const double t = m.at("times")[k].get<double>();
+      if (t < window->first || t > window->second || !m.at("whole_field")[k].is_number()) continue;
+      times.push_back(t);
+      values.push_back(m.at("whole_field")[k].get<double>());
+    }
+    const auto fit = fit_growth(times, values);
+    if (!fit) return std::nullopt;
+    return name.size() > 3 && name.compare(name.size() - 3, 3, "_r2") == 0 ? fit->r2 : fit->rate;
   }
   if (name == "max_divergence" || name == "max_whole_field" || name == "mirror_samples" || name == "exact_mirror_samples")
     return mirror_series_statistic(run, name);

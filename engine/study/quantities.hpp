@@ -38,6 +38,14 @@ constexpr double kSecondaryCrackAngle = 60.0;
 // point, no sample at that time, ...).
 std::optional<double> measure(const RunOutputs& run, const std::string& quantity, std::optional<double> time);
 
+// Least-squares fit of ln w = a + rate t over the samples with w > 0 (fewer than 3: nullopt):
+// the growth quantities' exponent and its coefficient of determination R^2.
+struct GrowthFit {
+  double rate = 0, r2 = 0;
+  int samples = 0;
+};
+std::optional<GrowthFit> fit_growth(const std::vector<double>& times, const std::vector<double>& values);
+
 // "18.2 mm", "2", "3.1e-15", or "n/a" (without the unit for table cells under a heading that has it).
 std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit = true);
 std::string display_number(double value);

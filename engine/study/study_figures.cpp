@@ -137,6 +137,7 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
     list.push_back(key);
     return int(list.size()) - 1;
   };
+  bool perturbed = false;
   for (const auto& name : fig.runs) {
     const RunOutputs& run = run_of(runs, name);
     const auto x = measure(run, fig.x.quantity, fig.x.time), y = measure(run, fig.y.quantity, fig.y.time);
@@ -146,7 +147,11 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
       continue;
     }
     const auto& sum = run.summary();
-    const int colour = index_of(panel.colours, sum.value("scalar", "?") + ", " + sum.value("accumulator", "?"));
+    // A perturbed run's colour names its perturbation too (perturbation.kind), so ladders of different kinds part.
+    const std::string kind = sum.at("scene").value("perturbation", nlohmann::json::object()).value("kind", "none");
+    perturbed = perturbed || kind != "none";
+    const int colour = index_of(panel.colours, sum.value("scalar", "?") + ", " + sum.value("accumulator", "?") +
+                                                   (kind == "none" ? "" : ", " + kind + " perturbation"));
     const int shape = index_of(panel.shapes, sum.value("order", "?") + " order, " + sum.value("frame", "?") + " frame");
     char row[200];
     std::snprintf(row, sizeof row, "%s,%.9g,%.9g,%d,%d\n", name.c_str(), *x * qx.display_scale, *y * qy.display_scale, colour,
@@ -158,6 +163,7 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
   out.caption += (out.caption.empty() ? "" : " ") +
                  std::string("One point per run (names and values in the CSV); colour: scalar and accumulator; shape: "
                              "family order and frame.");
+  if (perturbed) out.caption += " A perturbed run's colour also names its perturbation kind.";
   if (!left_out.empty()) {
     std::string list;
     for (size_t k = 0; k < left_out.size(); ++k) list += (k ? "; " : "") + left_out[k];

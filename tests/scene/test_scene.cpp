@@ -170,3 +170,18 @@ TEST(Scene, ResolvedSceneHasEveryKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Scene, PerturbationEpsilonOutsideItsRangeNamesTheKey) {
+  const json s = {{"name", "x"}, {"time", {{"end", 1e-6}}}};
+  for (const char* bad : {"1e-17", "0.1", "0"}) {
+    const auto e = error_of(s, {{"perturbation.epsilon", bad}});
+    EXPECT_EQ(e.key(), "perturbation.epsilon") << bad;
+    EXPECT_NE(std::string(e.what()).find("1e-16"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(error_of(s, {{"perturbation.kind", "random"}}).key(), "perturbation.kind");
+  EXPECT_EQ(test::load(s).scene.perturbation.kind, PerturbationKind::None) << "default: today's computation";
+}
+
+}  // namespace

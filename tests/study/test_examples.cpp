@@ -54,7 +54,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
-                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit"),
+                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity"),
                          [](const auto& info) { return info.param; });
 
 TEST(StudyExamples, EveryStudyFileIsCovered) {
@@ -62,7 +62,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
   std::set<std::string> found;
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
-  EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit"}));
+  EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity"}));
 }
 
 }  // namespace

@@ -139,3 +139,47 @@ TEST(Quantities, EveryListedQuantityIsMeasured) {
 
 }  // namespace
 }  // namespace brittle
+
+namespace brittle {
+namespace {
+
+TEST(Quantities, GrowthFitRecoversAnExponentialAndSkipsZeros) {
+  // w = 3e-15 exp(r t) with r = 0.4 per us, sampled every 0.5 us, with two exact zeros (left out).
+  const double r = 0.4e6;
+  std::vector<double> t, w;
+  for (int k = 0; k < 20; ++k) {
+    t.push_back(k * 0.5e-6);
+    w.push_back(k == 3 || k == 7 ? 0.0 : 3e-15 * std::exp(r * t.back()));
+  }
+  const auto fit = fit_growth(t, w);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->rate, r, 1e-9 * r);  // ln of an exact exponential: only the logs' round-off
+  EXPECT_NEAR(fit->r2, 1.0, 1e-12);
+  EXPECT_EQ(fit->samples, 18);
+  EXPECT_FALSE(fit_growth({0.0, 1e-6, 2e-6}, {1e-15, 0.0, 2e-15})) << "two nonzero samples are no fit";
+}
+
+TEST(Quantities, GrowthFitQualityIsOneMinusResidualOverTotal) {
+  // A bent curve: R^2 from the definition 1 - SS_res / SS_tot, computed here by brute force.
+  const std::vector<double> t = {0, 1e-6, 2e-6, 3e-6, 4e-6, 5e-6};
+  const std::vector<double> w = {1e-12, 1e-12, 2e-12, 8e-12, 6e-11, 1e-9};
+  const auto fit = fit_growth(t, w);
+  ASSERT_TRUE(fit);
+  double mt = 0, ml = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    mt += t[k] / t.size();
+    ml += std::log(w[k]) / t.size();
+  }
+  double res = 0, tot = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double model = ml + fit->rate * (t[k] - mt);  // the least-squares line passes through the means
+    res += (std::log(w[k]) - model) * (std::log(w[k]) - model);
+    tot += (std::log(w[k]) - ml) * (std::log(w[k]) - ml);
+  }
+  EXPECT_NEAR(fit->r2, 1 - res / tot, 1e-12);
+  EXPECT_LT(fit->r2, 0.99) << "a bent curve is not a perfect exponential";
+  EXPECT_GT(fit->rate, 0);
+}
+
+}  // namespace
+}  // namespace brittle
