@@ -9,12 +9,11 @@ import json
 import sys
 
 KINDS = ["velocity", "traction", "coordinates"]
-LADDER = [1e-16, 1e-13, 1e-10, 1e-7, 1e-4]
-# The machine this study was first run on was shared by many sessions (load 20 on 2 cores: a
-# 404 x 162 run to 46 us took 90 s of wall time for 4 s of CPU), so the ladder is a factor 1000
-# apart for velocity and shorter for the other two kinds; coordinates run on the reference
-# kernel, which costs more per step. Add rungs here on an idle machine.
-LADDER_BY_KIND = {"traction": [1e-13, 1e-10, 1e-7], "coordinates": [1e-10, 1e-7]}
+LADDER = [1e-16, 1e-13, 1e-10, 1e-7, 1e-4, 1e-3, 1e-2]
+# The machine this study was first run on was shared by many sessions (load 18-25 on 2 cores),
+# so the ladder is a factor 1000 apart below 1e-4 and traction and coordinates have fewer rungs;
+# coordinates run on the reference kernel, which costs more per step. Add rungs on an idle machine.
+LADDER_BY_KIND = {"traction": [1e-10, 1e-4, 1e-2], "coordinates": [1e-10, 1e-4]}
 TABLE1_TIMES = [5e-6, 1e-5, 3e-5, 4e-5]
 TIMES = [5e-6, 1e-5, 2e-5, 3e-5, 4e-5, 4.6e-5]
 SNAPSHOTS = [1e-5, 2e-5, 3e-5, 4e-5, 4.6e-5]
@@ -127,5 +126,30 @@ for window, label in [("growth_before_crack", "before the crack starts"), ("grow
         {"name": f"{window.replace('_', '-')}", "kind": "scatter", "runs": all_ladder,
          "x": {"quantity": "perturbation_epsilon"}, "y": {"quantity": window}, "log_x": True,
          "title": f"Growth rate of the whole-field divergence against epsilon, {label}"})
+study["figures"].append(
+    {"name": "damage", "kind": "maps", "columns": 3,
+     "title": "Damage at 46 us around the threshold epsilon (velocity), the largest traction and coordinate rungs, and float",
+     "panels": [{"run": r, "time": 4.6e-5} for r in ["s-baseline", "s-velocity-1em04", "s-velocity-1em03", "s-velocity-1em02",
+                                                     "s-traction-1em02", "s-coordinates-1em04", "s-float-search"]]})
+study["discussion"] = [
+    "What the ladder shows is a threshold, not an instability. While no bond breaks in one half and not in the other, the "
+    "perturbed computation stays a linear response to the perturbation: the whole-field divergence over epsilon is the "
+    "same on every rung from 1e-10 to 1e-4 (velocity) at every time until the damage first differs, and its fitted rate "
+    "is negative or near zero before the crack starts and while it runs straight: the mirror difference is carried by "
+    "the elastic waves, it does not feed on the running crack. Below about 1e-12 (velocity) the rung is under double's "
+    "own round-off, which the perturbed computation adds once its mirror pairs differ (the 1e-16 and 1e-13 rungs sit on "
+    "the same floor as the search-order run in double).",
+    "The amplification is discrete: a bond breaks on one side and its mirror one step later or not at all, and from that "
+    "sample the divergence jumps by orders of magnitude to the size of the crack's own asymmetry. That needs the stretch "
+    "difference of mirror bonds to exceed what one step changes a stretch near s0 by, so it happens when the crack tip "
+    "is fastest and its stretch field most varied: near the branching at small perturbations, earlier in the straight "
+    "run at large ones. The largest rungs also move the branching itself.",
+    "Effective epsilon: an unperturbed run acts like the rung whose divergence it matches. Double with the search order "
+    "sits at the round-off floor of the double ladder, orders of magnitude below the rung where the damage first "
+    "differs; float with the search order matches the velocity ladder near its 1e-4 to 1e-3 rungs early in the run and "
+    "breaks mirror damage near the branching, as those rungs do: single precision acts like a perturbation of that size, "
+    "which is why the paper's Table 1, of single-precision size, comes with visibly asymmetric cracks while double "
+    "keeps them mirrored.",
+]
 json.dump(study, sys.stdout, indent=2, ensure_ascii=False)
 sys.stdout.write("\n")
