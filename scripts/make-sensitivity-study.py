@@ -9,11 +9,11 @@ import json
 import sys
 
 KINDS = ["velocity", "traction", "coordinates"]
-LADDER = [1e-16, 1e-13, 1e-10, 1e-7, 1e-4, 1e-3, 1e-2]
+LADDER = [1e-16, 1e-13, 1e-10, 1e-7, 1e-4, 3e-4, 1e-3, 1e-2]
 # The machine this study was first run on was shared by many sessions (load 18-25 on 2 cores),
 # so the ladder is a factor 1000 apart below 1e-4 and traction and coordinates have fewer rungs;
 # coordinates run on the reference kernel, which costs more per step. Add rungs on an idle machine.
-LADDER_BY_KIND = {"traction": [1e-10, 1e-4, 1e-2], "coordinates": [1e-10, 1e-4]}
+LADDER_BY_KIND = {"traction": [1e-10, 1e-4, 1e-3, 1e-2], "coordinates": [1e-10, 1e-4]}
 TABLE1_TIMES = [5e-6, 1e-5, 3e-5, 4e-5]
 TIMES = [5e-6, 1e-5, 2e-5, 3e-5, 4e-5, 4.6e-5]
 SNAPSHOTS = [1e-5, 2e-5, 3e-5, 4e-5, 4.6e-5]
@@ -133,23 +133,27 @@ study["figures"].append(
                                                      "s-traction-1em02", "s-coordinates-1em04", "s-float-search"]]})
 study["discussion"] = [
     "What the ladder shows is a threshold, not an instability. While no bond breaks in one half and not in the other, the "
-    "perturbed computation stays a linear response to the perturbation: the whole-field divergence over epsilon is the "
-    "same on every rung from 1e-10 to 1e-4 (velocity) at every time until the damage first differs, and its fitted rate "
-    "is negative or near zero before the crack starts and while it runs straight: the mirror difference is carried by "
-    "the elastic waves, it does not feed on the running crack. Below about 1e-12 (velocity) the rung is under double's "
-    "own round-off, which the perturbed computation adds once its mirror pairs differ (the 1e-16 and 1e-13 rungs sit on "
-    "the same floor as the search-order run in double).",
-    "The amplification is discrete: a bond breaks on one side and its mirror one step later or not at all, and from that "
-    "sample the divergence jumps by orders of magnitude to the size of the crack's own asymmetry. That needs the stretch "
-    "difference of mirror bonds to exceed what one step changes a stretch near s0 by, so it happens when the crack tip "
-    "is fastest and its stretch field most varied: near the branching at small perturbations, earlier in the straight "
-    "run at large ones. The largest rungs also move the branching itself.",
-    "Effective epsilon: an unperturbed run acts like the rung whose divergence it matches. Double with the search order "
-    "sits at the round-off floor of the double ladder, orders of magnitude below the rung where the damage first "
-    "differs; float with the search order matches the velocity ladder near its 1e-4 to 1e-3 rungs early in the run and "
-    "breaks mirror damage near the branching, as those rungs do: single precision acts like a perturbation of that size, "
-    "which is why the paper's Table 1, of single-precision size, comes with visibly asymmetric cracks while double "
-    "keeps them mirrored.",
+    "perturbed computation is a linear response to the perturbation: the whole-field divergence over epsilon is the "
+    "same on every rung from 1e-10 to 1e-4 (velocity), and from 1e-10 to 1e-4 (traction), at every time until the "
+    "damage first differs, and its fitted rate is negative or near zero before the crack starts and while it runs "
+    "straight (the R² says how far from an exponential it is): the mirror difference is carried by the elastic waves "
+    "and diluted as the displacement grows; it does not feed on the running crack. Below about 1e-12 (velocity) a rung "
+    "is under double's own round-off, which the perturbed computation adds once its mirror pairs differ: the 1e-16 and "
+    "1e-13 rungs sit on the same floor as the search-order run in double.",
+    "The amplification is discrete: a bond breaks on one side and its mirror a step later or not at all, and from that "
+    "sample the divergence jumps by orders of magnitude and saturates near the size of the crack's own asymmetry "
+    "(0.2 to 0.6 of max |u| whatever epsilon was). The larger the perturbation, the earlier that first different bond: "
+    "well after the branching on the smallest rungs that reach it, at the branching on the middle ones, during the "
+    "straight run on the largest, which also moves the branching point. The 'growth after branching' rates of those "
+    "runs are fits across that jump, not exponents of a smooth growth.",
+    "Effective epsilon: an unperturbed run acts like the rung whose divergence it matches at the same time (the "
+    "effective-epsilon table; divide a run's whole-field divergence by a ladder's divergence per epsilon in the "
+    "linear-or-saturated table). Double with the search order sits on the round-off floor of the double ladder, many "
+    "orders of magnitude below the smallest rung whose damage differs, so its crack stays mirrored. Float with the "
+    "search order matches the velocity ladder between its 1e-4 and 1e-3 rungs in the elastic phase and breaks the "
+    "mirror damage near the branching, as those rungs do; it ends more asymmetric than they do because its round-off "
+    "keeps acting at every step, where a rung's perturbation acts once. That is why the paper's Table 1, of "
+    "single-precision size, comes with asymmetric cracks, while double with the same search order keeps them mirrored.",
 ]
 json.dump(study, sys.stdout, indent=2, ensure_ascii=False)
 sys.stdout.write("\n")

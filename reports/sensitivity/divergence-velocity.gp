@@ -1,0 +1,35 @@
+if (!exists('brittle_output')) brittle_output = 'divergence-velocity.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Probe-pair divergence (Table 1''s measure), velocity perturbation, per epsilon'
+set xlabel 'time (µs)'
+set ylabel '|d_y(a) + d_y(b)| / |d_y(a)|'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'divergence-velocity.csv' using ($1*1000000):($2*1) skip 1 with lines title 's-velocity-1em16: velocity, epsilon 1e-16', \
+     'divergence-velocity.csv' using ($1*1000000):($3*1) skip 1 with lines title 's-velocity-1em13: velocity, epsilon 1e-13', \
+     'divergence-velocity.csv' using ($1*1000000):($4*1) skip 1 with lines title 's-velocity-1em10: velocity, epsilon 1e-10', \
+     'divergence-velocity.csv' using ($1*1000000):($5*1) skip 1 with lines title 's-velocity-1em07: velocity, epsilon 1e-07', \
+     'divergence-velocity.csv' using ($1*1000000):($6*1) skip 1 with lines title 's-velocity-1em04: velocity, epsilon 0.0001', \
+     'divergence-velocity.csv' using ($1*1000000):($7*1) skip 1 with lines title 's-velocity-3em04: velocity, epsilon 0.0003', \
+     'divergence-velocity.csv' using ($1*1000000):($8*1) skip 1 with lines title 's-velocity-1em03: velocity, epsilon 0.001', \
+     'divergence-velocity.csv' using ($1*1000000):($9*1) skip 1 with lines title 's-velocity-1em02: velocity, epsilon 0.01', \
+     'divergence-velocity.csv' using ($1*1000000):($10*1) skip 1 with lines title 's-double-search: double, search order (no perturbation)', \
+     'divergence-velocity.csv' using ($1*1000000):($11*1) skip 1 with lines title 's-float-search: float, search order (no perturbation)', \
+     'divergence-velocity-paper.csv' using ($1*1000000):($2*1) skip 1 with points pt 7 ps 1.5 title 'paper, symmetric'
+unset multiplot
