@@ -79,7 +79,11 @@ study = {
         "from there to 46 us. Resolution floor: a relative change below double's epsilon (2.2e-16) of the value it "
         "changes rounds away, so traction at 1e-16 changes only some nodes' forces by one ulp, and coordinates, whose "
         "ulp is that of |x| up to 50 mm (about 7e-18 m, 2.8e-14 dx), keep only part of the pattern below about 1e-13; "
-        "the velocity perturbation starts from v = 0 and is represented exactly at every epsilon."),
+        "the velocity perturbation starts from v = 0 and is represented exactly at every epsilon. What was cut, and "
+        "why: the study was first run on a 2-core machine shared by many sessions (load 17 to 25), where a fast-kernel run "
+        "took 17 to 90 s and a reference-kernel run 4 to 6 minutes (about 5 times the fast kernel's time per bond update "
+        "at the same load), so velocity has the full ladder (a factor 1000 apart, refined near its threshold), traction "
+        "four rungs and coordinates two; the biased frame's round-off is in the audit study, not repeated here."),
     "discussion": [],
     "paper": {"file": "../reference/paper.json", "section": "sensitivity"},
     "runs": runs,
