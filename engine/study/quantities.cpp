@@ -78,6 +78,20 @@ std::vector<QuantityInfo> build() {
       {Q::MirrorDamageFirstDifference, "mirror_damage_first_difference", "damage first asymmetric", "µs", 1e6, T::None, false,
        "first mirror-pair sample at which D(i, j) != D(i, ny-1-j) for some node, exactly; never = mirrored at every sample",
        "never"},
+      {Q::PerturbationEpsilon, "perturbation_epsilon", "epsilon", "", 1, T::None, false,
+       "the run's perturbation.epsilon; n/a without a perturbation (kind none)"},
+      {Q::WholeFieldPerEpsilon, "whole_field_per_epsilon", "whole field / epsilon", "", 1, T::Required, false,
+       "whole-field mirror divergence over perturbation.epsilon: the same at every epsilon while the response is linear"},
+      {Q::GrowthBeforeCrack, "growth_before_crack", "growth before crack", "1/µs", 1e-6, T::None, false,
+       "rate r of w(t) ~ exp(r t), w the whole-field divergence, least squares on ln w over the samples before crack "
+       "start (samples with w = 0 left out; n/a with fewer than 3)"},
+      {Q::GrowthStraight, "growth_straight", "growth, straight crack", "1/µs", 1e-6, T::None, false,
+       "the same fit from crack start to the first lasting branch point"},
+      {Q::GrowthAfterBranching, "growth_after_branching", "growth after branching", "1/µs", 1e-6, T::None, false,
+       "the same fit from the first lasting branch point to the end"},
+      {Q::GrowthBeforeCrackR2, "growth_before_crack_r2", "R² before crack", "", 1, T::None, false, "coefficient of determination of that fit"},
+      {Q::GrowthStraightR2, "growth_straight_r2", "R² straight", "", 1, T::None, false, "coefficient of determination of that fit"},
+      {Q::GrowthAfterBranchingR2, "growth_after_branching_r2", "R² after branching", "", 1, T::None, false, "coefficient of determination of that fit"},
   };
 }
 
@@ -253,7 +267,57 @@ Value mirror_series_statistic(const RunOutputs& run, Quantity q) {
   return worst;
 }
 
+Value perturbation_epsilon(const RunOutputs& run) {
+  const auto& p = run.summary().at("scene").value("perturbation", json::object());
+  if (p.value("kind", "none") == "none") return std::nullopt;
+  return p.at("epsilon").get<double>();
+}
+
+// The window of a growth quantity, from the run's own crack history.
+std::optional<std::pair<double, double>> growth_window(const RunOutputs& run, Quantity id) {
+  using Q = Quantity;
+  const Value start = crack_start(run);
+  const json* bp = first_branch(run);
+  if (id == Q::GrowthBeforeCrack || id == Q::GrowthBeforeCrackR2) {
+    if (!start) return std::nullopt;
+    return std::make_pair(0.0, *start - 0.5 * run.time_step());  // strictly before
+  }
+  if (!bp) return std::nullopt;
+  const double branch = bp->at("time").get<double>();
+  if (id == Q::GrowthStraight || id == Q::GrowthStraightR2) {
+    if (!start) return std::nullopt;
+    return std::make_pair(*start, branch);
+  }
+  return std::make_pair(branch, run.summary().at("end_time").get<double>());
+}
+
 }  // namespace
+
+std::optional<GrowthFit> fit_growth(const std::vector<double>& times, const std::vector<double>& values) {
+  double n = 0, st = 0, sl = 0;
+  for (size_t k = 0; k < times.size(); ++k)
+    if (values[k] > 0) {
+      n += 1;
+      st += times[k];
+      sl += std::log(values[k]);
+    }
+  if (n < 3) return std::nullopt;
+  const double mt = st / n, ml = sl / n;
+  double stt = 0, stl = 0, sll = 0;
+  for (size_t k = 0; k < times.size(); ++k)
+    if (values[k] > 0) {
+      const double dt = times[k] - mt, dl = std::log(values[k]) - ml;
+      stt += dt * dt;
+      stl += dt * dl;
+      sll += dl * dl;
+    }
+  if (stt == 0) return std::nullopt;
+  GrowthFit fit;
+  fit.rate = stl / stt;
+  fit.r2 = sll > 0 ? stl * stl / (stt * sll) : 1.0;  // ln w constant: a perfect fit of rate 0
+  fit.samples = int(n);
+  return fit;
+}
 
 const std::vector<QuantityInfo>& quantities() {
   static const std::vector<QuantityInfo> table = build();
@@ -307,6 +371,33 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
     case Q::NsPerBondUpdate: return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
     case Q::MirrorDamageFirstDifference:
       return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
+    case Q::PerturbationEpsilon: return perturbation_epsilon(run);
+    case Q::WholeFieldPerEpsilon: {
+      const Value w = series_value(run, "mirror_pair", "whole_field", *time), e = perturbation_epsilon(run);
+      if (!w || !e) return std::nullopt;
+      return *w / *e;
+    }
+    case Q::GrowthBeforeCrack:
+    case Q::GrowthStraight:
+    case Q::GrowthAfterBranching:
+    case Q::GrowthBeforeCrackR2:
+    case Q::GrowthStraightR2:
+    case Q::GrowthAfterBranchingR2: {
+      const auto window = growth_window(run, q->id);
+      if (!window || !s.contains("mirror_pair") || !s.at("mirror_pair").contains("times")) return std::nullopt;
+      const auto& m = s.at("mirror_pair");
+      std::vector<double> times, values;
+      for (size_t k = 0; k < m.at("times").size(); ++k) {
+        const double t = m.at("times")[k].get<double>();
+        if (t < window->first || t > window->second || !m.at("whole_field")[k].is_number()) continue;
+        times.push_back(t);
+        values.push_back(m.at("whole_field")[k].get<double>());
+      }
+      const auto fit = fit_growth(times, values);
+      if (!fit) return std::nullopt;
+      const bool r2 = q->id == Q::GrowthBeforeCrackR2 || q->id == Q::GrowthStraightR2 || q->id == Q::GrowthAfterBranchingR2;
+      return r2 ? fit->r2 : fit->rate;
+    }
     default: break;
   }
   // The rest read the crack section: a run without fracture has none of them.

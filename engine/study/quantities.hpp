@@ -21,7 +21,9 @@ enum class Quantity {
   BranchTimesSpan, MirrorSymmetry, DamagedNodes, MirrorDistance, MaxTipX, TipSpreadY, CrackLength,
   CrackStartTime, EdgeArrivalTime, MeanTipSpeed, PeakTipSpeed, Divergence, WholeField, SecondaryCracks,
   FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,
-  MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference
+  MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference, PerturbationEpsilon,
+  WholeFieldPerEpsilon, GrowthBeforeCrack, GrowthStraight, GrowthAfterBranching, GrowthBeforeCrackR2, GrowthStraightR2,
+  GrowthAfterBranchingR2
 };
 
 struct QuantityInfo {
@@ -47,6 +49,14 @@ constexpr double kSecondaryCrackAngle = 60.0;
 // The value on `run` (at `time` if given); nullopt if the run does not have it (no branch
 // point, no sample at that time, ...).
 std::optional<double> measure(const RunOutputs& run, const std::string& quantity, std::optional<double> time);
+
+// Least-squares fit of ln w = a + rate t over the samples with w > 0 (fewer than 3: nullopt):
+// the growth quantities' exponent and its coefficient of determination R^2.
+struct GrowthFit {
+  double rate = 0, r2 = 0;
+  int samples = 0;
+};
+std::optional<GrowthFit> fit_growth(const std::vector<double>& times, const std::vector<double>& values);
 
 // "18.2 mm", "2", "3.1e-15", or "n/a" (without the unit for table cells under a heading that has it).
 std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit = true);
