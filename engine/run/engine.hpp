@@ -6,6 +6,7 @@
 #include "discretization/grid.hpp"
 #include "integrator/velocity_verlet.hpp"
 #include "kernel/force_kernel.hpp"
+#include "run/static_preload.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -33,6 +34,8 @@ template <class S, class Acc> class Engine {
   ForceKernel<S>& kernel() { return *kernel_; }
   const ForceKernel<S>& kernel() const { return *kernel_; }
   std::int64_t bond_entries() const { return kernel_->bond_entries(); }
+  // loading.mode = preloaded: the static solve the run started from (nullptr for sudden).
+  const PreloadSummary* preload() const { return preloaded_ ? &preload_ : nullptr; }
 
   // Recomputes a = F(u) / rho for the current u (tests use it after setting u by hand).
   void evaluate_accelerations();
@@ -50,6 +53,12 @@ template <class S, class Acc> class Engine {
   std::vector<S> body_force_y_;  // +sigma/dx on the top row, -sigma/dx on the bottom row
   S dt_{0}, half_dt_{0};
   std::int64_t step_ = 0;
+  bool preloaded_ = false;
+  PreloadSummary preload_;
+
+  // loading.mode = preloaded: the traction at `step` (the preload, rising linearly to
+  // loading.traction over loading.rise_time) as the body force of the top and bottom rows.
+  void set_preloaded_body_force(std::int64_t step);
 };
 
 }  // namespace brittle

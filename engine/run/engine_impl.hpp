@@ -5,6 +5,8 @@
 #include "model/material.hpp"
 #include "run/engine.hpp"
 
+#include <algorithm>
+
 namespace brittle {
 
 template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx) {
@@ -39,7 +41,32 @@ Engine<S, Acc>::Engine(const Scene& scene)
   }
   dt_ = S(scene.numerics.time_step);
   half_dt_ = dt_ / S(2);
-  evaluate_accelerations();  // a(0) = F(u = 0) / rho = b / rho
+  if (scene.loading.mode == LoadingMode::Preloaded) {
+    // At rest in the static equilibrium under the preload (sudden runs never come here).
+    PreloadedStart<S> start = static_preload<S>(scene, grid_, law_, preload_solver_settings());
+    preloaded_ = true;
+    preload_ = start.summary;
+    if (preload_.preload > scene.loading.traction)
+      throw InputError("loading.traction", "must be at least the preload, loading.preload_fraction * sigma_crit = " +
+                                               std::to_string(preload_.preload) + " Pa for this grid; got " +
+                                               std::to_string(scene.loading.traction) + " Pa");
+    state_.ux = std::move(start.ux);
+    state_.uy = std::move(start.uy);
+    set_preloaded_body_force(0);
+  }
+  evaluate_accelerations();  // a(0) = F(u(0)) / rho (sudden: u = 0, so b / rho)
+}
+
+template <class S, class Acc> void Engine<S, Acc>::set_preloaded_body_force(std::int64_t step) {
+  const Scene::Loading& load = scene_.loading;
+  const double t = double(step) * scene_.numerics.time_step;
+  const double rise = load.rise_time > 0 ? std::min(1.0, t / load.rise_time) : 1.0;
+  const S traction = S(preload_.preload) + S(load.traction - preload_.preload) * S(rise);
+  const S force = traction / grid_.dx;
+  for (int i = 0; i < grid_.shape.nx; ++i) {
+    body_force_y_[grid_.shape.index(i, grid_.shape.ny - 1)] = force;
+    body_force_y_[grid_.shape.index(i, 0)] = -force;
+  }
 }
 
 template <class S, class Acc> void Engine<S, Acc>::evaluate_accelerations() {
@@ -50,10 +77,12 @@ template <class S, class Acc> void Engine<S, Acc>::restore(State<S> state, std::
   if (state.nodes() != state_.nodes()) throw std::invalid_argument("state has the wrong number of nodes");
   state_ = std::move(state);
   step_ = step;
+  if (preloaded_) set_preloaded_body_force(step_);
 }
 
 template <class S, class Acc> void Engine<S, Acc>::step() {
   kick_drift(state_, half_dt_, dt_);
+  if (preloaded_) set_preloaded_body_force(step_ + 1);
   evaluate_accelerations();
   kick(state_, half_dt_);
   ++step_;

@@ -52,6 +52,7 @@ nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, c
   s["derived"] = derived_json(derived);
   s["scene"] = loaded.resolved;
   s["provenance"] = build_provenance();
+  if (engine.preload()) s["preload"] = preload_summary_json(*engine.preload(), preload_solver_settings());
   s["mirror_pair"] = mirror_json(rec.series, g, recorder.probe_a(), recorder.probe_b());
   const auto first = mirror_damage_first_difference(rec.series);
   s["mirror_damage_first_difference"] = first ? nlohmann::json(*first) : nlohmann::json(nullptr);

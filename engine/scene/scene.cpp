@@ -176,6 +176,18 @@ void cross_validate(Scene& s, const json& doc) {
                          " so that a complete family fits in the plate (m = grid.horizon_factor); got " +
                          std::to_string(s.grid.nx < min_nodes ? s.grid.nx : s.grid.ny));
 
+  // A resolved scene (checkpoints, summaries) carries every key at its default, so only a
+  // value other than the default asks for something.
+  if (s.loading.mode == LoadingMode::Sudden) {
+    if (s.loading.preload_fraction != 0)
+      throw InputError("loading.preload_fraction", "applies only with loading.mode = preloaded; allowed here: 0");
+    if (s.loading.rise_time != 0)
+      throw InputError("loading.rise_time", "applies only with loading.mode = preloaded; allowed here: 0");
+  } else if (s.outputs.energies.every > 0) {
+    throw InputError("outputs.energies.every", "must be 0 with loading.mode = preloaded (the energy balance "
+                                               "assumes a constant load from u = 0)");
+  }
+
   const double dt = s.numerics.time_step;
   const double bound = stable_time_step(s);
   if (dt > bound && !s.numerics.allow_unstable_time_step) {

@@ -17,6 +17,7 @@ enum class FamilyOrder { Search, Mirrored };
 enum class FractureModel { None, Constant, DamageDependent };
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
+enum class LoadingMode { Sudden, Preloaded };
 
 struct Point {
   double x = 0;
@@ -48,6 +49,11 @@ struct Scene {
 
   struct Loading {
     double traction = 0;         // Pa, on the top (+y) and bottom (-y) node rows
+    // preloaded: start from the static equilibrium under preload_fraction * sigma_crit at
+    // rest, then raise the traction linearly to `traction` over rise_time.
+    LoadingMode mode = LoadingMode::Sudden;
+    double preload_fraction = 0;  // of sigma_crit, the largest static traction that breaks no bond
+    double rise_time = 0;         // s
   } loading;
 
   struct Fracture {

@@ -143,6 +143,21 @@ std::vector<KeySpec> build_schema() {
   t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
                      "sudden constant traction sigma on the top and bottom rows, Pa (body force +-sigma/dx)",
                      [](Scene& s, double v) { s.loading.traction = v; }));
+  // The loading history (issue 23): a quasi-static preload, then a pulse up to loading.traction.
+  t.push_back(choice("loading.mode", "sudden", {"sudden", "preloaded"},
+                     "sudden: loading.traction from t = 0 on; preloaded: start at rest in static equilibrium "
+                     "under the preload, then raise the traction to loading.traction over loading.rise_time",
+                     [](Scene& s, const std::string& v) {
+                       s.loading.mode = v == "preloaded" ? LoadingMode::Preloaded : LoadingMode::Sudden;
+                     }));
+  t.push_back(number("loading.preload_fraction", 0.0, 0, true, 1, false,
+                     "preloaded only: preload as a fraction of sigma_crit, the largest static traction that "
+                     "breaks no bond (computed for the grid)",
+                     [](Scene& s, double v) { s.loading.preload_fraction = v; }));
+  t.push_back(number("loading.rise_time", 0.0, 0, true, kInf, false,
+                     "preloaded only: time over which the traction rises linearly from the preload to "
+                     "loading.traction, s (0: a step)",
+                     [](Scene& s, double v) { s.loading.rise_time = v; }));
 
   t.push_back(choice("fracture.model", "constant", {"none", "constant", "damage_dependent"},
                      "none: elastic only; constant: s_crit = s0; damage_dependent: eq. 11",

@@ -1,0 +1,74 @@
+#include "run/static_preload.hpp"
+
+#include "discretization/family.hpp"
+#include "statics/static_solve.hpp"
+
+#include <chrono>
+
+namespace brittle {
+
+StaticSettings preload_solver_settings() {
+  StaticSettings s;
+  s.solver = StaticSolver::Cholesky;
+  s.newton_steps = 2;
+  return s;
+}
+
+nlohmann::json preload_summary_json(const PreloadSummary& p, const StaticSettings& settings) {
+  return {{"solver", static_solver_name(settings.solver)},
+          {"newton_steps", settings.newton_steps},
+          {"reference_traction", p.reference_traction},
+          {"max_stretch_per_pa", p.max_stretch_per_pa},
+          {"peak_bond", {p.peak_node, p.peak_partner}},
+          {"critical_traction", p.critical_traction},
+          {"preload", p.preload},
+          {"newton_residuals", p.newton_residuals},
+          {"cg_iterations", p.cg_iterations},
+          {"stiffness_nonzeros", p.stiffness_nonzeros},
+          {"solve_seconds", p.solve_seconds}};
+}
+
+template <class S>
+PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law,
+                                 const StaticSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  PreloadedStart<S> out;
+  PreloadSummary& p = out.summary;
+  const Family<S> family = make_family<S>(scene, grid);
+  StaticSolve<S> solve(family, grid.shape, law.c_volume, settings);
+  p.stiffness_nonzeros = solve.matrix().nonZeros();
+
+  // sigma_crit from the linear solve at a reference load: s_max is linear in sigma there.
+  p.reference_traction = 1e6;
+  const StaticField<S> unit = solve.solve(traction_body_force(grid.shape, S(p.reference_traction), grid.dx), 0);
+  const StretchPeak<S> peak = max_stretch(family, unit.ux, unit.uy, true);
+  p.max_stretch_per_pa = to_double(peak.stretch) / p.reference_traction;
+  p.peak_node = peak.node;
+  p.peak_partner = peak.partner;
+  p.critical_traction = to_double(law.s0) / p.max_stretch_per_pa;
+  p.cg_iterations = unit.cg_iterations;
+
+  p.preload = scene.loading.preload_fraction * p.critical_traction;
+  out.ux.assign(grid.shape.nodes(), S(0));
+  out.uy.assign(grid.shape.nodes(), S(0));
+  if (p.preload > 0) {
+    StaticField<S> field = solve.solve(traction_body_force(grid.shape, S(p.preload), grid.dx), settings.newton_steps);
+    out.ux = std::move(field.ux);
+    out.uy = std::move(field.uy);
+    p.newton_residuals = field.newton_residuals;
+    p.cg_iterations += field.cg_iterations;
+  }
+  p.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+#define BRITTLE_INSTANTIATE(S)                                                                   \
+  template PreloadedStart<S> static_preload<S>(const Scene&, const Grid<S>&, const LawConstants<S>&, \
+                                               const StaticSettings&);
+BRITTLE_INSTANTIATE(float)
+BRITTLE_INSTANTIATE(double)
+BRITTLE_INSTANTIATE(long double)
+BRITTLE_INSTANTIATE(float128)
+#undef BRITTLE_INSTANTIATE
+
+}  // namespace brittle
