@@ -2,7 +2,7 @@
 #   make reproduce   set up, build, run every study, write reports/ (up-to-date runs are skipped)
 #   make test        set up, build, run the whole test suite
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
-#   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
+#   make table1 fig4 fig6 fig7 fig9 fig10 fig11 preload   one study each (preload: issue 23)
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
@@ -15,7 +15,7 @@ BRITTLE := $(BUILD)/bin/brittle
 RUNS    ?= runs
 REPORTS ?= reports
 THREADS ?=
-STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11
+STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload
 QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))

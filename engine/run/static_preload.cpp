@@ -10,7 +10,7 @@ namespace brittle {
 StaticSettings preload_solver_settings() {
   StaticSettings s;
   s.solver = StaticSolver::Cholesky;
-  s.newton_steps = 2;
+  s.newton_steps = 40;
   return s;
 }
 

@@ -15,8 +15,8 @@
 namespace brittle {
 
 // What the preloaded runs use, recorded in their provenance: the direct solver (bench/notes.md
-// has the comparison with conjugate gradient) and two fixed-tangent Newton steps on the full
-// PMB force, which bring the force residual to the scalar's rounding floor.
+// has the comparison with conjugate gradient) and up to 40 fixed-tangent Newton steps on the
+// full PMB force, until the force residual is at the scalar's rounding floor.
 StaticSettings preload_solver_settings();
 
 struct PreloadSummary {

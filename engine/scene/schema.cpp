@@ -141,7 +141,7 @@ std::vector<KeySpec> build_schema() {
                       [](Scene& s, bool v) { s.precrack.counts_as_damage = v; }));
 
   t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
-                     "sudden constant traction sigma on the top and bottom rows, Pa (body force +-sigma/dx)",
+                     "traction sigma on the top and bottom rows, Pa (body force +-sigma/dx): from t = 0 on (sudden), or reached at the end of the pulse (preloaded)",
                      [](Scene& s, double v) { s.loading.traction = v; }));
   // The loading history (issue 23): a quasi-static preload, then a pulse up to loading.traction.
   t.push_back(choice("loading.mode", "sudden", {"sudden", "preloaded"},

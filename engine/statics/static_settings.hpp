@@ -11,8 +11,8 @@ inline const char* static_solver_name(StaticSolver s) {
 
 struct StaticSettings {
   StaticSolver solver = StaticSolver::Cholesky;
-  int newton_steps = 0;           // fixed-tangent steps on the full PMB force after the linear solve
-                                  // (StaticSolve::solve takes the count; this is what a run uses)
+  int newton_steps = 0;           // at most this many fixed-tangent steps on the full PMB force after
+                                  // the linear solve (StaticSolve::solve takes the count; this is what a run uses)
   double cg_tolerance = 0;        // relative residual |K u - b| / |b|; 0: 16 eps of the scalar
   int cg_max_iterations = 100000;
 };

@@ -2,8 +2,10 @@
 // Static equilibrium of the pre-cracked plate under a traction sigma on the top and bottom
 // rows (body force +-sigma/dx, as the dynamic run applies it): K u = b on the gauge's
 // unknowns, then, if asked, fixed-tangent Newton steps on the full PMB force
-// (K du = F(u) + b with the reference K, factorised once: the tangent moves only by O(s),
-// s ~ 1e-4, so each step gains about four digits; bench/notes.md has the measurements).
+// (K du = F(u) + b with the reference K, factorised once) until the force residual reaches
+// its rounding floor. The full tangent adds a transverse (geometric) stiffness c V s / |r| that
+// K lacks; against the plate's soft modes it is not small, so a step gains only one to three
+// digits (bench/notes.md), but a step is a back-substitution, and a new factorisation is not.
 #include "core/scalar.hpp"
 #include "discretization/family.hpp"
 #include "statics/pmb_equilibrium.hpp"
@@ -13,6 +15,7 @@
 #include <Eigen/SparseCholesky>
 #include <boost/multiprecision/eigen.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -90,7 +93,8 @@ template <class S> class StaticSolve {
     std::vector<S> rx, ry;
     force_residual(family_, c_volume_, by, out.ux, out.uy, rx, ry);
     out.newton_residuals.push_back(max_abs(rx, ry));
-    for (int step = 0; step < newton_steps; ++step) {
+    const double floor = residual_floor(by);
+    for (int step = 0; step < newton_steps && out.newton_residuals.back() > floor; ++step) {
       q += linear_solve(reduce(gauge_, rx, ry), out);
       expand(gauge_, q, out.ux, out.uy);
       force_residual(family_, c_volume_, by, out.ux, out.uy, rx, ry);
@@ -98,6 +102,17 @@ template <class S> class StaticSolve {
       ++out.newton_steps;
     }
     return out;
+  }
+
+  // The rounding floor of the force residual in S (tests/statics derive it): 4 eps c V per
+  // bond term, n terms per node, plus eps |b|. Newton stops there.
+  double residual_floor(const std::vector<S>& by) const {
+    std::int64_t most = 0;
+    for (size_t n = 0; n + 1 < family_.first.size(); ++n) most = std::max(most, family_.first[n + 1] - family_.first[n]);
+    S b(0);
+    for (const S& v : by) b = abs(v) > b ? abs(v) : b;
+    const double eps = double(std::numeric_limits<S>::epsilon());
+    return 4 * double(most) * eps * to_double(c_volume_) + eps * to_double(b);
   }
 
  private:

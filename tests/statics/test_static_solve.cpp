@@ -41,17 +41,19 @@ template <class T> class StaticSolveTyped : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double, float128>;
 TYPED_TEST_SUITE(StaticSolveTyped, Scalars);
 
-// Force residual F(u) + b after the linear solve and two fixed-tangent Newton steps, against
+// Force residual F(u) + b after the linear solve and the fixed-tangent Newton steps, against
 // the rounding floor of evaluating it in S: each bond term c V s r/|r| has s from a difference
 // of lengths ~|xi| rounded to a few ulps, an absolute error of about 4 eps in s, so 4 eps c V per
-// term and n_i terms per node (the summation adds n_i eps |term| with |term| ~ c V s << c V);
-// the load b_i adds eps |b_i|. The bound is per node.
+// term and n terms per node (the summation adds n eps |term| with |term| ~ c V s << c V); the
+// load b adds eps |b|. Newton stops at this floor (StaticSolve::residual_floor); the test fails
+// if 40 steps do not get there, and checks the bound per node with the node's own n and b.
 TYPED_TEST(StaticSolveTyped, ForceResidualIsAtTheRoundingFloor) {
   using S = TypeParam;
   const Plate<S> p(small_plate());
   StaticSolve<S> solve(p.family, p.grid.shape, p.law.c_volume, preload_solver_settings());
   const auto by = traction_body_force(p.grid.shape, S(p.scene.loading.traction), p.grid.dx);
-  const StaticField<S> field = solve.solve(by, 2);
+  const StaticField<S> field = solve.solve(by, 40);
+  EXPECT_LE(field.newton_residuals.back(), solve.residual_floor(by)) << ScalarTraits<S>::name;
   std::vector<S> rx, ry;
   force_residual(p.family, p.law.c_volume, by, field.ux, field.uy, rx, ry);
   const double eps = to_double(eps_of<S>());
@@ -62,10 +64,9 @@ TYPED_TEST(StaticSolveTyped, ForceResidualIsAtTheRoundingFloor) {
     worst = std::max(worst, std::max(std::abs(to_double(rx[n])), std::abs(to_double(ry[n]))) / bound);
   }
   EXPECT_LE(worst, 1.0) << ScalarTraits<S>::name;
-  // The linear solve alone leaves the geometric nonlinearity, O(s^2) c V per bond, s ~ 1e-5 at 1 MPa:
-  // above the floor in double and wider, which is what the Newton steps are for.
-  ASSERT_EQ(field.newton_residuals.size(), 3u);
-  EXPECT_LE(field.newton_residuals.back(), field.newton_residuals.front());
+  std::printf("%s: force residual after %d Newton steps: %.3e (linear solve %.3e), floor %.3e, worst node %.3f of its bound\n",
+              ScalarTraits<S>::name, field.newton_steps, field.newton_residuals.back(), field.newton_residuals.front(),
+              solve.residual_floor(by), worst);
 }
 
 // The linear system's own residual b - K u (in Wide<S>, so the check adds no rounding of S)
@@ -191,7 +192,7 @@ TEST(StaticSolve, DynamicRelaxationReachesTheSameField) {
   const GridShape& g = p.grid.shape;
   StaticSolve<double> solve(p.family, g, p.law.c_volume, preload_solver_settings());
   const auto by = traction_body_force(g, scene.loading.traction, p.grid.dx);
-  const StaticField<double> field = solve.solve(by, 2);
+  const StaticField<double> field = solve.solve(by, 40);
   const double lambda = smallest_eigenvalue(solve.matrix());
   const double omega = std::sqrt(lambda / p.law.density);
   const double dt = scene.numerics.time_step, gamma = 2 * omega;
