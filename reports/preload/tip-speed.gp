@@ -1,0 +1,36 @@
+if (!exists('brittle_output')) brittle_output = 'tip-speed.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Tip speed of the longest branch'
+set xlabel 'time (µs)'
+set ylabel 'tip speed of the longest branch (m/s)'
+unset logscale y
+set format y '%g'
+set yrange [*:*]
+plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'p12-sudden: 12 MPa, sudden', \
+     'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'p12-pre50: 12 MPa, preload 0.5 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'p12-pre80: 12 MPa, preload 0.8 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($5*1) skip 1 with lines title 'p12-pre95: 12 MPa, preload 0.95 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($6*1) skip 1 with lines title 'p23-sudden: 23 MPa, sudden', \
+     'tip-speed.csv' using ($1*1000000):($7*1) skip 1 with lines title 'p23-pre50: 23 MPa, preload 0.5 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($8*1) skip 1 with lines title 'p23-pre80: 23 MPa, preload 0.8 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($9*1) skip 1 with lines title 'p23-pre95: 23 MPa, preload 0.95 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($10*1) skip 1 with lines title 'p32-sudden: 32 MPa, sudden', \
+     'tip-speed.csv' using ($1*1000000):($11*1) skip 1 with lines title 'p32-pre50: 32 MPa, preload 0.5 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($12*1) skip 1 with lines title 'p32-pre80: 32 MPa, preload 0.8 sigma_crit', \
+     'tip-speed.csv' using ($1*1000000):($13*1) skip 1 with lines title 'p32-pre95: 32 MPa, preload 0.95 sigma_crit'
+unset multiplot
