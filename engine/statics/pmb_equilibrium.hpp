@@ -93,7 +93,9 @@ Eigen::SparseMatrix<S> stiffness(const Family<S>& f, const S& c_volume, const Pl
   return k;
 }
 
-// Gauge unknowns <-> node displacements.
+// Node forces -> the gauge's equations (T^T f: the merged corner unknown gets the top corner's
+// force minus the bottom one's), and displacements in the gauge -> its unknowns (q = u at the
+// first displacement of each unknown), and back (u = T q).
 template <class S>
 Eigen::Matrix<S, Eigen::Dynamic, 1> reduce(const PlateGauge& gauge, const std::vector<S>& vx, const std::vector<S>& vy) {
   Eigen::Matrix<S, Eigen::Dynamic, 1> q = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(gauge.unknowns);
@@ -103,6 +105,22 @@ Eigen::Matrix<S, Eigen::Dynamic, 1> reduce(const PlateGauge& gauge, const std::v
       if (c < 0) continue;
       const S v = p == 0 ? vx[n] : vy[n];
       q[c] += gauge.sign[2 * n + p] == 1 ? v : S(-v);
+    }
+  return q;
+}
+
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> gauge_unknowns(const PlateGauge& gauge, const std::vector<S>& ux,
+                                                   const std::vector<S>& uy) {
+  Eigen::Matrix<S, Eigen::Dynamic, 1> q = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(gauge.unknowns);
+  std::vector<char> seen(size_t(gauge.unknowns), 0);
+  for (size_t n = 0; n < ux.size(); ++n)
+    for (int p = 0; p < 2; ++p) {
+      const std::int32_t c = gauge.column[2 * n + p];
+      if (c < 0 || seen[c]) continue;
+      seen[c] = 1;
+      const S v = p == 0 ? ux[n] : uy[n];
+      q[c] = gauge.sign[2 * n + p] == 1 ? v : S(-v);
     }
   return q;
 }

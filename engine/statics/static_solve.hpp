@@ -93,14 +93,25 @@ template <class S> class StaticSolve {
     std::vector<S> rx, ry;
     force_residual(family_, c_volume_, by, out.ux, out.uy, rx, ry);
     out.newton_residuals.push_back(max_abs(rx, ry));
+    // Steps until the residual is well under its rounding floor, or a step no longer halves
+    // it (in float the solve's own error, not the force's rounding, sets where that is).
     const double floor = residual_floor(by);
-    for (int step = 0; step < newton_steps && out.newton_residuals.back() > floor; ++step) {
+    Vector best = q;
+    double best_residual = out.newton_residuals.back();
+    for (int step = 0; step < newton_steps && best_residual > floor / 8; ++step) {
       q += linear_solve(reduce(gauge_, rx, ry), out);
       expand(gauge_, q, out.ux, out.uy);
       force_residual(family_, c_volume_, by, out.ux, out.uy, rx, ry);
-      out.newton_residuals.push_back(max_abs(rx, ry));
+      const double residual = max_abs(rx, ry);
+      out.newton_residuals.push_back(residual);
       ++out.newton_steps;
+      if (!(residual < best_residual)) break;
+      const bool halved = residual < best_residual / 2;
+      best = q;
+      best_residual = residual;
+      if (!halved) break;
     }
+    expand(gauge_, best, out.ux, out.uy);
     return out;
   }
 

@@ -15,7 +15,8 @@ using test::load;
 using test::small_scene;
 
 // Preload 0 and rise time 0: the body force is (0 + (sigma - 0) * 1) / dx, the sudden load's
-// sigma / dx, and the start is u = 0, v = 0. So every bit of 40 steps with fracture matches.
+// sigma / dx, and the start is u = 0, v = 0. So every bit of 240 steps (6 us: the wave from the
+// loaded rows has reached the tip, 20 mm at ~5.4 km/s) with fracture matches.
 TEST(PreloadedRun, ZeroPreloadStepPulseIsTheSuddenLoadBitForBit) {
   auto doc = small_scene(41, 16);
   const Scene sudden = load(doc).scene;
@@ -24,11 +25,11 @@ TEST(PreloadedRun, ZeroPreloadStepPulseIsTheSuddenLoadBitForBit) {
   Engine<double, PlainSum<double>> a(sudden), b(preloaded);
   ASSERT_EQ(a.preload(), nullptr);
   ASSERT_NE(b.preload(), nullptr);
-  for (int k = 0; k < 40; ++k) {
+  for (int k = 0; k < 240; ++k) {
     a.step();
     b.step();
   }
-  EXPECT_GT(a.kernel().broken_bonds(), 0);  // 12 MPa on the small plate breaks bonds by step 40
+  EXPECT_GT(a.kernel().broken_bonds(), 0);  // 12 MPa on the small plate breaks bonds by then
   EXPECT_EQ(a.kernel().broken_bonds(), b.kernel().broken_bonds());
   for (auto field : {&State<double>::ux, &State<double>::uy, &State<double>::vx, &State<double>::vy}) {
     const auto& x = a.state().*field;

@@ -3,6 +3,7 @@
 // (dynamic relaxation with the engine's Velocity-Verlet), and the preload that breaks no bond.
 #include "run/engine.hpp"
 #include "run/static_preload.hpp"
+#include "scene/derived.hpp"
 #include "statics/static_solve.hpp"
 #include "support/test_support.hpp"
 
@@ -81,7 +82,7 @@ TYPED_TEST(StaticSolveTyped, LinearResidualIsWithinTheBackwardErrorBound) {
   const auto by = traction_body_force(p.grid.shape, S(p.scene.loading.traction), p.grid.dx);
   const StaticField<S> field = solve.solve(by, 0);
   const std::vector<S> zero(by.size(), S(0));
-  const auto q = reduce(solve.gauge(), field.ux, field.uy);
+  const auto q = gauge_unknowns(solve.gauge(), field.ux, field.uy);
   const auto rhs = reduce(solve.gauge(), zero, by);
   const auto& k = solve.matrix();
   std::vector<W> residual(size_t(k.rows())), scale(size_t(k.rows()));
@@ -118,7 +119,7 @@ TEST(StaticSolve, ReferenceTangentIsTheDerivativeOfTheForce) {
   for (int n : {g.index(g.nx - 1, 0), g.index(g.nx - 1, g.ny - 1)}) ux[n] = 0;
   uy[g.index(g.nx - 1, 0)] = -uy[g.index(g.nx - 1, g.ny - 1)];
   const auto k = stiffness(p.family, p.law.c_volume, gauge, ux, uy, true);
-  const Eigen::VectorXd ku = k * reduce(gauge, ux, uy);
+  const Eigen::VectorXd ku = k * gauge_unknowns(gauge, ux, uy);
   std::vector<double> fx, fy;
   internal_force(p.family, p.law.c_volume, ux, uy, fx, fy);
   const Eigen::VectorXd minus_f = -reduce(gauge, fx, fy);
@@ -148,7 +149,7 @@ TEST(StaticSolve, MirrorAsymmetryIsWhatTheResidualExplains) {
   const auto by = traction_body_force(g, p.scene.loading.traction, p.grid.dx);
   const StaticField<double> field = solve.solve(by, 0);
   const std::vector<double> zero(by.size(), 0.0);
-  const Eigen::VectorXd q = reduce(solve.gauge(), field.ux, field.uy);
+  const Eigen::VectorXd q = gauge_unknowns(solve.gauge(), field.ux, field.uy);
   const Eigen::VectorXd r = reduce(solve.gauge(), zero, by) - solve.matrix() * q;
   std::vector<double> ux_a(g.nodes()), uy_a(g.nodes()), rx(g.nodes()), ry(g.nodes());
   std::vector<double> r_ux, r_uy;
@@ -163,11 +164,12 @@ TEST(StaticSolve, MirrorAsymmetryIsWhatTheResidualExplains) {
     asym = std::max({asym, std::abs(ux_a[n]), std::abs(uy_a[n])});
     size = std::max({size, std::abs(field.ux[n]), std::abs(field.uy[n])});
   }
-  const double ua = reduce(solve.gauge(), ux_a, uy_a).norm();
+  const double ua = gauge_unknowns(solve.gauge(), ux_a, uy_a).norm();
   const double ra = reduce(solve.gauge(), rx, ry).norm();
   const double lambda = smallest_eigenvalue(solve.matrix());
   ASSERT_GT(lambda, 0.0);  // the gauge removed every rigid mode
-  // Factor 2: the expand/reduce of r at the merged corner unknown counts it twice.
+  // Factor 2: expanding r and reducing its antisymmetric part again counts the merged corner
+  // unknown twice.
   EXPECT_LE(ua, 2 * ra / lambda + 4 * std::numeric_limits<double>::epsilon() * size);
   // And in absolute terms: the asymmetry is at the rounding level of the field.
   EXPECT_LE(asym, 1e-10 * size);
@@ -181,12 +183,17 @@ TEST(StaticSolve, MirrorAsymmetryIsWhatTheResidualExplains) {
 // relaxes to the nonlinear PMB equilibrium: compared with the Newton-corrected static field,
 // after removing the rigid motion the gauge removes, within |T^T r_DR| / lambda_min (r_DR = rho a,
 // the dynamic field's force residual; the factor 2 covers the tangent's O(s) change).
+// Note the residual is mapped with T^T (reduce) and displacements with gauge_unknowns.
 TEST(StaticSolve, DynamicRelaxationReachesTheSameField) {
   auto doc = small_scene(41, 16);
   doc["numerics"]["order"] = "mirrored";
   doc["loading"]["traction"] = 1e6;
   doc["fracture"]["model"] = "none";
   doc["numerics"]["kernel"] = "reference";
+  // Half the stability bound of this coarse grid (dx = 2.4 mm), not the paper's 25 ns: the
+  // relaxation needs about 20 / omega_min of time, and the bound is what limits the step.
+  doc["numerics"]["time_step"] = 0.5 * derive(load(doc).scene).stable_time_step;
+  doc["time"]["end"] = doc["numerics"]["time_step"];  // a whole number of steps (the loop below steps on its own)
   const Scene scene = load(doc).scene;
   const Plate<double> p(scene);
   const GridShape& g = p.grid.shape;
@@ -225,9 +232,9 @@ TEST(StaticSolve, DynamicRelaxationReachesTheSameField) {
     dx[n] = ux[n] - field.ux[n];
     dy[n] = uy[n] - field.uy[n];
   }
-  const double error = reduce(solve.gauge(), dx, dy).norm();
+  const double error = gauge_unknowns(solve.gauge(), dx, dy).norm();
   const double bound = 2 * reduce(solve.gauge(), rx, ry).norm() / lambda;
-  const double size = reduce(solve.gauge(), field.ux, field.uy).norm();
+  const double size = gauge_unknowns(solve.gauge(), field.ux, field.uy).norm();
   std::printf("dynamic relaxation: %lld steps, |u_DR - u_static| %.3e, bound %.3e, |u| %.3e\n", (long long)steps,
               error, bound, size);
   EXPECT_LE(error, bound);
