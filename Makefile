@@ -3,7 +3,7 @@
 #   make test        set up, build, run the whole test suite
 #   make test-portable  the golden hashes and kernel comparisons in a build without -march=native (one-node packs)
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
-#   make table1 fig4 fig6 fig7 fig9 fig10 fig11   one study each
+#   make table1 fig4 fig6 fig7 fig9 fig10 fig11 preload   one study each (preload: issue 23)
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
@@ -18,7 +18,7 @@ BRITTLE := $(BUILD)/bin/brittle
 RUNS    ?= runs
 REPORTS ?= reports
 THREADS ?=
-STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11
+STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload
 QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))

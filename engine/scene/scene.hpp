@@ -18,6 +18,7 @@ enum class FractureModel { None, Constant, DamageDependent };
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
 enum class PerturbationKind { None, Coordinates, Traction, Velocity };
+enum class LoadingMode { Sudden, Preloaded };
 
 struct Scene {
   std::string name;
@@ -40,6 +41,11 @@ struct Scene {
 
   struct Loading {
     double traction = 0;         // Pa, on the top (+y) and bottom (-y) node rows
+    // preloaded: start from the static equilibrium under preload_fraction * sigma_crit at
+    // rest, then raise the traction linearly to `traction` over rise_time.
+    LoadingMode mode = LoadingMode::Sudden;
+    double preload_fraction = 0;  // of sigma_crit, the largest static traction that breaks no bond
+    double rise_time = 0;         // s
   } loading;
 
   struct Fracture {
