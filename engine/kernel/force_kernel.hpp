@@ -3,7 +3,7 @@
 // reference gather kernel (reference_kernel.hpp) and the fast stencil kernel (fast_kernel.hpp).
 #include "core/scalar.hpp"
 #include "model/law_constants.hpp"
-#include "scene/scene.hpp"  // FamilyOrder
+#include "discretization/stencil.hpp"  // FamilyOrder
 
 #include <cstdint>
 #include <vector>

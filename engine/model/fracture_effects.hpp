@@ -4,6 +4,9 @@
 // on them.
 namespace brittle {
 
+// Which critical stretch a scene asks for (fracture.model): none, s0, or eq. 11's s_crit(D).
+enum class FractureModel { None, Constant, DamageDependent };
+
 struct NoFracture {};
 struct ConstantCritical {};
 struct DamageDependentCritical {};

@@ -1,7 +1,7 @@
 #pragma once
 // The law's constants in the run's scalar type (CabanaPD keeps the law apart from the loop).
 #include "model/material.hpp"
-#include "scene/scene.hpp"  // FractureModel
+#include "model/fracture_effects.hpp"  // FractureModel
 
 namespace brittle {
 

@@ -34,7 +34,7 @@ PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const 
   const auto start = std::chrono::steady_clock::now();
   PreloadedStart<S> out;
   PreloadSummary& p = out.summary;
-  const Family<S> family = make_family<S>(scene, grid);
+  const Family<S> family = make_family<S>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled);
   StaticSolve<S> solve(family, grid.shape, law.c_volume, settings);
   p.stiffness_nonzeros = solve.matrix().nonZeros();
 

@@ -5,6 +5,7 @@
 #include "core/summation.hpp"
 #include "discretization/grid.hpp"
 #include "discretization/stencil.hpp"
+#include "model/fracture_effects.hpp"  // FractureModel
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +15,6 @@
 
 namespace brittle {
 
-enum class FractureModel { None, Constant, DamageDependent };
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
 enum class PerturbationKind { None, Coordinates, Traction, Velocity };

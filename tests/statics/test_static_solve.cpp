@@ -25,7 +25,8 @@ template <class S> struct Plate {
   LawConstants<S> law;
   Family<S> family;
   explicit Plate(const Scene& s)
-      : scene(s), grid(make_grid<S>(s)), law(law_constants<S>(s, grid.dx)), family(make_family<S>(s, grid)) {}
+      : scene(s), grid(make_grid<S>(s.grid)), law(law_constants<S>(s, grid.dx)),
+        family(make_family<S>(grid, s.grid.horizon_factor, s.numerics.order, s.precrack.enabled)) {}
 };
 
 // 41 x 16 nodes: the tests' small plate (tests/support), a few horizons each way.
