@@ -1,7 +1,7 @@
 #pragma once
 // Definitions of Engine<S, Acc>; included only by run/instantiate.cpp.
 #include "core/errors.hpp"
-#include "discretization/perturbation.hpp"
+#include "run/perturbation.hpp"
 #include "kernel/reference_kernel.hpp"
 #include "model/material.hpp"
 #include "run/engine.hpp"

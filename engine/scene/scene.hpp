@@ -63,7 +63,7 @@ struct Scene {
     bool allow_unstable_time_step = false;  // explicit override of the stability check
   } numerics;
 
-  // A mirror-asymmetric perturbation of relative size epsilon (discretization/perturbation.hpp).
+  // A mirror-asymmetric perturbation of relative size epsilon (run/perturbation.hpp).
   struct Perturbation {
     PerturbationKind kind = PerturbationKind::None;
     double epsilon = 0;

@@ -198,7 +198,7 @@ std::vector<KeySpec> build_schema() {
                       "accept a time step above the Silling-Askari stability bound",
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
 
-  // Controlled perturbations (issue 20), discretization/perturbation.hpp.
+  // Controlled perturbations (issue 20), run/perturbation.hpp.
   t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity"},
                      "mirror-asymmetric perturbation of the upper half: none; coordinates (x, y += epsilon dx p; "
                      "runs on the reference kernel); traction (top row b_y *= 1 + epsilon p); velocity (v(0) = epsilon "

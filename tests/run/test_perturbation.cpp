@@ -1,7 +1,7 @@
 // Controlled perturbations: each kind changes only its input, only in the upper half, by the
 // requested relative size (measured against an unperturbed engine), and leaves the bond
 // families (pre-crack included) as they were.
-#include "discretization/perturbation.hpp"
+#include "run/perturbation.hpp"
 #include "run/engine.hpp"
 #include "support/test_support.hpp"
 
