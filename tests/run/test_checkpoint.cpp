@@ -143,7 +143,8 @@ TEST(CheckpointSignals, TruncatedCheckpointsAreRefusedWithAClearMessage) {
   const auto r = test::run_brittle("run --resume " + out + "/cp --quiet");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--resume: no usable checkpoint for " + out + "/cp"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
+  // Not one line: the message goes on with one line per checkpoint saying why it is unusable.
+  EXPECT_NE(r.output.find("cp.checkpoint.previous.h5: checksum mismatch"), std::string::npos) << r.output;
   EXPECT_EQ(test::directory_contents(dir.path()), before);  // nothing created, the bad checkpoints left as they were
 }
 
