@@ -59,7 +59,8 @@ std::map<std::string, std::pair<std::string, std::string>> coarse_verdicts(const
                                    " --set grid.nx=203 --set grid.ny=82 --threads 1 --quiet");
   EXPECT_EQ(r.status, 0) << r.output;
   std::map<std::string, std::pair<std::string, std::string>> out;
-  for (const auto& v : test::read_json(dir.file("reports/" + name + "/results.json")).at("verdicts"))
+  const json results = test::read_json(dir.file("reports/" + name + "/results.json"));
+  for (const auto& v : results.at("verdicts"))
     out[v.at("id").get<std::string>()] = {v.at("verdict").get<std::string>(), v.at("numbers").get<std::string>()};
   return out;
 }
