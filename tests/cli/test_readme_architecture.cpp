@@ -1,10 +1,11 @@
 // The README's architecture figure is the include graph of engine/: every folder includes only
 // itself and folders drawn below it, and folders drawn on one line include neither each other.
 // (A figure that restates the code drifts; this reads every #include line and cannot.)
+#include "support/test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -15,13 +16,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Folder -> its line in the figure, counted from the bottom (core = 0). A figure line is
 // "NAME | NAME ...   description": the names before the first run of two spaces.
@@ -46,7 +40,7 @@ std::map<std::string, int> figure_levels(const std::string& readme) {
 
 TEST(Readme, ArchitectureFigureMatchesTheIncludes) {
   const fs::path source(BRITTLE_SOURCE_DIR);
-  const auto levels = figure_levels(read_text(source / "README.md"));
+  const auto levels = figure_levels(brittle::test::read_file((source / "README.md").string()));
   ASSERT_GE(levels.size(), 2u) << "no architecture figure in README.md";
   const std::regex include_line(R"re(^\s*#\s*include\s*"([a-z_]+)/)re");
   std::set<std::string> folders;
@@ -57,7 +51,7 @@ TEST(Readme, ArchitectureFigureMatchesTheIncludes) {
     folders.insert(folder);
     ASSERT_TRUE(levels.count(folder)) << "engine/" << folder << " is not in the README's architecture figure";
     for (const auto& file : fs::directory_iterator(dir.path())) {
-      std::istringstream text(read_text(file.path()));
+      std::istringstream text(brittle::test::read_file(file.path().string()));
       for (std::string line; std::getline(text, line);) {
         std::smatch m;
         if (!std::regex_search(line, m, include_line)) continue;

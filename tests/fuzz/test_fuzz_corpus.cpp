@@ -2,6 +2,8 @@
 // accepted or refused with an InputError, never crash or throw anything else.
 #include "fuzz/fuzz_targets.hpp"
 
+#include "support/test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,8 +23,7 @@ TEST(FuzzCorpus, EveryKeptInputIsHandled) {
     const auto target = brittle::fuzz::target_by_name(target_dir.path().filename().string());
     ASSERT_NE(target, nullptr) << "no fuzz target named " << target_dir.path().filename();
     for (const auto& file : fs::directory_iterator(target_dir.path())) {
-      std::ifstream in(file.path(), std::ios::binary);
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string bytes = brittle::test::read_file(file.path().string());
       EXPECT_NO_THROW(target(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())) << file.path();
       ++replayed;
     }
@@ -70,8 +71,7 @@ TEST(FuzzCorpus, CheckpointTargetReadsARealCheckpoint) {
     const auto cp = read_checkpoint<double>(file.path().string(), id, 14, 10, bond_bytes, derived.steps);
     EXPECT_TRUE(cp.step == 3 || cp.step == 6);
     EXPECT_EQ(cp.build, "fuzz");
-    std::ifstream in(file.path(), std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = brittle::test::read_file(file.path().string());
     EXPECT_NO_THROW(fuzz::checkpoint_target(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
     if (const char* seeds = std::getenv("BRITTLE_WRITE_FUZZ_SEEDS"))
       fs::copy_file(file.path(), fs::path(seeds) / file.path().filename(), fs::copy_options::overwrite_existing);
