@@ -34,8 +34,10 @@ TEST(Derived, StableTimeStepIsSillingAskari) {
 }
 
 TEST(Derived, BondCountsMatchTheLammpsDeck) {
-  // ../shared/peers/lammps/README.md: family entries (each bond at both ends) with the exact
-  // pre-crack: 203x82: 768,236; 404x162: 3,080,216; 803x322: 12,289,196.
+  // Family entries (each bond at both ends) with the exact pre-crack, counted independently of
+  // brittle by the LAMMPS deck's generator (`bench/lammps/make_plate.py --nx NX --ny NY`, which
+  // walks every pair within the horizon) and reported by LAMMPS itself on 404x162:
+  // 203x82: 768,236; 404x162: 3,080,216; 803x322: 12,289,196.
   EXPECT_EQ(derive(test::load(test::small_scene(203, 82)).scene).bonds, 768236);
   EXPECT_EQ(derive(test::load(test::small_scene(404, 162)).scene).bonds, 3080216);
   EXPECT_EQ(derive(test::load(test::small_scene(803, 322)).scene).bonds, 12289196);
