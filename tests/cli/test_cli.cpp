@@ -187,13 +187,15 @@ TEST(Cli, TooLittleFreeSpaceIsRefusedBeforeRunning) {
   // BRITTLE_TEST_FREE_BYTES stands in for the file system's free space (the engine's test hook
   // in io/atomic_file.cpp), so this runs on any machine: 64 KiB free. The need is the runner's
   // estimate (run/runner_impl.hpp, output_bytes_estimate) for 41 x 16 = 656 nodes in double with
-  // one snapshot of damage and displacement: 656 x 3 x 8 (snapshot) + 656 x 32 (grid, double and
-  // native) + 1 MiB of margin = 1085312 bytes = 1059 KiB (rounded down, as the message rounds).
+  // one snapshot of damage and displacement: 656 x (1 + 2 + 3) x 8 (snapshot: damage, the
+  // displacement and its 3-component viewer copy) + 656 x 56 (grid: x, y, the viewers' xyz in
+  // double, and x, y native) + 1 MiB of margin = 1116800 bytes = 1090 KiB (rounded down, as the
+  // message rounds).
   test::TempDir dir;
   const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "big"));
   const std::string run = " run " + scene + " --quiet --out " + dir.file("out") + " --set outputs.snapshots=[2.5e-7]";
   expect_refused(shell("BRITTLE_TEST_FREE_BYTES=65536 " + std::string(BRITTLE_BIN) + run),
-                 "--out: output directory '" + dir.file("out") + "' has 64 KiB free; this run's outputs need about 1059 KiB",
+                 "--out: output directory '" + dir.file("out") + "' has 64 KiB free; this run's outputs need about 1090 KiB",
                  "64 KiB free");
   EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"});
   // With the file system's own answer the same run goes ahead: the hook, not the scene, refused it.
