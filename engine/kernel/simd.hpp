@@ -62,6 +62,11 @@ template <class S> struct Pack {
 };
 
 #ifdef BRITTLE_SIMD_AVX512
+// Whether AVX-512 packs read |xi| as 16-bit steps, as AVX2 packs do (the same bits either way;
+// a compile-time switch so bench/ab_builds.py can pair the two builds: bench/notes.md).
+#ifndef BRITTLE_AVX512_LENGTH_STEPS
+#define BRITTLE_AVX512_LENGTH_STEPS true
+#endif
 inline unsigned lane_range(int lo, int hi, int width) {
   if (lo < 0) lo = 0;
   if (hi > width) hi = width;
@@ -75,11 +80,16 @@ template <> struct Pack<double> {
   using M = __mmask8;
   using Words = __m256i;
   static constexpr const char* isa = "avx512";
-  static constexpr bool has_length_steps = false;  // not measured with AVX-512
+  static constexpr bool has_length_steps = BRITTLE_AVX512_LENGTH_STEPS;
 
   static V zero() { return _mm512_setzero_pd(); }
   static V broadcast(double x) { return _mm512_set1_pd(x); }
   static V load(const double* p) { return _mm512_loadu_pd(p); }
+  // Eight |xi| from their 16-bit steps and the row's base bit pattern (stencil_geometry.hpp).
+  static V from_steps(const std::int16_t* steps, std::int64_t base) {
+    const __m512i step = _mm512_cvtepi16_epi64(_mm_loadu_si128(reinterpret_cast<const __m128i*>(steps)));
+    return _mm512_castsi512_pd(_mm512_add_epi64(step, _mm512_set1_epi64(base)));
+  }
   static V load_lanes(const double* p, int lo, int hi) {
     if (lo <= 0 && hi >= width) return _mm512_loadu_pd(p);
     return _mm512_maskz_loadu_pd(M(lane_range(lo, hi, width)), p);
@@ -129,11 +139,15 @@ template <> struct Pack<float> {
   using M = __mmask16;
   using Words = __m512i;
   static constexpr const char* isa = "avx512";
-  static constexpr bool has_length_steps = false;  // not measured with AVX-512
+  static constexpr bool has_length_steps = BRITTLE_AVX512_LENGTH_STEPS;
 
   static V zero() { return _mm512_setzero_ps(); }
   static V broadcast(float x) { return _mm512_set1_ps(x); }
   static V load(const float* p) { return _mm512_loadu_ps(p); }
+  static V from_steps(const std::int16_t* steps, std::int64_t base) {  // see Pack<double>
+    const __m512i step = _mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(steps)));
+    return _mm512_castsi512_ps(_mm512_add_epi32(step, _mm512_set1_epi32(std::int32_t(base))));
+  }
   static V load_lanes(const float* p, int lo, int hi) {
     if (lo <= 0 && hi >= width) return _mm512_loadu_ps(p);
     return _mm512_maskz_loadu_ps(M(lane_range(lo, hi, width)), p);
