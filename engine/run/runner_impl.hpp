@@ -124,6 +124,12 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     if (!options.force)
       for (const auto& p : {paths.h5, paths.xmf, paths.summary})
         if (std::filesystem::exists(p)) throw InputError("--out", "'" + p + "' exists; pass --force to overwrite it");
+    // A signal writes a checkpoint in any run, and a finished run removes its checkpoints: both
+    // need the two names free for files.
+    const auto cps = checkpoint_paths(dir_and_name);
+    for (const auto& p : {cps.latest, cps.previous})
+      if (std::filesystem::exists(p) && !std::filesystem::is_regular_file(p))
+        throw InputError("--out", "'" + p + "' is not a file; the run's checkpoints are written there: move it away");
   });
   Engine<S, Acc> engine(scene, options.threads);
   Recorder<S, Acc> recorder(scene, derived, engine);

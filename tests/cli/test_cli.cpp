@@ -88,7 +88,7 @@ TEST(Cli, ReadmeErrorTableNamesTestedCases) {
   for (const auto& bad : bad_inputs()) tested.insert(bad.what);
   // Classes tested by their own tests below and in run/test_checkpoint.cpp.
   for (const char* name : {"missing scene file", "existing output without --force", "full output directory",
-                           "too little free space", "unusable checkpoint"})
+                           "too little free space", "unusable checkpoint", "checkpoint name taken"})
     tested.insert(name);
   std::set<std::string> listed;
   std::istringstream lines(readme.substr(start));
@@ -118,6 +118,20 @@ TEST(Cli, ExistingOutputsNeedForce) {
                  "--out: '" + dir.file("out") + "/twice.h5' exists; pass --force to overwrite it", "second run");
   EXPECT_EQ(test::directory_contents(dir.path()), before);  // same files, same bytes
   EXPECT_EQ(test::run_brittle("run " + scene + " --quiet --force --out " + dir.file("out")).status, 0);
+}
+
+// A directory where a checkpoint goes would fail the run at its end (a finished run removes its
+// checkpoints) or at a signal: refused before the first step.
+TEST(Cli, CheckpointNameTakenByADirectory) {
+  test::TempDir dir;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "taken"));
+  std::filesystem::create_directories(dir.file("out/taken.checkpoint.h5"));
+  const auto before = test::directory_contents(dir.path());
+  expect_refused(test::run_brittle("run " + scene + " --quiet --checkpoint-every 5 --out " + dir.file("out")),
+                 "--out: '" + dir.file("out") +
+                     "/taken.checkpoint.h5' is not a file; the run's checkpoints are written there: move it away",
+                 "checkpoint directory");
+  EXPECT_EQ(test::directory_contents(dir.path()), before);
 }
 
 TEST(Cli, HelpAndVersion) {
