@@ -4,7 +4,7 @@
 #   make test-portable  the golden hashes and kernel comparisons in a build without -march=native (one-node packs)
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
 #   make table1 fig4 fig6 fig7 fig9 fig10 fig11 preload   one study each (preload: issue 23)
-#   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
+#   make audit       the precision audit (every scalar x order x accumulator x frame, stretch forms, double-double references; not part of reproduce: it takes longer)
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
@@ -57,11 +57,12 @@ $(STUDIES): build
 
 reproduce: $(STUDIES)
 
-# The precision audit (issue 4): 52 runs, float128 among them, so it is its own target.
+# The precision audit (issues 4 and 20): 77 runs, float128 and double-double among them (about 35 minutes
+# on 2 idle cores, half of it the two 404 x 162 double-double references), so it is its own target.
 audit: build
 	$(BRITTLE) study studies/audit.json $(STUDY_FLAGS)
 
-# Controlled perturbations of the exactly symmetric computation (issue 20): 26 runs on 404 x 162.
+# Controlled perturbations of the exactly symmetric computation (issue 20): 25 runs on 404 x 162.
 sensitivity: build
 	$(BRITTLE) study studies/sensitivity.json $(STUDY_FLAGS)
 

@@ -65,9 +65,13 @@ std::vector<QuantityInfo> build() {
       {Q::WallSeconds, "wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
       {Q::NsPerBondUpdate, "ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
        "stepping time over (steps x bond entries): the cost of one bond's force, both ends counted"},
-      {Q::ReferenceError, "reference_error", "error vs float128", "", 1, T::Required, false,
-       "||u - u_ref||_2 / ||u_ref||_2 of the displacement snapshot against the run's reference (float128, same grid, "
-       "order and frame), both read in their own type and compared in float128; n/a for the reference itself"},
+      {Q::ReferenceError, "reference_error", "error vs reference", "", 1, T::Required, false,
+       "||u - u_ref||_2 / ||u_ref||_2 of the displacement snapshot against the run's reference (float128 or double-double, "
+       "wider than the run; same grid, order and frame), both read in their own type and compared in float128; n/a for a "
+       "reference itself"},
+      {Q::ReferenceCrackDistance, "reference_crack_distance", "crack vs reference", "mm", 1e3, T::Required, true,
+       "Hausdorff distance between the damaged nodes of the run and of its reference at that time (nodes as mirror_distance "
+       "counts them): how far the crack paths part; 0 = the same damaged nodes"}, 
       {Q::MaxDivergence, "max_divergence", "max pair divergence", "", 1, T::None, false,
        "largest mirror-pair divergence over every sample of the run (samples with d_y(a) = 0 skipped)"},
       {Q::MaxWholeField, "max_whole_field", "max whole-field divergence", "", 1, T::None, false,
@@ -197,35 +201,63 @@ Value peak_tip_speed(const RunOutputs& run) {
   return best;
 }
 
-// Hausdorff-type distance between the damaged set and its mirror image about y = 0, over the
-// nodes the crack tracker counts (D >= threshold, outside the loaded-edge bands). Brute force:
-// a few thousand damaged nodes even on the fine grid.
-Value mirror_distance(const RunOutputs& run, double time) {
+// The (column, row) of the nodes the crack tracker counts (D >= threshold, outside the
+// loaded-edge bands) at `time`.
+using Cells = std::vector<std::pair<int, int>>;
+Cells cracked_cells(const RunOutputs& run, double time) {
   const GridShape g = run.grid();
   const CrackOptions options = run.crack_options();
   const auto damage = run.field("damage", time);
   const double edge = 0.5 * g.ny * g.dx - std::max(options.neighbourhood, 2 * g.dx);  // as find_crack
-  std::vector<std::pair<int, int>> cracked;
+  Cells cracked;
   for (int n = 0; n < g.nodes(); ++n)
     if (damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge) cracked.push_back({g.column(n), g.row(n)});
-  if (cracked.empty()) return 0.0;
-  long worst = 0;  // squared, in spacings
-  for (const auto& [i, j] : cracked) {
-    const int jm = g.ny - 1 - j;
+  return cracked;
+}
+
+// max over a of the squared distance (in spacings) to the nearest cell of b. Brute force: a few
+// thousand damaged nodes even on the fine grid.
+long farthest_nearest(const Cells& a, const Cells& b) {
+  long worst = 0;
+  for (const auto& [i, j] : a) {
     long best = std::numeric_limits<long>::max();
-    for (const auto& [i2, j2] : cracked) {
-      const long d = long(i2 - i) * (i2 - i) + long(j2 - jm) * (j2 - jm);
+    for (const auto& [i2, j2] : b) {
+      const long d = long(i2 - i) * (i2 - i) + long(j2 - j) * (j2 - j);
       if (d < best) best = d;
       if (best == 0) break;
     }
     worst = std::max(worst, best);
   }
-  return std::sqrt(double(worst)) * g.dx;
+  return worst;
+}
+
+// Hausdorff-type distance between the damaged set and its mirror image about y = 0 (the set
+// and its image have the same size, so one direction is the whole distance).
+Value mirror_distance(const RunOutputs& run, double time) {
+  const GridShape g = run.grid();
+  const Cells cracked = cracked_cells(run, time);
+  if (cracked.empty()) return 0.0;
+  Cells mirrored;
+  for (const auto& [i, j] : cracked) mirrored.push_back({i, g.ny - 1 - j});
+  return std::sqrt(double(farthest_nearest(mirrored, cracked))) * g.dx;
+}
+
+// Hausdorff distance between the damaged sets of the run and its reference; nullopt without a
+// reference or its snapshot, +inf if one set is empty and the other not.
+Value reference_crack_distance(const RunOutputs& run, double time) {
+  const RunOutputs* ref = run.reference();
+  if (!ref || !ref->snapshot_index(time)) return std::nullopt;
+  const GridShape a = run.grid(), b = ref->grid();
+  if (a.nx != b.nx || a.ny != b.ny) throw RunFailure("run " + run.name() + " and its reference " + ref->name() + " are on different grids");
+  const Cells mine = cracked_cells(run, time), theirs = cracked_cells(*ref, time);
+  if (mine.empty() || theirs.empty()) return mine.empty() && theirs.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+  return std::sqrt(double(std::max(farthest_nearest(mine, theirs), farthest_nearest(theirs, mine)))) * a.dx;
 }
 
 Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
   if (!run.snapshot_index(time)) return std::nullopt;
   if (q.id == Quantity::MirrorDistance) return mirror_distance(run, time);
+  if (q.id == Quantity::ReferenceCrackDistance) return reference_crack_distance(run, time);
   const CrackState& st = run.crack_at(time);
   switch (q.id) {
     case Quantity::SideBranches: return double(st.branch_points.size());

@@ -18,6 +18,20 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
+// The arithmetics a run can be measured against, and each one's significand (core/scalar.hpp):
+// a reference must carry more bits than its run.
+bool is_reference_scalar(ScalarKind k) { return k == ScalarKind::Float128 || k == ScalarKind::DoubleDouble; }
+int mantissa_bits(ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Float: return ScalarTraits<float>::mantissa_bits;
+    case ScalarKind::Double: return ScalarTraits<double>::mantissa_bits;
+    case ScalarKind::LongDouble: return ScalarTraits<long double>::mantissa_bits;
+    case ScalarKind::Float128: return ScalarTraits<float128>::mantissa_bits;
+    case ScalarKind::DoubleDouble: return ScalarTraits<dd_real>::mantissa_bits;
+  }
+  return 0;
+}
+
 void check_name(const std::string& name, const std::string& key, const std::string& where) {
   bool ok = !name.empty() && name.find("..") == std::string::npos;
   for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
@@ -105,15 +119,17 @@ class Loader {
       throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
                                 display_number(r.scene.scene.time.end) + "] s, in " + where_);
     if (time && q->from_snapshot) check_snapshot(r, *time, key);
-    if (q->id == Quantity::ReferenceError) {
+    if (q->id == Quantity::ReferenceError || q->id == Quantity::ReferenceCrackDistance) {
       if (r.reference.empty()) {
-        if (r.scene.scene.numerics.scalar == ScalarKind::Float128) return;  // the reference itself: shown as n/a
-        throw InputError(key, "quantity 'reference_error' needs run '" + run + "' to name a \"reference\" run, in " + where_);
+        if (is_reference_scalar(r.scene.scene.numerics.scalar)) return;  // a reference itself: shown as n/a
+        throw InputError(key, "quantity '" + quantity + "' needs run '" + run + "' to name a \"reference\" run, in " + where_);
       }
+      const Field field = q->id == Quantity::ReferenceError ? Field::Displacement : Field::Damage;
       for (const StudyRun* x : {&r, &run_named(r.reference, key)}) {
         check_snapshot(*x, *time, key);
-        if (!x->scene.scene.wants_field(Field::Displacement))
-          throw InputError(key, "run '" + x->name + "' does not write 'displacement' (add it to its outputs.fields), in " + where_);
+        if (!x->scene.scene.wants_field(field))
+          throw InputError(key, "run '" + x->name + "' does not write '" + (field == Field::Displacement ? "displacement" : "damage") +
+                                    "' (add it to its outputs.fields), in " + where_);
       }
     }
   }
@@ -155,25 +171,27 @@ class Loader {
     for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], element_path("runs", i) + ".reference");
   }
 
-  // A reference is another run of this study, in float128, on the same grid, order and frame:
-  // the same computation in a wider type, so the difference is the run's round-off.
+  // A reference is another run of this study, in float128 or double-double and wider than the
+  // run, on the same grid, order and frame: the same computation in a wider type, so the
+  // difference is the run's round-off.
   void check_reference(const StudyRun& r, const std::string& key) const {
     if (r.reference.empty()) return;
     if (r.reference == r.name) throw InputError(key, "run '" + r.name + "' cannot be its own reference, in " + where_);
     const StudyRun& ref = run_named(r.reference, key);
     const Scene &a = r.scene.scene, &b = ref.scene.scene;
-    if (b.numerics.scalar != ScalarKind::Float128)
+    if (!is_reference_scalar(b.numerics.scalar))
       throw InputError(key, "reference '" + ref.name + "' computes in " + scalar_name(b.numerics.scalar) +
-                                "; a reference must be a float128 run, in " + where_);
-    if (a.numerics.scalar == ScalarKind::Float128)
-      throw InputError(key, "run '" + r.name + "' is itself float128; there is no wider reference, in " + where_);
+                                "; a reference must be a float128 or double-double run, in " + where_);
+    if (mantissa_bits(a.numerics.scalar) >= mantissa_bits(b.numerics.scalar))
+      throw InputError(key, "run '" + r.name + "' computes in " + scalar_name(a.numerics.scalar) + ", as wide as its reference '" +
+                                ref.name + "' (" + scalar_name(b.numerics.scalar) + ") or wider; a reference must be wider, in " + where_);
     std::string differs;
     if (a.grid.nx != b.grid.nx || a.grid.ny != b.grid.ny) differs = "grid";
     else if (a.grid.frame != b.grid.frame) differs = "grid.frame";
     else if (a.numerics.order != b.numerics.order) differs = "numerics.order";
     if (!differs.empty())
       throw InputError(key, "reference '" + ref.name + "' differs from run '" + r.name + "' in " + differs +
-                                "; a reference must be the same scene in float128, in " + where_);
+                                "; a reference must be the same scene in a wider type, in " + where_);
   }
 
   void load_figures(const JsonFields& top) {

@@ -1,4 +1,4 @@
-// What the audit study adds to study files: runs naming their float128 reference, tables beside
+// What the audit study adds to study files: runs naming their float128 or double-double reference, tables beside
 // the paper by frame, scatter figures and map panels picked from the data. Bad references stop
 // `brittle study` with a message naming the key and exit status 2.
 #include "core/errors.hpp"
@@ -55,10 +55,19 @@ TEST(AuditStudyFile, UnknownReferenceNamesTheKey) {
   EXPECT_FALSE(std::filesystem::exists(f.dir.file("runs")));
 }
 
-TEST(AuditStudyFile, ReferenceMustBeFloat128) {
+TEST(AuditStudyFile, ReferenceMustBeFloat128OrDoubleDoubleAndWiderThanItsRun) {
   Fixture f;
   f.study["runs"][1]["set"] = {"numerics.scalar=long double"};
-  EXPECT_NE(f.error().find("a reference must be a float128 run"), std::string::npos) << f.error();
+  EXPECT_NE(f.error().find("a reference must be a float128 or double-double run"), std::string::npos) << f.error();
+  // Double-double (106 bits) is a reference for double (53) and is itself measured against float128 (113).
+  f.study["runs"][1]["set"] = {"numerics.scalar=double-double"};
+  EXPECT_EQ(f.error(), "");
+  f.study["runs"][0]["set"] = {"numerics.scalar=double-double"};
+  f.study["runs"][1]["set"] = {"numerics.scalar=float128"};
+  EXPECT_EQ(f.error(), "");
+  f.study["runs"][0]["set"] = {"numerics.scalar=float128"};
+  f.study["runs"][1]["set"] = {"numerics.scalar=double-double"};
+  EXPECT_NE(f.error().find("or wider; a reference must be wider"), std::string::npos) << f.error();
 }
 
 TEST(AuditStudyFile, ReferenceMustHaveTheSameOrderAndFrame) {

@@ -1,8 +1,12 @@
 // The study quantities on a hand-written summary whose answers are known by construction.
 #include "study/quantities.hpp"
+#include "io/hdf5_file.hpp"
+#include "run/runner.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 namespace brittle {
 namespace {
@@ -179,6 +183,58 @@ TEST(Quantities, GrowthFitQualityIsOneMinusResidualOverTotal) {
   EXPECT_NEAR(fit->r2, 1 - res / tot, 1e-12);
   EXPECT_LT(fit->r2, 0.99) << "a bent curve is not a perfect exponential";
   EXPECT_GT(fit->rate, 0);
+}
+
+}  // namespace
+}  // namespace brittle
+
+namespace brittle {
+namespace {
+
+// A finished run with one damage snapshot (20 x 10 nodes, dx = 1 mm, delta = 1 mm: the loaded-edge
+// bands are the two rows nearest each edge) whose damaged nodes (D = 1) are `cells` (column, row).
+void damage_run(const std::string& dir, const std::string& name, const std::vector<std::pair<int, int>>& cells) {
+  const RunPaths paths = run_paths(dir, name);
+  const int nx = 20, ny = 10;
+  const double t = 5e-6;
+  json s = {{"name", name}, {"scalar", "double"}, {"nx", nx}, {"ny", ny}, {"end_time", t},
+            {"derived", {{"dx", 1e-3}, {"delta", 1e-3}}},
+            {"scene", {{"numerics", {{"time_step", 2.5e-8}}},
+                       {"outputs", {{"snapshots", {t}}, {"crack", {{"damage_threshold", 0.35}, {"min_branch_length", 0.004}}}}}}}};
+  std::ofstream(paths.summary) << s.dump();
+  std::vector<double> damage(nx * ny, 0.0);
+  for (const auto& [i, j] : cells) damage[j * nx + i] = 1.0;
+  H5File file(paths.h5, H5File::Mode::Create);
+  file.write<double>("/snapshots/0/time", {t}, {1});
+  file.write("/snapshots/0/damage", damage, {ny, nx});
+  file.save(paths.h5);
+}
+
+TEST(Quantities, ReferenceCrackDistanceIsTheHausdorffDistanceOfTheDamagedNodes) {
+  test::TempDir dir;
+  // Run: a crack along row 5 from column 2 to 6; reference: the same to column 9, and a node at
+  // (4, 3). Run to reference: every run node is a reference node (0). Reference to run: (9, 5) is
+  // 3 columns from (6, 5); (4, 3) is 2 rows from (4, 5). Hausdorff: max(0, 3) = 3 spacings = 3 mm.
+  std::vector<std::pair<int, int>> run_cells, ref_cells{{4, 3}};
+  for (int i = 2; i <= 6; ++i) run_cells.push_back({i, 5});
+  for (int i = 2; i <= 9; ++i) ref_cells.push_back({i, 5});
+  damage_run(dir.path(), "run", run_cells);
+  damage_run(dir.path(), "ref", ref_cells);
+  damage_run(dir.path(), "same", run_cells);
+  RunOutputs run(dir.path(), "run");
+  const RunOutputs ref(dir.path(), "ref"), same(dir.path(), "same");
+  EXPECT_FALSE(measure(run, "reference_crack_distance", 5e-6)) << "no reference: n/a";
+  run.set_reference(&ref);
+  EXPECT_DOUBLE_EQ(*measure(run, "reference_crack_distance", 5e-6), 3e-3);
+  run.set_reference(&same);
+  EXPECT_EQ(*measure(run, "reference_crack_distance", 5e-6), 0.0);
+  // Nodes in the loaded-edge bands (rows 0, 1, 8, 9 here) are not crack nodes: a damaged node
+  // on row 9 changes nothing.
+  run_cells.push_back({15, 9});
+  damage_run(dir.path(), "edge", run_cells);
+  RunOutputs edge(dir.path(), "edge");
+  edge.set_reference(&same);
+  EXPECT_EQ(*measure(edge, "reference_crack_distance", 5e-6), 0.0);
 }
 
 }  // namespace
