@@ -21,8 +21,12 @@ set ylabel 'whole-field mirror divergence'
 set logscale y
 set format y '1e%T'
 set yrange [*:*]
-plot 'whole-field-coordinates.csv' using ($1*1000000):($2*1) skip 1 with lines title 's-coordinates-1em10: coordinates, epsilon 1e-10', \
-     'whole-field-coordinates.csv' using ($1*1000000):($3*1) skip 1 with lines title 's-coordinates-1em04: coordinates, epsilon 0.0001', \
-     'whole-field-coordinates.csv' using ($1*1000000):($4*1) skip 1 with lines title 's-double-search: double, search order (no perturbation)', \
-     'whole-field-coordinates.csv' using ($1*1000000):($5*1) skip 1 with lines title 's-float-search: float, search order (no perturbation)'
+plot 'whole-field-coordinates.csv' using ($1*1000000):($2*1) skip 1 with lines title 's-coordinates-1em13: coordinates, epsilon 1e-13', \
+     'whole-field-coordinates.csv' using ($1*1000000):($3*1) skip 1 with lines title 's-coordinates-1em10: coordinates, epsilon 1e-10', \
+     'whole-field-coordinates.csv' using ($1*1000000):($4*1) skip 1 with lines title 's-coordinates-1em07: coordinates, epsilon 1e-07', \
+     'whole-field-coordinates.csv' using ($1*1000000):($5*1) skip 1 with lines title 's-coordinates-1em04: coordinates, epsilon 0.0001', \
+     'whole-field-coordinates.csv' using ($1*1000000):($6*1) skip 1 with lines title 's-coordinates-1em03: coordinates, epsilon 0.001', \
+     'whole-field-coordinates.csv' using ($1*1000000):($7*1) skip 1 with lines title 's-coordinates-1em02: coordinates, epsilon 0.01', \
+     'whole-field-coordinates.csv' using ($1*1000000):($8*1) skip 1 with lines title 's-double-search: double, search order (no perturbation)', \
+     'whole-field-coordinates.csv' using ($1*1000000):($9*1) skip 1 with lines title 's-float-search: float, search order (no perturbation)'
 unset multiplot

@@ -21,10 +21,14 @@ set ylabel 'whole-field mirror divergence'
 set logscale y
 set format y '1e%T'
 set yrange [*:*]
-plot 'whole-field-traction.csv' using ($1*1000000):($2*1) skip 1 with lines title 's-traction-1em10: traction, epsilon 1e-10', \
-     'whole-field-traction.csv' using ($1*1000000):($3*1) skip 1 with lines title 's-traction-1em04: traction, epsilon 0.0001', \
-     'whole-field-traction.csv' using ($1*1000000):($4*1) skip 1 with lines title 's-traction-1em03: traction, epsilon 0.001', \
-     'whole-field-traction.csv' using ($1*1000000):($5*1) skip 1 with lines title 's-traction-1em02: traction, epsilon 0.01', \
-     'whole-field-traction.csv' using ($1*1000000):($6*1) skip 1 with lines title 's-double-search: double, search order (no perturbation)', \
-     'whole-field-traction.csv' using ($1*1000000):($7*1) skip 1 with lines title 's-float-search: float, search order (no perturbation)'
+plot 'whole-field-traction.csv' using ($1*1000000):($2*1) skip 1 with lines title 's-traction-1em16: traction, epsilon 1e-16', \
+     'whole-field-traction.csv' using ($1*1000000):($3*1) skip 1 with lines title 's-traction-1em13: traction, epsilon 1e-13', \
+     'whole-field-traction.csv' using ($1*1000000):($4*1) skip 1 with lines title 's-traction-1em10: traction, epsilon 1e-10', \
+     'whole-field-traction.csv' using ($1*1000000):($5*1) skip 1 with lines title 's-traction-1em07: traction, epsilon 1e-07', \
+     'whole-field-traction.csv' using ($1*1000000):($6*1) skip 1 with lines title 's-traction-1em04: traction, epsilon 0.0001', \
+     'whole-field-traction.csv' using ($1*1000000):($7*1) skip 1 with lines title 's-traction-3em04: traction, epsilon 0.0003', \
+     'whole-field-traction.csv' using ($1*1000000):($8*1) skip 1 with lines title 's-traction-1em03: traction, epsilon 0.001', \
+     'whole-field-traction.csv' using ($1*1000000):($9*1) skip 1 with lines title 's-traction-1em02: traction, epsilon 0.01', \
+     'whole-field-traction.csv' using ($1*1000000):($10*1) skip 1 with lines title 's-double-search: double, search order (no perturbation)', \
+     'whole-field-traction.csv' using ($1*1000000):($11*1) skip 1 with lines title 's-float-search: float, search order (no perturbation)'
 unset multiplot
