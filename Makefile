@@ -57,8 +57,8 @@ $(STUDIES): build
 
 reproduce: $(STUDIES)
 
-# The precision audit (issues 4 and 20): 77 runs, float128 and double-double among them (about 35 minutes
-# on 2 idle cores, half of it the two 404 x 162 double-double references), so it is its own target.
+# The precision audit (issues 4 and 20): 76 runs, float128 and double-double among them (about 25 minutes
+# on 2 idle cores, a third of it the 404 x 162 double-double reference), so it is its own target.
 audit: build
 	$(BRITTLE) study studies/audit.json $(STUDY_FLAGS)
 

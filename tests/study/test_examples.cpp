@@ -1,7 +1,7 @@
 // Every study in studies/ runs end to end on a tiny grid (examples as tests, MFEM's idea):
 // the same `brittle study` code path as `make reproduce`, with every run shrunk to 41 x 16
 // nodes (delta ~ 10 mm: the physics is meaningless, the plumbing is not). Each study must
-// produce its page, its figures and a verdict for every claim. The audit study (77 runs,
+// produce its page, its figures and a verdict for every claim. The audit study (76 runs,
 // float128 and double-double among them, in software) shrinks to 16 x 10 nodes, so that it too
 // takes seconds.
 #include "support/test_support.hpp"
