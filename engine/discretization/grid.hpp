@@ -47,6 +47,10 @@ struct GridShape {
   // Symmetric-frame coordinates in metres (origin at the plate centre), for every measure.
   double sym_x(int i) const { return (i - 0.5 * (nx - 1)) * dx; }
   double sym_y(int j) const { return (j - 0.5 * (ny - 1)) * row_spacing(); }
+  // Half the plate's extent: cell-centred nodes sit half a cell inside its edges, vertex nodes
+  // (dy > 0) on them.
+  double half_length() const { return dy > 0 ? 0.5 * (nx - 1) * dx : 0.5 * nx * dx; }
+  double half_width() const { return dy > 0 ? 0.5 * (ny - 1) * dy : 0.5 * ny * dx; }
   // Node nearest to a symmetric-frame point (the scene guarantees it is on the plate).
   int nearest(const Point& p) const;
 };

@@ -57,7 +57,7 @@ void verify_seal(const std::string& path) {
 
 std::vector<hsize_t> expected_dims(const std::string& field, int nx, int ny) {
   if (field == "displacement" || field == "velocity") return {hsize_t(ny), hsize_t(nx), 2};
-  if (field == "damage" || field == "energy_density") return {hsize_t(ny), hsize_t(nx)};
+  if (field == "damage" || field == "energy_density" || field == kTrackedDamageField) return {hsize_t(ny), hsize_t(nx)};
   throw CheckpointError("unknown snapshot field '" + field.substr(0, 64) + "'");
 }
 

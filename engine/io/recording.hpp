@@ -26,8 +26,12 @@ struct RunSeries {
   std::vector<CrackSample> crack;
 };
 
+// The crack tracker's damage field, stored next to `damage` only when pre-cut bonds count as
+// damage (kernel/force_kernel.hpp, damage_excluding_precrack).
+inline constexpr const char* kTrackedDamageField = "damage_excluding_precrack";
+
 template <class S> struct SnapshotField {
-  std::string name;            // damage, displacement, velocity, energy_density
+  std::string name;            // damage, displacement, velocity, energy_density, kTrackedDamageField
   std::vector<S> data;
   std::vector<hsize_t> dims;   // (ny, nx) or (ny, nx, 2)
 };

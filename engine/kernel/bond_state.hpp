@@ -94,7 +94,9 @@ template <class S> class BondState {
     return c;
   }
   S node_damage(std::int64_t n) const {
-    const std::int32_t total = initial_bonds_[n] + (law_.precrack_counts_as_damage ? precrack_bonds_[n] : 0);
+    return damage_of(n, initial_bonds_[n] + (law_.precrack_counts_as_damage ? precrack_bonds_[n] : 0));
+  }
+  S damage_of(std::int64_t n, std::int32_t total) const {
     if (total == 0) return S(0);
     return S(1) - S(intact(n)) / S(total);
   }
@@ -102,6 +104,11 @@ template <class S> class BondState {
     out.resize(nodes_);
 #pragma omp parallel for schedule(static) num_threads(team_size(threads))
     for (std::int64_t n = 0; n < nodes_; ++n) out[n] = node_damage(n);  // each node on its own: no reduction
+  }
+  void damage_excluding_precrack(std::vector<S>& out, int threads) const {
+    out.resize(nodes_);
+#pragma omp parallel for schedule(static) num_threads(team_size(threads))
+    for (std::int64_t n = 0; n < nodes_; ++n) out[n] = damage_of(n, initial_bonds_[n]);
   }
   std::int64_t broken_bonds() const {
     std::int64_t intact_ends = 0;

@@ -47,6 +47,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
 
   void damage(std::vector<S>& out) const override { bonds_.damage(out, threads_); }
+  void damage_excluding_precrack(std::vector<S>& out) const override { bonds_.damage_excluding_precrack(out, threads_); }
   std::int64_t bond_entries() const override { return bonds_.entries(); }
   std::int64_t broken_bonds() const override { return bonds_.broken_bonds(); }
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {

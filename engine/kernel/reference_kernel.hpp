@@ -46,6 +46,11 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     out.resize(n_nodes);
     for (std::int64_t n = 0; n < n_nodes; ++n) out[n] = node_damage(int(n));
   }
+  void damage_excluding_precrack(std::vector<S>& out) const override {
+    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+    out.resize(n_nodes);
+    for (std::int64_t n = 0; n < n_nodes; ++n) out[n] = damage_of(int(n), family_.initial_bonds[n]);
+  }
 
   std::int64_t bond_entries() const override { return family_.entries(); }
 
@@ -121,7 +126,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   S node_damage(int n) const {
-    const std::int32_t total = family_.initial_bonds[n] + (law_.precrack_counts_as_damage ? family_.precrack_bonds[n] : 0);
+    return damage_of(n, family_.initial_bonds[n] + (law_.precrack_counts_as_damage ? family_.precrack_bonds[n] : 0));
+  }
+  S damage_of(int n, std::int32_t total) const {
     if (total == 0) return S(0);
     return S(1) - S(intact_count_[n]) / S(total);
   }

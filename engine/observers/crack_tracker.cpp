@@ -10,6 +10,22 @@ namespace {
 
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 
+// Distances between nodes in metres, on square cells or on a vertex grid's dx x dy cells. On
+// square cells every expression is the one the tracker always used (the same bits).
+struct Spacing {
+  explicit Spacing(const GridShape& g) : dx(g.dx), dy(g.row_spacing()), square(dy == dx) {}
+  double dx, dy;
+  bool square;
+  double squared(int di, int dj) const { return square ? (di * di + dj * dj) * dx * dx : di * di * dx * dx + dj * dj * dy * dy; }
+  double step(int di, int dj) const {
+    if (di && dj) return square ? std::sqrt(2.0) * dx : std::hypot(dx, dy);
+    return di ? dx : dy;
+  }
+  // Offsets within `radius` along x and y.
+  int reach_x(double radius) const { return int(std::ceil(radius / dx)); }
+  int reach_y(double radius) const { return int(std::ceil(radius / dy)); }
+};
+
 struct Geodesic {
   std::vector<double> distance;  // along 8-connected damaged nodes, m; kUnreached elsewhere
   std::vector<int> parent;       // -1 at a seed
@@ -29,7 +45,7 @@ Geodesic band_distances(const GridShape& g, const std::vector<char>& cracked, co
       queue.push({out.distance[n], n});
     }
   }
-  const double diagonal = std::sqrt(2.0) * g.dx;
+  const Spacing spacing(g);
   while (!queue.empty()) {
     const auto [d, n] = queue.top();
     queue.pop();
@@ -42,7 +58,7 @@ Geodesic band_distances(const GridShape& g, const std::vector<char>& cracked, co
         if (i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
         const int m = g.index(i2, j2);
         if (!cracked[m]) continue;
-        const double nd = d + (di && dj ? diagonal : g.dx);
+        const double nd = d + spacing.step(di, dj);
         if (nd < out.distance[m]) {
           out.distance[m] = nd;
           out.parent[m] = n;
@@ -80,8 +96,9 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   // The loaded edge rows (the body force acts on the outermost row) tear off under high loads;
   // that damage is no crack, and once a crack meets it the band would route the crack's path
   // along the edge. So nodes within one horizon of the top and bottom edges are left out.
-  const double radius = std::max(options.neighbourhood, 2 * g.dx);
-  const double edge = 0.5 * g.ny * g.dx - radius;
+  const Spacing spacing(g);
+  const double radius = std::max(options.neighbourhood, 2 * std::max(g.dx, spacing.dy));
+  const double edge = g.half_width() - radius;
   // The band's nodes also as a list in index order: the scans below visit only them (the
   // tracker runs on the main thread while the other threads wait, every 0.5 us of a run).
   std::vector<int> band;
@@ -99,7 +116,7 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   if (!state.damaged_nodes) return state;
 
   const Geodesic geo = band_distances(g, cracked, band, radius + g.dx);
-  const int reach = int(std::ceil(radius / g.dx));
+  const int reach = spacing.reach_x(radius), reach_y = spacing.reach_y(radius);
 
   // Tip candidates: reached nodes farther along than every reached node within `radius`
   // (ties broken by index, so each tip region yields one node).
@@ -108,11 +125,11 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
     if (geo.distance[n] == kUnreached) continue;
     const int i = g.column(n), j = g.row(n);
     bool is_max = true;
-    for (int dj = -reach; dj <= reach && is_max; ++dj)
+    for (int dj = -reach_y; dj <= reach_y && is_max; ++dj)
       for (int di = -reach; di <= reach; ++di) {
         const int i2 = i + di, j2 = j + dj;
         if ((!di && !dj) || i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
-        if ((di * di + dj * dj) * g.dx * g.dx > radius * radius) continue;
+        if (spacing.squared(di, dj) > radius * radius) continue;
         const int m = g.index(i2, j2);
         if (geo.distance[m] == kUnreached) continue;
         if (geo.distance[m] > geo.distance[n] || (geo.distance[m] == geo.distance[n] && m < n)) {
@@ -135,11 +152,11 @@ CrackState find_crack(const GridShape& g, const std::vector<double>& damage, con
   auto mark_path = [&](int from, int to) {
     for (int n = from; n != -1; n = geo.parent[n]) {
       const int i = g.column(n), j = g.row(n);
-      for (int dj = -reach; dj <= reach; ++dj)
+      for (int dj = -reach_y; dj <= reach_y; ++dj)
         for (int di = -reach; di <= reach; ++di) {
           const int i2 = i + di, j2 = j + dj;
           if (i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
-          const double r2 = (di * di + dj * dj) * g.dx * g.dx;
+          const double r2 = spacing.squared(di, dj);
           if (r2 > radius * radius) continue;
           const int m = g.index(i2, j2);
           claimed[m] = 1;

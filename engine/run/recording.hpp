@@ -61,8 +61,18 @@ template <class S, class Acc> class Recorder {
     if (schedule_.energies(step))
       rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_,
                                                           engine_.complementary_work()));
-    if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
+    if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(crack_damage(damage)), crack_options_)});
     if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step, damage));
+  }
+
+  // What the crack tracker reads: the damage, but without the pre-cut bonds when they count as
+  // damage (else the two rows along the pre-crack start at D = 20/48, above the threshold, and
+  // the tracker takes the pre-crack for crack). With constant s_crit, counting them changes no
+  // bit of the state, so the tracker then sees what it sees without them.
+  template <class DamageField> const std::vector<S>& crack_damage(DamageField& damage) {
+    if (!scene_.precrack.counts_as_damage) return damage();
+    engine_.kernel().damage_excluding_precrack(crack_damage_);
+    return crack_damage_;
   }
 
  private:
@@ -71,7 +81,11 @@ template <class S, class Acc> class Recorder {
     const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)}, vectors{hsize_t(g.ny), hsize_t(g.nx), 2};
     const auto& st = engine_.state();
     SnapshotRecord<S> snap{t, step, {}};
-    if (scene_.wants_field(Field::Damage)) snap.fields.push_back({"damage", damage(), plane});
+    if (scene_.wants_field(Field::Damage)) {
+      snap.fields.push_back({"damage", damage(), plane});
+      // The study reads the crack from snapshots too (study/run_outputs.cpp): the tracker's field.
+      if (scene_.precrack.counts_as_damage) snap.fields.push_back({kTrackedDamageField, crack_damage(damage), plane});
+    }
     if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux, st.uy), vectors});
     if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx, st.vy), vectors});
     if (scene_.wants_field(Field::EnergyDensity)) {
@@ -90,6 +104,7 @@ template <class S, class Acc> class Recorder {
   int probe_a_, probe_b_;
   CrackOptions crack_options_;
   std::vector<S> damage_;
+  std::vector<S> crack_damage_;
   std::vector<Wide<S>> density_;  // scratch of the energy series
 };
 

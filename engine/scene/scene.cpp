@@ -28,8 +28,20 @@ std::vector<std::string> known_paths() {
   return out;
 }
 
+// "conventions.vertex": a value of a key in the same section written as a key (vertex is a
+// conventions.node_placement) names that key; anything else gets the nearest key's name.
+std::string suggested_key(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot != std::string::npos)
+    for (const auto& k : scene_schema())
+      if (k.path.compare(0, dot + 1, path, 0, dot + 1) == 0 &&
+          std::find(k.choices.begin(), k.choices.end(), path.substr(dot + 1)) != k.choices.end())
+        return k.path;
+  return nearest_key(path, known_paths());
+}
+
 [[noreturn]] void unknown_key(const std::string& path) {
-  throw InputError(path, "unknown key; did you mean '" + nearest_key(path, known_paths()) + "'?");
+  throw InputError(path, "unknown key; did you mean '" + suggested_key(path) + "'?");
 }
 
 bool is_section(const std::string& path) {

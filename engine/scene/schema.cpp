@@ -350,6 +350,17 @@ const KeySpec* find_key(const std::string& path) {
 }
 
 std::string nearest_key(const std::string& path, const std::vector<std::string>& known) {
+  // A leaf under a section that exists ("conventions.vertex") is one of that section's keys
+  // misspelt: only they are candidates (else a key elsewhere with a similar leaf, such as
+  // numerics.kernel, could win).
+  const auto section_end = path.rfind('.');
+  if (section_end != std::string::npos) {
+    const std::string section = path.substr(0, section_end + 1);
+    std::vector<std::string> siblings;
+    for (const auto& k : known)
+      if (k.rfind(section, 0) == 0) siblings.push_back(k);
+    if (!siblings.empty() && siblings.size() < known.size()) return nearest_key(path.substr(section.size()), siblings);
+  }
   // Sections ("material", "outputs.crack") are candidates too, for a misspelt section name.
   std::vector<std::string> candidates = known;
   for (const auto& k : known)

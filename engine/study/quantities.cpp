@@ -132,7 +132,7 @@ const json* first_branch(const RunOutputs& run) {
 // along the loaded top and bottom edges, so a tip there stops a horizon short of them.
 bool near_far_edge(const RunOutputs& run, double x, double y) {
   const GridShape g = run.grid();
-  const double half_x = 0.5 * g.nx * g.dx, half_y = 0.5 * g.ny * g.dx, reach = 2 * run.horizon();
+  const double half_x = g.half_length(), half_y = g.half_width(), reach = 2 * run.horizon();
   return half_x - x <= reach || half_y - std::abs(y) <= reach;
 }
 
@@ -203,24 +203,26 @@ Value peak_tip_speed(const RunOutputs& run) {
 Value mirror_distance(const RunOutputs& run, double time) {
   const GridShape g = run.grid();
   const CrackOptions options = run.crack_options();
-  const auto damage = run.field("damage", time);
-  const double edge = 0.5 * g.ny * g.dx - std::max(options.neighbourhood, 2 * g.dx);  // as find_crack
+  const auto damage = run.tracked_damage(time);
+  const double edge = g.half_width() - std::max(options.neighbourhood, 2 * std::max(g.dx, g.row_spacing()));  // as find_crack
   std::vector<std::pair<int, int>> cracked;
   for (int n = 0; n < g.nodes(); ++n)
     if (damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge) cracked.push_back({g.column(n), g.row(n)});
   if (cracked.empty()) return 0.0;
-  long worst = 0;  // squared, in spacings
+  // Squared, in units of dx^2 (rows are dy / dx spacings apart: 1 on square cells).
+  const double aspect2 = g.row_spacing() * g.row_spacing() / (g.dx * g.dx);
+  double worst = 0;
   for (const auto& [i, j] : cracked) {
     const int jm = g.ny - 1 - j;
-    long best = std::numeric_limits<long>::max();
+    double best = std::numeric_limits<double>::infinity();
     for (const auto& [i2, j2] : cracked) {
-      const long d = long(i2 - i) * (i2 - i) + long(j2 - jm) * (j2 - jm);
+      const double d = double(long(i2 - i) * (i2 - i)) + double(long(j2 - jm) * (j2 - jm)) * aspect2;
       if (d < best) best = d;
       if (best == 0) break;
     }
     worst = std::max(worst, best);
   }
-  return std::sqrt(double(worst)) * g.dx;
+  return std::sqrt(worst) * g.dx;
 }
 
 Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {

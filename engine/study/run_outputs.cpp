@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/recording.hpp"
 #include "run/runner.hpp"
 
 #include <cmath>
@@ -68,8 +69,13 @@ std::vector<double> RunOutputs::field(const std::string& field, double time) con
 
 const CrackState& RunOutputs::crack_at(double time) const {
   auto it = cracks_.find(time);
-  if (it == cracks_.end()) it = cracks_.emplace(time, find_crack(grid(), field("damage", time), crack_options())).first;
+  if (it == cracks_.end()) it = cracks_.emplace(time, find_crack(grid(), tracked_damage(time), crack_options())).first;
   return it->second;
+}
+
+std::vector<double> RunOutputs::tracked_damage(double time) const {
+  const bool counts_precrack = summary_.at("scene").at("precrack").value("counts_as_damage", false);
+  return field(counts_precrack ? kTrackedDamageField : "damage", time);
 }
 
 }  // namespace brittle

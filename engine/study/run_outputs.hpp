@@ -34,6 +34,8 @@ class RunOutputs {
   std::vector<double> field(const std::string& field, double time) const;
   // The crack tracker on the damage snapshot at `time` (computed once, then cached).
   const CrackState& crack_at(double time) const;
+  // The damage the tracker reads at `time`: without the pre-cut bonds if they count as damage.
+  std::vector<double> tracked_damage(double time) const;
 
   // The run this one is measured against (the study's "reference" key), or null. The study
   // runner sets it once every run's outputs are loaded.

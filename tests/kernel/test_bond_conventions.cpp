@@ -2,10 +2,12 @@
 // the in-loop damage update's order dependence, its determinism, and unbreakable edge rows.
 #include "io/state_hash.hpp"
 #include "kernel/reference_kernel.hpp"
+#include "observers/crack_tracker.hpp"
 #include "run/engine.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <omp.h>
 
 namespace {
@@ -157,6 +159,55 @@ TEST(BondConventions, MaxDamagePairingRaisesTheThresholdOfABondToADamagedNode) {
   // s_crit(max(0.2, 0.5)) = 1.12 s0 > 1.06 s0: it holds.
   EXPECT_DOUBLE_EQ(max_pair[0], 0.2);
   EXPECT_DOUBLE_EQ(max_pair[1], 0.5);
+}
+
+}  // namespace
+
+namespace {
+
+// Convention 7 (precrack.counts_as_damage) and what the crack tracker reads instead.
+std::vector<double> field(const DoubleEngine& engine, bool excluding_precrack) {
+  std::vector<double> d;
+  if (excluding_precrack) engine.kernel().damage_excluding_precrack(d);
+  else engine.kernel().damage(d);
+  return d;
+}
+
+TEST(BondConventions, PrecutBondsCountedAsDamageLookLikeACrackUnlessLeftOut) {
+  for (const char* kernel : {"fast", "reference"}) {
+    DoubleEngine engine(
+        test::load(test::small_scene(61, 24), {{"precrack.counts_as_damage", "true"}, {"numerics.kernel", kernel}}).scene, 1);
+    const GridShape& g = engine.grid().shape;
+    const CrackOptions options{0.35, 0.004, 4.01 * g.dx};
+    // At t = 0 no bond has broken: the nodes along the pre-crack miss up to 20 of their 48
+    // bonds (20/48 = 0.42 >= 0.35), so the convention's own field shows a crack there.
+    const std::vector<double> counted = field(engine, false);
+    EXPECT_GT(*std::max_element(counted.begin(), counted.end()), options.threshold) << kernel;
+    EXPECT_GT(find_crack(g, counted, options).damaged_nodes, 0) << kernel;
+    const std::vector<double> tracked = field(engine, true);
+    EXPECT_EQ(*std::max_element(tracked.begin(), tracked.end()), 0.0) << kernel;
+    EXPECT_EQ(find_crack(g, tracked, options).damaged_nodes, 0) << kernel;
+  }
+}
+
+TEST(BondConventions, DamageExcludingPrecrackIsTheDamageWithoutConventionSeven) {
+  // Constant s_crit: counting the pre-cut bonds changes no decision (no bond reads D), so after
+  // 600 steps (bonds broken) both runs have the same bits, and the tracker's field of the run
+  // with the convention is, bit for bit, the damage of the run without it.
+  for (const char* kernel : {"fast", "reference"}) {
+    DoubleEngine with(
+        test::load(test::small_scene(61, 24), {{"precrack.counts_as_damage", "true"}, {"numerics.kernel", kernel}}).scene, 1);
+    DoubleEngine without(test::load(test::small_scene(61, 24), {{"numerics.kernel", kernel}}).scene, 1);
+    for (int step = 0; step < 600; ++step) {
+      with.step();
+      without.step();
+    }
+    EXPECT_GT(without.kernel().broken_bonds(), 100) << kernel;
+    EXPECT_EQ(state_sha256(with.state(), with.kernel()), state_sha256(without.state(), without.kernel())) << kernel;
+    EXPECT_EQ(field(with, true), field(without, false)) << kernel;
+    EXPECT_EQ(field(without, true), field(without, false)) << kernel << ": without the convention the two fields agree";
+    EXPECT_NE(field(with, false), field(without, false)) << kernel;
+  }
 }
 
 }  // namespace

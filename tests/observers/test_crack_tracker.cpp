@@ -29,16 +29,17 @@ struct Segment {
   double x0, y0, x1, y1;  // m, symmetric frame
 };
 
-// Damage 0.5 (a crack face's typical value) on every node within 0.8 dx of a segment: a band
-// two nodes wide, like a real crack, which damages the rows on both sides of its line.
-std::vector<double> draw(const GridShape& g, const std::vector<Segment>& segments) {
+// Damage 0.5 (a crack face's typical value) on every node within 0.8 dx (or `width`) of a
+// segment: a band two nodes wide, like a real crack, which damages the rows on both sides of its line.
+std::vector<double> draw(const GridShape& g, const std::vector<Segment>& segments, double width = 0) {
+  if (width == 0) width = 0.8 * g.dx;
   std::vector<double> d(g.nodes(), 0.0);
   for (int n = 0; n < g.nodes(); ++n) {
     const double x = g.sym_x(g.column(n)), y = g.sym_y(g.row(n));
     for (const auto& s : segments) {
       const double vx = s.x1 - s.x0, vy = s.y1 - s.y0;
       const double t = std::clamp(((x - s.x0) * vx + (y - s.y0) * vy) / (vx * vx + vy * vy), 0.0, 1.0);
-      if (std::hypot(x - s.x0 - t * vx, y - s.y0 - t * vy) <= 0.8 * g.dx) d[n] = 0.5;
+      if (std::hypot(x - s.x0 - t * vx, y - s.y0 - t * vy) <= width) d[n] = 0.5;
     }
   }
   return d;
@@ -166,6 +167,53 @@ TEST(CrackTracker, TipSpeedOfACrackGrowingAtAKnownRate) {
   // increment is 0.5 mm per 0.5 us (to round-off in the coordinates).
   const auto v = tip_speed(times, lengths, 1e-6);
   for (size_t k = 0; k < v.size(); ++k) EXPECT_NEAR(v[k], speed, 1e-6 * speed) << "sample " << k;
+}
+
+// A vertex grid whose rows are twice as far apart as its columns (the authors' vertex grid has
+// dy / dx = 0.997; the exaggeration makes a square-cell assumption fail by whole rows): 50 mm x
+// 19.5 mm, nodes on the edges, so the plate's half width is (ny - 1) dy / 2 = 9.75 mm.
+GridShape tall_cells() {
+  GridShape g;
+  g.nx = 200;
+  g.ny = 40;
+  g.dx = 0.25e-3;
+  g.dy = 0.5e-3;
+  return g;
+}
+
+TEST(CrackTracker, ArmsThreeRowsApartOnTallCellsAreTwoBranches) {
+  const GridShape g = tall_cells();
+  // Stem to (10, 0) mm, then two arms 20 mm long at y = +-0.75 mm: 1.5 mm = 3 rows apart, more
+  // than the neighbourhood (4.01 dx = 1.0 mm). Counted as dx per row, 3 rows would be 0.75 mm,
+  // inside it, and the second arm would pass for a bump on the first's flank.
+  const double y = 0.75e-3;
+  const auto state = find_crack(g,
+                                draw(g, {{0, 0, 0.01, 0}, {0.01, 0, 0.01, y}, {0.01, y, 0.03, y}, {0.01, 0, 0.01, -y},
+                                         {0.01, -y, 0.03, -y}},
+                                     1.1 * g.dx),
+                                options(g));
+  ASSERT_EQ(state.tips.size(), 2u);
+  ASSERT_EQ(state.branch_points.size(), 1u);
+  for (const auto& t : state.tips) {
+    EXPECT_NEAR(t.x, 0.03, 1.1 * g.dx);  // the band's overhang past the arm's end
+    EXPECT_NEAR(std::abs(t.y), y, 1e-12);
+  }
+  EXPECT_LT(state.tips[0].y * state.tips[1].y, 0.0);
+  // Where the arms part: at the fork (10, 0) mm, to within the neighbourhood.
+  EXPECT_NEAR(state.branch_points[0].x, 0.01, 4.01 * g.dx);
+  EXPECT_LE(std::abs(state.branch_points[0].y), y);
+}
+
+TEST(CrackTracker, CrackOnTallCellsIsTrackedUpToOneHorizonFromTheEdge) {
+  const GridShape g = tall_cells();
+  // A straight crack at 45 degrees to (6, 6) mm: inside the tracked band |y| < 9.75 - 1.0 mm.
+  // Taking the half width as ny dx / 2 = 5 mm would cut it off at y = 4 mm.
+  const double width = 0.6e-3;
+  const auto state = find_crack(g, draw(g, {{0, 0, 0.006, 0.006}}, width), options(g));
+  ASSERT_EQ(state.tips.size(), 1u);
+  EXPECT_LE(std::hypot(state.tips[0].x - 0.006, state.tips[0].y - 0.006), width + g.dy);
+  // 6 sqrt(2) mm from the pre-crack tip, to within the band's overhang and a row.
+  EXPECT_NEAR(state.tips[0].path_length, 0.006 * std::sqrt(2.0), width + g.dy);
 }
 
 TEST(CrackTracker, NoDamageNoTips) {

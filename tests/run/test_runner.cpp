@@ -23,6 +23,31 @@ TEST(Runner, WritesTheThreeOutputsAndNothingElse) {
   EXPECT_EQ(test::read_json(dir.file("tiny.summary.json")), summary);
 }
 
+TEST(Runner, CrackOfARunCountingPrecutBondsIsTheCrackWithoutThem) {
+  // Constant s_crit: counting the pre-cut bonds as damage (convention 7) changes no bit of the
+  // state, so the tracker, which reads the damage without them, must record the crack of the
+  // run without the convention, to the bit; the convention's own field would show the two rows
+  // along the pre-crack (D = 20/48 >= 0.35) as crack from t = 0.
+  test::TempDir with_dir, without_dir;
+  auto scene = test::small_scene(61, 24, "precut");
+  scene["time"]["end"] = 1.5e-5;  // 600 steps: bonds break at the notch
+  scene["outputs"]["snapshots"] = {1.5e-5};
+  auto with_scene = scene;
+  with_scene["precrack"]["counts_as_damage"] = true;
+  const auto with = run_scene(test::load(with_scene), {with_dir.path(), 1, true, false});
+  const auto without = run_scene(test::load(scene), {without_dir.path(), 1, true, false});
+  EXPECT_GT(without["broken_bonds"].get<double>(), 100);
+  EXPECT_EQ(with["state_sha256"], without["state_sha256"]);
+  EXPECT_EQ(with["crack"], without["crack"]);
+  EXPECT_GT(with["crack"]["damaged_nodes"].get<int>(), 0) << "the case must have a crack for the test to mean anything";
+  // The snapshot keeps the convention's damage and, beside it, the tracker's field.
+  const H5File file(with_dir.file("precut.h5"), H5File::Mode::ReadOnly);
+  const H5File plain(without_dir.file("precut.h5"), H5File::Mode::ReadOnly);
+  EXPECT_EQ(file.read<double>("/snapshots/0/damage_excluding_precrack"), plain.read<double>("/snapshots/0/damage"));
+  EXPECT_NE(file.read<double>("/snapshots/0/damage"), plain.read<double>("/snapshots/0/damage"));
+  EXPECT_FALSE(plain.exists("/snapshots/0/damage_excluding_precrack"));
+}
+
 TEST(Runner, SummaryHasTheDocumentedFields) {
   test::TempDir dir;
   auto scene = test::small_scene(41, 16, "fields");

@@ -94,6 +94,22 @@ TEST(Scene, UnknownKeySuggestsTheNearest) {
   EXPECT_NE(std::string(error_of(top).what()).find("did you mean 'material'"), std::string::npos) << error_of(top).what();
 }
 
+TEST(Scene, UnknownKeyUnderAKnownSectionSuggestsASibling) {
+  // Keys of the same section first: 'conventions.vertex' used to get 'numerics.kernel' (its
+  // leaf is 3 edits from 'kernel'); 'vertex' is a value of conventions.node_placement.
+  auto suggestion = [](const std::string& key) {
+    return std::string(error_of(test::small_scene(), {{key, "1"}}).what());
+  };
+  EXPECT_NE(suggestion("conventions.vertex").find("did you mean 'conventions.node_placement'"), std::string::npos)
+      << suggestion("conventions.vertex");
+  EXPECT_NE(suggestion("conventions.damage_updte").find("did you mean 'conventions.damage_update'"), std::string::npos)
+      << suggestion("conventions.damage_updte");
+  EXPECT_NE(suggestion("conventions.edge_row").find("did you mean 'conventions.edge_rows'"), std::string::npos)
+      << suggestion("conventions.edge_row");
+  // A leaf in the wrong section still finds its key elsewhere.
+  EXPECT_NE(suggestion("nx").find("did you mean 'grid.nx'"), std::string::npos) << suggestion("nx");
+}
+
 TEST(Scene, WrongTypesAreNamed) {
   EXPECT_EQ(error_of(test::small_scene(), {{"grid.nx", "\"many\""}}).key(), "grid.nx");
   EXPECT_EQ(error_of(test::small_scene(), {{"grid.nx", "40.5"}}).key(), "grid.nx");
