@@ -65,7 +65,7 @@ audit: build
 sensitivity: build
 	$(BRITTLE) study studies/sensitivity.json $(STUDY_FLAGS)
 
-# The authors' code's conventions (issue 19): 29 runs on 203 x 82, most on the reference kernel.
+# The authors' code's conventions (issue 19): 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
 

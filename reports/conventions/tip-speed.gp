@@ -25,6 +25,8 @@ plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'c4c-pape
      'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'c4c-c135: fig4c: micromodulus: 13.5 E (3) alone', \
      'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'c7b-paper: fig7b: the paper''s conventions', \
      'tip-speed.csv' using ($1*1000000):($5*1) skip 1 with lines title 'c7b-c135: fig7b: micromodulus: 13.5 E (3) alone', \
-     'tip-speed.csv' using ($1*1000000):($6*1) skip 1 with lines title 'c9c-edges: fig9c: edge rows unbreakable (4) alone', \
-     'tip-speed.csv' using ($1*1000000):($7*1) skip 1 with lines title 'c9c-c135: fig9c: micromodulus: 13.5 E (3) alone'
+     'tip-speed.csv' using ($1*1000000):($6*1) skip 1 with lines title 'c10-paper: fig10: the paper''s conventions', \
+     'tip-speed.csv' using ($1*1000000):($7*1) skip 1 with lines title 'c10-c135: fig10: micromodulus: 13.5 E (3) alone', \
+     'tip-speed.csv' using ($1*1000000):($8*1) skip 1 with lines title 'c9c-edges: fig9c: edge rows unbreakable (4) alone', \
+     'tip-speed.csv' using ($1*1000000):($9*1) skip 1 with lines title 'c9c-c135: fig9c: micromodulus: 13.5 E (3) alone'
 unset multiplot
