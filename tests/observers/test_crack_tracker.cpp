@@ -170,7 +170,7 @@ TEST(CrackTracker, TipSpeedOfACrackGrowingAtAKnownRate) {
 }
 
 // A vertex grid whose rows are twice as far apart as its columns (the authors' vertex grid has
-// dy / dx = 0.997; the exaggeration makes a square-cell assumption fail by whole rows): 50 mm x
+// dy / dx = 0.997; the exaggeration makes a square-cell assumption fail by whole rows): 49.75 mm x
 // 19.5 mm, nodes on the edges, so the plate's half width is (ny - 1) dy / 2 = 9.75 mm.
 GridShape tall_cells() {
   GridShape g;
@@ -183,19 +183,19 @@ GridShape tall_cells() {
 
 TEST(CrackTracker, ArmsThreeRowsApartOnTallCellsAreTwoBranches) {
   const GridShape g = tall_cells();
-  // Stem to (10, 0) mm, then two arms 20 mm long at y = +-0.75 mm: 1.5 mm = 3 rows apart, more
+  // Stem to (10, 0) mm, then two arms 12 mm long at y = +-0.75 mm: 1.5 mm = 3 rows apart, more
   // than the neighbourhood (4.01 dx = 1.0 mm). Counted as dx per row, 3 rows would be 0.75 mm,
   // inside it, and the second arm would pass for a bump on the first's flank.
   const double y = 0.75e-3;
   const auto state = find_crack(g,
-                                draw(g, {{0, 0, 0.01, 0}, {0.01, 0, 0.01, y}, {0.01, y, 0.03, y}, {0.01, 0, 0.01, -y},
-                                         {0.01, -y, 0.03, -y}},
+                                draw(g, {{0, 0, 0.01, 0}, {0.01, 0, 0.01, y}, {0.01, y, 0.022, y}, {0.01, 0, 0.01, -y},
+                                         {0.01, -y, 0.022, -y}},
                                      1.1 * g.dx),
                                 options(g));
   ASSERT_EQ(state.tips.size(), 2u);
   ASSERT_EQ(state.branch_points.size(), 1u);
   for (const auto& t : state.tips) {
-    EXPECT_NEAR(t.x, 0.03, 1.1 * g.dx);  // the band's overhang past the arm's end
+    EXPECT_NEAR(t.x, 0.022, 1.1 * g.dx);  // the band's overhang past the arm's end
     EXPECT_NEAR(std::abs(t.y), y, 1e-12);
   }
   EXPECT_LT(state.tips[0].y * state.tips[1].y, 0.0);
