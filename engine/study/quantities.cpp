@@ -136,7 +136,7 @@ const json* first_branch(const RunOutputs& run) {
 // along the loaded top and bottom edges, so a tip there stops a horizon short of them.
 bool near_far_edge(const RunOutputs& run, double x, double y) {
   const GridShape g = run.grid();
-  const double half_x = 0.5 * g.nx * g.dx, half_y = 0.5 * g.ny * g.dx, reach = 2 * run.horizon();
+  const double half_x = g.half_length(), half_y = g.half_width(), reach = 2 * run.horizon();
   return half_x - x <= reach || half_y - std::abs(y) <= reach;
 }
 
@@ -207,22 +207,24 @@ using Cells = std::vector<std::pair<int, int>>;
 Cells cracked_cells(const RunOutputs& run, double time) {
   const GridShape g = run.grid();
   const CrackOptions options = run.crack_options();
-  const auto damage = run.field("damage", time);
-  const double edge = 0.5 * g.ny * g.dx - std::max(options.neighbourhood, 2 * g.dx);  // as find_crack
+  const auto damage = run.tracked_damage(time);
+  const double edge = g.half_width() - std::max(options.neighbourhood, 2 * std::max(g.dx, g.row_spacing()));  // as find_crack
   Cells cracked;
   for (int n = 0; n < g.nodes(); ++n)
     if (damage[n] >= options.threshold && std::abs(g.sym_y(g.row(n))) < edge) cracked.push_back({g.column(n), g.row(n)});
   return cracked;
 }
 
-// max over a of the squared distance (in spacings) to the nearest cell of b. Brute force: a few
-// thousand damaged nodes even on the fine grid.
-long farthest_nearest(const Cells& a, const Cells& b) {
-  long worst = 0;
+// max over a of the squared distance to the nearest cell of b, in units of dx^2 (rows are
+// dy / dx spacings apart: 1 on square cells). Brute force: a few thousand damaged nodes even on
+// the fine grid.
+double farthest_nearest(const GridShape& g, const Cells& a, const Cells& b) {
+  const double aspect2 = g.row_spacing() * g.row_spacing() / (g.dx * g.dx);
+  double worst = 0;
   for (const auto& [i, j] : a) {
-    long best = std::numeric_limits<long>::max();
+    double best = std::numeric_limits<double>::infinity();
     for (const auto& [i2, j2] : b) {
-      const long d = long(i2 - i) * (i2 - i) + long(j2 - j) * (j2 - j);
+      const double d = double(long(i2 - i) * (i2 - i)) + double(long(j2 - j) * (j2 - j)) * aspect2;
       if (d < best) best = d;
       if (best == 0) break;
     }
@@ -239,7 +241,7 @@ Value mirror_distance(const RunOutputs& run, double time) {
   if (cracked.empty()) return 0.0;
   Cells mirrored;
   for (const auto& [i, j] : cracked) mirrored.push_back({i, g.ny - 1 - j});
-  return std::sqrt(double(farthest_nearest(mirrored, cracked))) * g.dx;
+  return std::sqrt(farthest_nearest(g, mirrored, cracked)) * g.dx;
 }
 
 // Hausdorff distance between the damaged sets of the run and its reference; nullopt without a
@@ -251,7 +253,7 @@ Value reference_crack_distance(const RunOutputs& run, double time) {
   if (a.nx != b.nx || a.ny != b.ny) throw RunFailure("run " + run.name() + " and its reference " + ref->name() + " are on different grids");
   const Cells mine = cracked_cells(run, time), theirs = cracked_cells(*ref, time);
   if (mine.empty() || theirs.empty()) return mine.empty() && theirs.empty() ? 0.0 : std::numeric_limits<double>::infinity();
-  return std::sqrt(double(std::max(farthest_nearest(mine, theirs), farthest_nearest(theirs, mine)))) * a.dx;
+  return std::sqrt(std::max(farthest_nearest(a, mine, theirs), farthest_nearest(a, theirs, mine))) * a.dx;
 }
 
 Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
