@@ -62,6 +62,7 @@ std::vector<QuantityInfo> build() {
        "earliest damage snapshot with a secondary crack"},
       {Q::EnergyBalanceError, "energy_balance_error", "energy balance error", "", 1, T::None, false,
        "max |kinetic + elastic + broken - external work| over max |external work|"},
+      {Q::Horizon, "horizon", "horizon delta", "mm", 1e3, T::None, false, "the run's horizon delta = m dx"},
       {Q::WallSeconds, "wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
       {Q::NsPerBondUpdate, "ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
        "stepping time over (steps x bond entries): the cost of one bond's force, both ends counted"},
@@ -367,6 +368,7 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
     case Q::ExactMirrorSamples: return mirror_series_statistic(run, q->id);
     case Q::EnergyBalanceError:
       return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
+    case Q::Horizon: return number_or_null(s.at("derived").at("delta"));
     case Q::WallSeconds: return number_or_null(s.at("wall_seconds"));
     case Q::NsPerBondUpdate: return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
     case Q::MirrorDamageFirstDifference:

@@ -99,6 +99,7 @@ TEST(Quantities, WholeRun) {
   EXPECT_DOUBLE_EQ(*f.m("damaged_nodes"), 1200);
   EXPECT_DOUBLE_EQ(*f.m("energy_balance_error"), 0.0025);
   EXPECT_DOUBLE_EQ(*f.m("wall_seconds"), 12.5);
+  EXPECT_DOUBLE_EQ(*f.m("horizon"), 1.0025e-3);  // the summary's derived.delta above
 }
 
 TEST(Quantities, Display) {
