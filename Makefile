@@ -7,6 +7,7 @@
 #   make audit       the precision audit (every scalar x order x accumulator x frame; not part of reproduce: it takes longer)
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
+#   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
@@ -24,7 +25,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -68,6 +69,15 @@ sensitivity: build
 # The authors' code's conventions (issue 19): 29 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
+
+# Fig. 7's delta-convergence past the paper (issue 21): up to 3203 x 1282, so it is its own target;
+# under mpirun when there is one, a run per rank (one thread each; as root mpirun needs --allow-run-as-root).
+MPIRUN := $(shell command -v mpirun 2>/dev/null)
+MPI_RANKS ?= $(JOBS)
+convergence: build
+	$(if $(MPIRUN),mpirun -np $(MPI_RANKS) --oversubscribe $(if $(filter 0,$(shell id -u)),--allow-run-as-root) \
+	  --mca mpi_yield_when_idle 1 -x OMP_WAIT_POLICY=PASSIVE) \
+	  $(BRITTLE) study studies/convergence.json $(STUDY_FLAGS) $(if $(MPIRUN),$(if $(THREADS),,--threads 1))
 
 # The same studies on the coarse grid, into their own directories (the committed reports/ stay as they are).
 $(addprefix quick-,$(STUDIES)): build

@@ -1,0 +1,27 @@
+if (!exists('brittle_output')) brittle_output = 'tip-speed.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Tip speed of the longest branch, one curve per horizon (Fig. 7d continued)'
+set xlabel 'time (µs)'
+set ylabel 'tip speed of the longest branch (m/s)'
+unset logscale y
+set format y '%g'
+set yrange [*:*]
+plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'conv-404: 404 x 162, delta ~ 1 mm, dt 25 ns', \
+     'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'conv-803: 803 x 322, delta ~ 0.5 mm, dt 12.5 ns', \
+     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'conv-1603: 1603 x 642, delta ~ 0.25 mm, dt 6.25 ns'
+unset multiplot
