@@ -389,6 +389,90 @@ def targets_lines(micro, runs, peer, paired):
     return lines
 
 
+def mpi_lines(mpi):
+    """1 x 2 against 2 x 1 (mpi.csv) and a model of the step time from 1 to 10^5 ranks."""
+    if not mpi:
+        return ["Not measured (`python3 bench/run_bench.py --only-mpi` writes bench/results/mpi.csv; needs mpirun)."]
+    grids = sorted({(int(r["nx"]), int(r["ny"])) for r in mpi})
+    lines = ["| grid | 1 x 2 loop (s) | 2 x 1 loop (s) | 2 x 1 / 1 x 2 (paired median) | target <= 1.10 | halo share | gather share | bits |",
+             "|---|---|---|---|---|---|---|---|"]
+    fit = {}
+    for nx, ny in grids:
+        rows = [r for r in mpi if (int(r["nx"]), int(r["ny"])) == (nx, ny)]
+        by_rep = {}
+        for r in rows:
+            by_rep.setdefault(r["rep"], {})[(int(r["ranks"]), int(r["threads"]))] = r
+        pairs = [v for v in by_rep.values() if (1, 2) in v and (2, 1) in v]
+        t12 = med([float(v[(1, 2)]["loop_seconds"]) for v in pairs])
+        t21 = med([float(v[(2, 1)]["loop_seconds"]) for v in pairs])
+        ratio = med([float(v[(2, 1)]["loop_seconds"]) / float(v[(1, 2)]["loop_seconds"]) for v in pairs])
+        halo = med([float(v[(2, 1)]["halo_seconds"]) / float(v[(2, 1)]["loop_seconds"]) for v in pairs])
+        gather = med([float(v[(2, 1)]["gather_seconds"]) / float(v[(2, 1)]["loop_seconds"]) for v in pairs])
+        same = len({r["state_sha256"] for r in rows}) == 1
+        lines.append(f"| {nx}x{ny} | {fmt(t12)} | {fmt(t21)} | {fmt(ratio)} | {'yes' if ratio <= 1.10 else 'no'} | "
+                     f"{100 * halo:.1f} % | {100 * gather:.1f} % | {'same' if same else 'DIFFER'} |")
+        steps = int(rows[0]["steps"])
+        fit[(nx, ny)] = {"steps": steps, "t12": t12, "t21": t21,
+                         "halo": med([float(v[(2, 1)]["halo_seconds"]) for v in pairs]) / steps,
+                         "gather": med([float(v[(2, 1)]["gather_seconds"]) for v in pairs]) / steps}
+    radius, crossing = 4, 1.67  # m = 4.01: stencil radius (rows) and rows' worth of bonds crossing a rank edge
+    lines += ["", "Halo per step and rank (double, 2 ranks): u_x and u_y, 4 rows x nx nodes x 8 bytes each way: "
+              + ", ".join(f"{nx}x{ny} {2 * radius * nx * 8:,} bytes in 2 messages sent and as many received"
+                          for nx, ny in grids)
+              + " (3 messages with the damage-dependent s_crit; a rank between two others twice that). Halo "
+              "seconds are rank 0's wall time in the exchange, waits for the other rank included; gathers: "
+              "the samples' arrays (56 bytes per node in double) of the other ranks' rows to rank 0 every 20 steps."]
+    # The model, from the smaller grid's pair: compute per node-step c (1 x 2: two cores), the halo per
+    # step h (constant per rank for row strips), the gather per step g (rank 0 receives the other
+    # ranks' rows: grows as (1 - 1/P) times the plate).
+    small, large = grids[0], grids[-1]
+    f0 = fit[small]
+    nodes0 = small[0] * small[1]
+    c = 2 * f0["t12"] / (f0["steps"] * nodes0)
+    # halo seconds per byte sent, from the pair: at P = 2 each rank sends one neighbour radius rows of u
+    h_per_byte = f0["halo"] / (radius * small[0] * 16)
+    g_per_node = f0["gather"] / (nodes0 / 2)
+
+    def model(nx, ny, p, three_d=False):
+        nodes = nx * ny
+        neighbours = 1 if p == 2 else 2
+        if three_d:  # a cube of nodes split into P cubes: halo ~ surface (N/P)^(2/3), up to six faces of u (3 components)
+            side = (nodes / p) ** (1 / 3)
+            compute = c * 5 * nodes / p  # a 3D family at m = 4 holds ~5x the 2D one's bonds
+            halo = 0 if p == 1 else h_per_byte * min(6, 3 * neighbours) * radius * side * side * 24
+        else:
+            if p > ny:
+                return None
+            compute = c * (nodes / p + (crossing * nx if p > 1 else 0))
+            halo = 0 if p == 1 else h_per_byte * neighbours * radius * nx * 16
+        gather = 0 if p == 1 else g_per_node * nodes * (1 - 1 / p)
+        return compute + halo + gather
+    if large != small:
+        f1 = fit[large]
+        pred = model(large[0], large[1], 2) * f1["steps"]
+        lines += ["", f"**Model** (from the {small[0]}x{small[1]} pair): step = c N / P + c 1.67 nx (the crossing bonds an "
+                  f"upper rank evaluates too) + h (halo: radius rows of u to each neighbour, the same per rank for row strips, at the measured seconds per byte) + g N (1 - 1/P) (the gather "
+                  f"to rank 0), with c = {c * 1e9:.1f} ns per node-step, h = {f0['halo'] * 1e6:.1f} us per step at "
+                  f"nx = {small[0]} ({h_per_byte * 1e12:.0f} ps per byte, waits included), g = {g_per_node * 1e9:.2f} ns per node per step. "
+                  f"Check against the other measured point, {large[0]}x{large[1]} on 2 x 1: predicted "
+                  f"{fmt(pred)} s, measured {fmt(f1['t21'])} s ({100 * (pred / f1['t21'] - 1):+.0f} %)."]
+    lines += ["", "| ranks P | 2D 1603x642 step (ms) | speed-up | 2D 16003x6402 step (ms) | speed-up | 3D-sized 400^3 step (ms) | speed-up |",
+              "|---|---|---|---|---|---|---|"]
+    base = {k: model(*k[:2], 1, k[2]) for k in ((1603, 642, False), (16003, 6402, False), (64000, 1000, True))}
+    for p in (1, 2, 10, 100, 1000, 10**4, 10**5):
+        cells = []
+        for k in ((1603, 642, False), (16003, 6402, False), (64000, 1000, True)):
+            t = model(k[0], k[1], p, k[2])
+            cells += ["n/a (more ranks than rows)", ""] if t is None else [f"{t * 1e3:.3g}", f"{base[k] / t:.3g}"]
+        lines.append(f"| {p:,} | " + " | ".join(cells) + " |")
+    lines += ["", "Where it stops: the gather to rank 0 does not shrink with P (rank 0 receives the whole plate "
+              "every 20 steps), so the step time levels off at g N once c N / P falls below it, at P about c / g; "
+              "row strips also end at one rank per row (P = ny), and their halo does not shrink either. The "
+              "3D-sized column assumes cubic blocks (not built: the ranks split rows only), a 3D family of about 5x "
+              "the 2D one's bonds and the same gather; it is a model, not a measurement."]
+    return lines
+
+
 def load_note(results, runs, scal, peer):
     """The 1-minute load averages seen during the measurements (above ~2.2: competition)."""
     parts = []
@@ -477,6 +561,12 @@ def main():
     if png:
         md += ["", f"![cost per step against nodes]({os.path.basename(png)})",
                "", f"Data: [`{os.path.basename(png).replace('.png', '.csv')}`]({os.path.basename(png).replace('.png', '.csv')})."]
+    mpi = read_csv(os.path.join(args.results, "mpi.csv")) if os.path.exists(os.path.join(args.results, "mpi.csv")) else []
+    md += ["", "## MPI: 1 rank x 2 threads against 2 ranks x 1 thread (issue 21)", "",
+           "The Fig. 4a scene, 400 steps of 12.5 ns with its samples (energies every 1 us, crack and mirror every "
+           "0.5 us), no snapshot; `brittle run --threads 2` against `mpirun -np 2 ... --threads 1`, alternating "
+           "(`python3 bench/run_bench.py --only-mpi` runs this row alone).", ""]
+    md += mpi_lines(mpi)
     md += ["", "## Against LAMMPS PERI (the peer)", ""]
     md += peer_lines(peer)
     notes = os.path.join(REPO, "bench", "notes.md")

@@ -8,6 +8,8 @@
   runs.csv        whole runs of the Fig. 4a scene (404x162, 46 us) at 1 and 2 threads, and two
                   1-thread runs side by side (the machine's ceiling for the speed-up)
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
+  mpi.csv         1 rank x 2 threads against 2 ranks x 1 thread (mpirun), alternating, on 404x162
+                  and 1603x642: loop seconds, rank 0's halo and gather seconds (issue 21)
   machine.json    CPU, cores, date, compiler flags, commit
 
 Runs alternate between configurations (1, 2, 1, 2 threads ...), so that a slow spell on this
@@ -20,6 +22,7 @@ import json
 import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -34,11 +37,12 @@ SCALING_TIME_STEP = 1.25e-8
 SCALING_END_TIME = 400 * SCALING_TIME_STEP
 
 
-def timed_run(brittle, overrides, threads, workdir):
-    """One `brittle run` of Fig. 4a under /usr/bin/time -v; the summary plus peak RSS."""
+def timed_run(brittle, overrides, threads, workdir, launcher=()):
+    """One `brittle run` of Fig. 4a under /usr/bin/time -v (and `launcher`, e.g. mpirun); the summary
+    plus peak RSS."""
     out = os.path.join(workdir, "run")
     time_file = os.path.join(workdir, "time.txt")
-    cmd = ["/usr/bin/time", "-v", "-o", time_file, brittle, "run", FIG4A, "--out", out,
+    cmd = ["/usr/bin/time", "-v", "-o", time_file, *launcher, brittle, "run", FIG4A, "--out", out,
            "--threads", str(threads), "--force", "--quiet"]
     for key, value in overrides:
         cmd += ["--set", f"{key}={value}"]
@@ -67,6 +71,35 @@ def side_by_side_runs(brittle, workdir):
         with open(os.path.join(out, "fig4a.summary.json")) as f:
             summaries.append(json.load(f))
     return summaries
+
+
+# 1 x 2 against 2 x 1: the Fig. 4a scene on these grids, 400 steps of the scaling runs' time step,
+# its outputs kept (energies every 1 us, crack and mirror samples every 0.5 us) but no snapshot.
+MPI_GRIDS = [(404, 162), (1603, 642)]
+MPIRUN = ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-x", "OMP_WAIT_POLICY=PASSIVE"]
+
+
+def mpi_rows(brittle, out_dir, reps, grids):
+    """mpi.csv: each grid, 1 rank x 2 threads then 2 ranks x 1 thread (the order swapped every other
+    repetition), the summaries' loop seconds and rank 0's communication seconds."""
+    mpirun = MPIRUN + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    with open(os.path.join(out_dir, "mpi.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["rep", "nx", "ny", "nodes", "ranks", "threads", "steps", "loop_seconds", "halo_seconds",
+                    "gather_seconds", "state_sha256", "load_before"])
+        for rep in range(reps):
+            for nx, ny in grids:
+                for ranks, threads in ((1, 2), (2, 1)) if rep % 2 == 0 else ((2, 1), (1, 2)):
+                    overrides = [("grid.nx", nx), ("grid.ny", ny), ("numerics.time_step", SCALING_TIME_STEP),
+                                 ("time.end", SCALING_END_TIME), ("outputs.snapshots", "[]")]
+                    load = os.getloadavg()[0]
+                    with tempfile.TemporaryDirectory() as tmp:
+                        s, _ = timed_run(brittle, overrides, threads, tmp, mpirun + ["-np", str(ranks)] if ranks > 1 else [])
+                    c = s.get("communication_seconds", {})
+                    w.writerow([rep, nx, ny, nx * ny, ranks, threads, s["steps"], s["loop_seconds"], c.get("halo", 0),
+                                c.get("gather", 0), s["state_sha256"], f"{load:.2f}"])
+                    f.flush()
+                    print(f"  rep {rep} {nx}x{ny} {ranks} x {threads}: {s['loop_seconds']:.2f} s loop", flush=True)
 
 
 def machine_info(brittle):
@@ -103,14 +136,20 @@ def main():
     ap.add_argument("--skip-micro", action="store_true")
     ap.add_argument("--skip-runs", action="store_true")
     ap.add_argument("--skip-scaling", action="store_true")
+    ap.add_argument("--skip-mpi", action="store_true")
+    ap.add_argument("--only-mpi", action="store_true", help="the 1 x 2 against 2 x 1 row alone (mpi.csv)")
+    ap.add_argument("--mpi-grids", default="", help="NXxNY,... instead of 404x162,1603x642 (a quick check)")
     ap.add_argument("--micro-filter", default="", help="--benchmark_filter for the micro-benchmarks")
     args = ap.parse_args()
     brittle = os.path.join(args.build, "bin", "brittle")
     bench = os.path.join(args.build, "bin", "brittle_bench_step")
     os.makedirs(args.out, exist_ok=True)
 
-    with open(os.path.join(args.out, "machine.json"), "w") as f:
-        json.dump(machine_info(brittle), f, indent=2)
+    if args.only_mpi:
+        args.skip_micro = args.skip_runs = args.skip_scaling = True
+    else:
+        with open(os.path.join(args.out, "machine.json"), "w") as f:
+            json.dump(machine_info(brittle), f, indent=2)
 
     loads = {"start": os.getloadavg()[0]}
     if not args.skip_micro:
@@ -179,10 +218,19 @@ def main():
                         f.flush()
                         print(f"  rep {rep} {nx}x{ny} threads {threads}: "
                               f"{1e3 * s['loop_seconds'] / s['steps']:.3f} ms/step, {rss / 1024:.0f} MB", flush=True)
+    if not args.skip_mpi and shutil.which("mpirun"):
+        print("1 rank x 2 threads against 2 ranks x 1 thread ...", flush=True)
+        grids = [tuple(int(v) for v in g.split("x")) for g in args.mpi_grids.split(",")] if args.mpi_grids else MPI_GRIDS
+        mpi_rows(brittle, args.out, args.reps, grids)
+        loads["after_mpi"] = os.getloadavg()[0]
     loads["end"] = os.getloadavg()[0]
     # 1-minute load averages: this machine's 2 cores are shared, a load above ~2.2 during a
     # measurement means another program competed for the cores (the report shows these).
-    with open(os.path.join(args.out, "loads.json"), "w") as f:
+    loads_path = os.path.join(args.out, "loads.json")
+    if args.only_mpi and os.path.exists(loads_path):  # keep the full run's loads beside this row's
+        with open(loads_path) as f:
+            loads = {**json.load(f), "after_mpi": loads.get("after_mpi")}
+    with open(loads_path, "w") as f:
         json.dump(loads, f, indent=2)
     return 0
 

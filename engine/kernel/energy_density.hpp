@@ -35,7 +35,10 @@ template <class S> class EnergyDensity {
 #pragma omp parallel num_threads(team)
     {
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      const int j0 = schedule.band_start(t, nt), j1 = schedule.band_start(t + 1, nt);
+      // The schedule's rows: all of them, or a process's share of a split run (the other rows of
+      // `out` are left as they were).
+      const int first = schedule.rows_first(), end = schedule.rows_end();
+      const int j0 = schedule.band_start_in(t, nt, first, end), j1 = schedule.band_start_in(t + 1, nt, first, end);
       // Buffers kept from call to call (every row region is rewritten before it is read; the
       // padding stays zero), so that an energy sample does not pay for fresh pages.
       Scratch& es = scratch_[t];

@@ -2,13 +2,18 @@
 
 #include "core/errors.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace brittle {
 
-RowStarts even_row_starts(int rows, int ranks) {
+RowStarts balanced_row_starts(int rows, int ranks, double crossing) {
   RowStarts starts(ranks + 1);
-  for (int r = 0; r <= ranks; ++r) starts[r] = int(std::int64_t(rows) * r / ranks);
+  const double cost = (rows + crossing * (ranks - 1)) / ranks;
+  starts[0] = 0, starts[ranks] = rows;
+  for (int r = 1; r < ranks; ++r)
+    starts[r] = std::clamp(int(std::lround(r * cost - (r - 1) * crossing)), starts[r - 1] + 1, rows - (ranks - r));
   return starts;
 }
 

@@ -18,8 +18,10 @@ struct NodeArray {
 
 // Rows [starts[r], starts[r + 1]) belong to rank r.
 using RowStarts = std::vector<int>;
-// `rows` rows split into `ranks` contiguous ranges as even as whole rows allow.
-RowStarts even_row_starts(int rows, int ranks);
+// `rows` rows split into `ranks` contiguous ranges of equal cost as whole rows allow, at least
+// one row each: every rank but the lowest also evaluates the bonds crossing its lower edge,
+// `crossing` rows' worth of them (kernel/schedule.hpp's band_start does the same for threads).
+RowStarts balanced_row_starts(int rows, int ranks, double crossing);
 
 class Communicator {
  public:
@@ -29,7 +31,8 @@ class Communicator {
   // Every rank receives, from their owners, the rows within `width` rows of its own
   // (clipped to the grid), for every array.
   virtual void exchange_halo(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int width) = 0;
-  // Every rank receives every other rank's rows of every array (the whole plate everywhere).
+  // Rank 0 receives every other rank's rows of every array (the whole plate on rank 0, which
+  // alone checks, samples and writes; the others keep their own rows and halos).
   virtual void gather_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) = 0;
   // True on every rank if `flag` is true on any; the smallest `value` of any rank.
   virtual bool any(bool flag) = 0;

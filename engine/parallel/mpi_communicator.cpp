@@ -62,7 +62,12 @@ class World final : public Communicator {
         counts[r] = checked_count(std::size_t(starts[r + 1] - starts[r]) * nx * a.bytes);
         offsets[r] = checked_count(std::size_t(starts[r]) * nx * a.bytes);
       }
-      MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, a.data, counts.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
+      if (rank_ == 0) {
+        MPI_Gatherv(MPI_IN_PLACE, 0, MPI_BYTE, a.data, counts.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+      } else {
+        char* mine = static_cast<char*>(a.data) + std::size_t(offsets[rank_]);
+        MPI_Gatherv(mine, counts[rank_], MPI_BYTE, nullptr, nullptr, nullptr, MPI_BYTE, 0, MPI_COMM_WORLD);
+      }
     }
   }
 

@@ -6,11 +6,14 @@
 // across them. What an evaluation reads of the partners is u and (damage-dependent model)
 // s_crit; both are copied from their owners into the halo rows, `radius` rows either side,
 // before every evaluation. Every array is plate-sized on every rank (the simple layout:
-// README, "Running under MPI", says what it costs); synchronize() fills in the other ranks' rows.
+// README, "Running under MPI", says what it costs); synchronize() fills in the other ranks' rows
+// on rank 0, which alone checks, samples and writes.
 // Included only by run/engine_impl.hpp.
 #include "core/errors.hpp"
 #include "discretization/stencil.hpp"
 #include "run/engine.hpp"
+
+#include <chrono>
 
 namespace brittle {
 
@@ -20,27 +23,52 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
   if (comm.size() > g.ny)
     throw InputError("mpirun -np", "at most one rank per row: " + std::to_string(g.ny) + " for this grid; got " +
                                        std::to_string(comm.size()));
-  rows_ = even_row_starts(g.ny, comm.size());
+  double crossing = 0;  // rows' worth of bonds crossing a rank's lower edge: sum of dj over the forward slots / slots
+  int forward = 0;
+  for (const Offset& o : search_order_stencil(scene_.grid.horizon_factor))
+    if (o.dj > 0 || (o.dj == 0 && o.di > 0)) crossing += o.dj, ++forward;
+  rows_ = balanced_row_starts(g.ny, comm.size(), crossing / forward);
   const int first = rows_[comm.rank()], end = rows_[comm.rank() + 1];
   if (!kernel_->set_rows(first, end))
     throw InputError("numerics.kernel", "only the fast kernel runs on more than one rank (mpirun -np 1 for this scene)");
   comm_ = &comm;
 }
 
-// The halo: what the partners' evaluations read (u, and s_crit for the damage-dependent model);
-// otherwise everything a rank's rows hold.
-template <class S, class Acc> std::vector<NodeArray> Engine<S, Acc>::node_arrays(bool halo) {
+// The halo: what the partners' evaluations read (u, and s_crit for the damage-dependent model).
+// The samples: all but the accelerations. Everything: all a rank's rows hold.
+template <class S, class Acc> std::vector<NodeArray> Engine<S, Acc>::node_arrays(Arrays which) {
+  const bool halo = which == Arrays::Halo;
   std::vector<NodeArray> out;
-  for (auto* f : {&state_.ux, &state_.uy, &state_.vx, &state_.vy, &state_.ax, &state_.ay})
-    if (!halo || f == &state_.ux || f == &state_.uy) out.push_back({f->data(), sizeof(S)});
+  for (auto* f : {&state_.ux, &state_.uy, &state_.vx, &state_.vy, &state_.ax, &state_.ay}) {
+    const bool read_by_partners = f == &state_.ux || f == &state_.uy, acceleration = f == &state_.ax || f == &state_.ay;
+    if (halo ? read_by_partners : which == Arrays::Everything || !acceleration) out.push_back({f->data(), sizeof(S)});
+  }
   for (const auto& a : kernel_->bond_arrays(halo)) out.push_back({a.data, a.bytes});
   if (!halo && !complementary_work_per_node_.empty())
     out.push_back({complementary_work_per_node_.data(), sizeof(Wide<S>)});
   return out;
 }
 
-template <class S, class Acc> void Engine<S, Acc>::synchronize() {
-  if (comm_) comm_->gather_rows(node_arrays(false), grid_.shape.nx, rows_);
+namespace {
+// Adds the wall time of `work` to `seconds`.
+template <class F> void timed(double& seconds, F&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+template <class S, class Acc> void Engine<S, Acc>::synchronize(Gather what) {
+  if (!comm_) return;
+  const Arrays which = what == Gather::Everything ? Arrays::Everything : Arrays::Samples;
+  timed(communication_.gather_seconds, [&] { comm_->gather_rows(node_arrays(which), grid_.shape.nx, rows_); });
+}
+
+template <class S, class Acc> void Engine<S, Acc>::energy_density(std::vector<Wide<S>>& out) const {
+  kernel_->energy_density(state_.ux.data(), state_.uy.data(), out);  // a split run: this rank's rows
+  if (!comm_) return;
+  timed(communication_.gather_seconds,
+        [&] { comm_->gather_rows({{out.data(), sizeof(Wide<S>)}}, grid_.shape.nx, rows_); });
 }
 
 template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
@@ -49,7 +77,9 @@ template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   const std::vector<S> uy_before = load_changes ? state_.uy : std::vector<S>();
   kick_drift(state_, half_dt_, dt_, threads_, first, end);
   if (load_changes) advance_load(uy_before, first, end);
-  comm_->exchange_halo(node_arrays(true), int(nx), rows_, stencil_radius(scene_.grid.horizon_factor));
+  timed(communication_.halo_seconds, [&] {
+    comm_->exchange_halo(node_arrays(Arrays::Halo), int(nx), rows_, stencil_radius(scene_.grid.horizon_factor));
+  });
   evaluate_accelerations();
   kick(state_, half_dt_, threads_, first, end);
   ++step_;

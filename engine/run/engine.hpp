@@ -64,11 +64,22 @@ template <class S, class Acc> class Engine {
 
   // A run split over the processes of `comm` (run/distributed_engine.hpp): from here on this
   // process evaluates and integrates only its rows, exchanging the halo rows the stencil reaches
-  // every step, and synchronize() gives every process the whole plate (before it is sampled,
-  // checked or saved). Throws InputError for a kernel that cannot be split, or more ranks than rows.
+  // every step, and synchronize() gives rank 0 the whole plate (before it checks, samples or
+  // saves it): what the samples read (u, v, the bond state, the complementary work), or
+  // everything (a as well: for a checkpoint and the outputs). Throws InputError for a kernel
+  // that cannot be split, or more ranks than rows.
   void distribute(Communicator& comm);
-  void synchronize();
+  enum class Gather { Samples, Everything };
+  void synchronize(Gather what);
+  // The energy density W_i at the current u (ForceKernel::energy_density); on a split run every
+  // rank computes its own rows and rank 0 receives the others' (called by every rank).
+  void energy_density(std::vector<Wide<S>>& out) const;
   Communicator* communicator() const { return comm_; }
+  // This rank's wall time in the halo exchanges and in the gathers to rank 0 (this session).
+  struct Communication {
+    double halo_seconds = 0, gather_seconds = 0;
+  };
+  const Communication& communication() const { return communication_; }
 
  private:
   Scene scene_;
@@ -87,8 +98,10 @@ template <class S, class Acc> class Engine {
   PreloadSummary preload_;
   Communicator* comm_ = nullptr;  // distribute(): the processes and each one's rows
   RowStarts rows_;
+  mutable Communication communication_;
   void distributed_step();
-  std::vector<NodeArray> node_arrays(bool halo);  // where they are now (restore moves them)
+  enum class Arrays { Halo, Samples, Everything };
+  std::vector<NodeArray> node_arrays(Arrays which);  // where they are now (restore moves them)
 
   // The body force of traction sigma (discretization/edge_traction.hpp), with the scene's
   // traction perturbation, if any, on top.

@@ -45,7 +45,13 @@ template <class S, class Acc> class Recorder {
     return schedule_.mirror(step) || schedule_.energies(step) || schedule_.crack(step) || schedule_.snapshot(step);
   }
 
+  // Called on every rank of a split run: each computes its rows' energy density (the one
+  // sample that costs a bond sweep) and rank 0, which holds the whole plate
+  // (Engine::synchronize), samples the rest.
   void record(std::int64_t step, Recording<S>& rec) {
+    const bool energies = schedule_.energies(step), snapshot = schedule_.snapshot(step);
+    if (energies || (snapshot && scene_.wants_field(Field::EnergyDensity))) engine_.energy_density(density_);
+    if (engine_.communicator() && engine_.communicator()->rank() != 0) return;
     const double t = double(step) * scene_.numerics.time_step;
     const GridShape& g = engine_.grid().shape;
     const auto& st = engine_.state();
@@ -58,15 +64,15 @@ template <class S, class Acc> class Recorder {
       return damage_;
     };
     if (schedule_.mirror(step)) rec.series.mirror.push_back(sample_mirror(t, probe_a_, probe_b_, g, st, damage(), engine_.threads()));
-    if (schedule_.energies(step))
-      rec.series.energies.push_back(sample_energies(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_,
-                                                          engine_.complementary_work()));
+    if (energies)
+      rec.series.energies.push_back(
+          energies_of(t, st, engine_.body_force(), engine_.law(), engine_.kernel(), density_, engine_.complementary_work()));
     if (schedule_.crack(step)) rec.series.crack.push_back({t, find_crack(g, as_double(damage()), crack_options_)});
-    if (schedule_.snapshot(step)) rec.snapshots.push_back(snapshot(t, step, damage));
+    if (snapshot) rec.snapshots.push_back(snapshot_of(t, step, damage));
   }
 
  private:
-  template <class DamageField> SnapshotRecord<S> snapshot(double t, std::int64_t step, DamageField& damage) {
+  template <class DamageField> SnapshotRecord<S> snapshot_of(double t, std::int64_t step, DamageField& damage) {
     const GridShape& g = engine_.grid().shape;
     const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)}, vectors{hsize_t(g.ny), hsize_t(g.nx), 2};
     const auto& st = engine_.state();
@@ -74,11 +80,9 @@ template <class S, class Acc> class Recorder {
     if (scene_.wants_field(Field::Damage)) snap.fields.push_back({"damage", damage(), plane});
     if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux, st.uy), vectors});
     if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx, st.vy), vectors});
-    if (scene_.wants_field(Field::EnergyDensity)) {
-      std::vector<Wide<S>> density;
-      engine_.kernel().energy_density(st.ux.data(), st.uy.data(), density);
-      std::vector<S> narrow(density.size());
-      for (size_t n = 0; n < density.size(); ++n) narrow[n] = S(density[n]);
+    if (scene_.wants_field(Field::EnergyDensity)) {  // record() computed it
+      std::vector<S> narrow(density_.size());
+      for (size_t n = 0; n < density_.size(); ++n) narrow[n] = S(density_[n]);
       snap.fields.push_back({"energy_density", narrow, plane});
     }
     return snap;
@@ -90,7 +94,7 @@ template <class S, class Acc> class Recorder {
   int probe_a_, probe_b_;
   CrackOptions crack_options_;
   std::vector<S> damage_;
-  std::vector<Wide<S>> density_;  // scratch of the energy series
+  std::vector<Wide<S>> density_;  // the energy density of this step's samples
 };
 
 }  // namespace brittle

@@ -172,26 +172,31 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     const bool check_due = step % kFiniteCheckEvery == 0 || step == total_steps;
     const bool checkpoint_due = step < total_steps && options.checkpoint_every > 0 && step % options.checkpoint_every == 0;
     bool interrupted = InterruptGuard::requested();
-    if (engine.communicator()) {  // split over ranks: each decides alike, on the whole plate
+    if (engine.communicator()) {  // split over ranks: rank 0 gets the whole plate to check, sample or save
       interrupted = check_due && engine.communicator()->any(interrupted);
-      if (check_due || checkpoint_due || recorder.due(step)) engine.synchronize();
+      const bool saving = checkpoint_due || interrupted || step == total_steps;
+      if (check_due || saving || recorder.due(step))
+        engine.synchronize(saving ? Engine<S, Acc>::Gather::Everything : Engine<S, Acc>::Gather::Samples);
     }
     if (check_due) {
-      const bool finite = state_is_finite(engine.state(), options.threads);
-      if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume,
-                                        options.threads)) {
-        std::ostringstream msg;
-        msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
-            << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
-            << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
-        throw RunFailure(msg.str());
-      }
+      on_root(processes, [&] {
+        const bool finite = state_is_finite(engine.state(), options.threads);
+        if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density,
+                                          engine.law().volume, options.threads)) {
+          std::ostringstream msg;
+          msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
+              << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
+              << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
+          throw RunFailure(msg.str());
+        }
+      });
     }
     recorder.record(step, rec);
     if (progress.due(step)) {
       const auto& crack = rec.series.crack;
       const double tip_x = crack.empty() || crack.back().state.tips.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                                            : crack.back().state.tips.front().x;
+      // (on a split run, rank 0 counts the other ranks' rows as of the last synchronize)
       progress.show(step, scene.has_fracture() ? engine.kernel().broken_bonds() : 0, tip_x);
     }
     if (checkpoint_due) save(loop_seconds());
@@ -209,6 +214,8 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   timing.loop_seconds = loop_seconds();
   timing.threads = team_size(options.threads);
   timing.ranks = processes.size();
+  timing.halo_seconds = engine.communication().halo_seconds;
+  timing.gather_seconds = engine.communication().gather_seconds;
   timing.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   nlohmann::json summary;
   on_root(processes, [&] {

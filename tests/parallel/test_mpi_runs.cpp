@@ -81,7 +81,7 @@ std::map<std::string, std::string> datasets(const std::string& path) {
 
 // The summary without what measures the machine (times) or names the split (ranks).
 json comparable(json summary) {
-  for (const char* key : {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks"}) summary.erase(key);
+  for (const char* key : {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks", "communication_seconds"}) summary.erase(key);
   if (summary.contains("preload")) summary["preload"].erase("solve_seconds");  // the static solve's time
   return summary;
 }
