@@ -130,8 +130,13 @@ TEST(MpiRun, DamageDependentKahanFloatMirroredBiasedSameBits) {
                    {3, 5});
 }
 
+// Every snapshot field, the energy density among them (each rank computes its rows', rank 0
+// gathers them).
 TEST(MpiRun, Fig4cDamageDependentDoubleSameBits) {
-  expect_same_bits(scene_file("fig4c"), kSmall + " --set fracture.model=damage_dependent", {4});
+  expect_same_bits(scene_file("fig4c"),
+                   kSmall + " --set fracture.model=damage_dependent "
+                            "--set 'outputs.fields=[\"damage\",\"displacement\",\"velocity\",\"energy_density\"]'",
+                   {4});
 }
 
 // A preloaded run whose pulse rises over 1 us (40 steps): the energy series (in the summary)
@@ -209,11 +214,11 @@ TEST(MpiRun, FailedCheckpointWriteStopsEveryRank) {
 }
 
 // mpirun in its own process group, so that the whole job can be killed at once.
-int spawn_group(const std::string& command) {
+int spawn_group(const std::string& command, const std::string& log = "/dev/null") {
   const int pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
-    execl("/bin/sh", "sh", "-c", ("exec " + command + " >/dev/null 2>&1").c_str(), (char*)nullptr);
+    execl("/bin/sh", "sh", "-c", ("exec " + command + " >" + log + " 2>&1").c_str(), (char*)nullptr);
     _exit(127);
   }
   return pid;
@@ -275,6 +280,32 @@ TEST(MpiRun, CheckpointOnNRanksResumeOnM) {
     ++resumed;
   }
   EXPECT_GE(resumed, 2) << "the runs finished before they could be killed";
+}
+
+// Ctrl-C on mpirun: mpirun sends every rank SIGTERM (and SIGKILL a second later,
+// odls_base_sigkill_timeout), the ranks agree at the next check step, rank 0 writes the
+// checkpoint and says so once; resumed on another number of ranks, the bits of the run never stopped.
+TEST(MpiRun, InterruptedMpirunCheckpointsAndResumesOnOtherRanks) {
+  const std::string sets = kSmall + " --set time.end=1.5e-4 --set outputs.snapshots=[5e-5,1.5e-4]";
+  test::TempDir dir;
+  const Outputs expected = run(BRITTLE_BIN, scene_file("fig4a"), sets, dir.file("whole"));
+  const std::string out = dir.file("int");
+  const std::string log = dir.file("log.txt");
+  const int pid = spawn_group(mpirun(2) + " run " + scene_file("fig4a") + " " + sets + " --quiet --threads 1 --out " + out, log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // into the steps (6000 steps: tens of seconds here)
+  kill(pid, SIGINT);
+  waitpid(pid, nullptr, 0);
+  kill(-pid, SIGKILL);
+  if (fs::exists(out + "/fig4a.summary.json")) GTEST_SKIP() << "the run finished before the signal";
+  ASSERT_TRUE(fs::exists(out + "/fig4a.checkpoint.h5")) << test::read_file(log);
+  EXPECT_FALSE(fs::exists(out + "/fig4a.h5"));
+  const std::vector<std::string> lines = brittle_lines(test::read_file(log));
+  ASSERT_EQ(lines.size(), 1u) << test::read_file(log);
+  EXPECT_NE(lines[0].find("checkpoint written"), std::string::npos) << lines[0];
+  const auto r = shell(mpirun(3) + " run --resume " + out + "/fig4a --quiet --threads 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(test::read_json(out + "/fig4a.summary.json")["state_sha256"], expected.summary["state_sha256"]);
+  EXPECT_EQ(datasets(out + "/fig4a.h5"), expected.h5);
 }
 
 // A study spread over ranks (a run per rank) writes the serial command's page and results,
