@@ -14,6 +14,7 @@
 # threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).
 #   make bench       benchmarks of the bond loop and whole runs -> reports/performance.md
 #   make bench-peer  the same case in LAMMPS PERI and brittle, alternating -> the speed ratio
+#   make bench-mpi   1 rank x 2 threads against 2 ranks x 1 thread (404x162, 1603x642) alone -> reports/performance.md
 BUILD   ?= build
 JOBS    ?= $(shell nproc)
 BRITTLE := $(BUILD)/bin/brittle
@@ -25,7 +26,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -112,6 +113,11 @@ bench: build
 	cmake -S . -B $(BUILD) > /dev/null  # finds Google Benchmark if it was just installed
 	cmake --build $(BUILD) --target bench_programs -j $(JOBS)
 	python3 bench/run_bench.py --build $(BUILD)
+	python3 bench/report.py
+
+# The 1 rank x 2 threads against 2 ranks x 1 thread row alone (issue 21; part of `make bench` too).
+bench-mpi: build
+	python3 bench/run_bench.py --build $(BUILD) --only-mpi
 	python3 bench/report.py
 
 # The LAMMPS deck is bench/lammps/ (Debian's lammps package runs it); checked against brittle first.
