@@ -392,7 +392,7 @@ def targets_lines(micro, runs, peer, paired):
 def mpi_lines(mpi):
     """1 x 2 against 2 x 1 (mpi.csv) and a model of the step time from 1 to 10^5 ranks."""
     if not mpi:
-        return ["Not measured (`python3 bench/run_bench.py --only-mpi` writes bench/results/mpi.csv; needs mpirun)."]
+        return ["Not measured (`make bench-mpi`, or `make bench`, writes bench/results/mpi.csv; needs mpirun)."]
     grids = sorted({(int(r["nx"]), int(r["ny"])) for r in mpi})
     lines = ["| grid | 1 x 2 loop (s) | 2 x 1 loop (s) | 2 x 1 / 1 x 2 (paired median) | target <= 1.10 | halo share | gather share | bits |",
              "|---|---|---|---|---|---|---|---|"]
