@@ -286,13 +286,17 @@ TEST(MpiRun, CheckpointOnNRanksResumeOnM) {
 // odls_base_sigkill_timeout), the ranks agree at the next check step, rank 0 writes the
 // checkpoint and says so once; resumed on another number of ranks, the bits of the run never stopped.
 TEST(MpiRun, InterruptedMpirunCheckpointsAndResumesOnOtherRanks) {
-  const std::string sets = kSmall + " --set time.end=1.5e-4 --set outputs.snapshots=[5e-5,1.5e-4]";
+  // 60,000 steps, so that the signal comes mid-run even on a quiet machine (several seconds),
+  // sampled every 0.1 ms (a checkpoint keeps the series in one HDF5 attribute, at most 64 KiB).
+  const std::string sets = kSmall + " --set time.end=1.5e-3 --set outputs.snapshots=[5e-5,1.5e-3] "
+                                    "--set outputs.mirror_pair.every=1e-4 --set outputs.crack.every=1e-4 "
+                                    "--set outputs.energies.every=1e-4";
   test::TempDir dir;
   const Outputs expected = run(BRITTLE_BIN, scene_file("fig4a"), sets, dir.file("whole"));
   const std::string out = dir.file("int");
   const std::string log = dir.file("log.txt");
   const int pid = spawn_group(mpirun(2) + " run " + scene_file("fig4a") + " " + sets + " --quiet --threads 1 --out " + out, log);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // into the steps (6000 steps: tens of seconds here)
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // past MPI_Init, into the steps
   kill(pid, SIGINT);
   waitpid(pid, nullptr, 0);
   kill(-pid, SIGKILL);
