@@ -15,7 +15,7 @@ set tics out nomirror
 set key outside right top vertical
 set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
 set title 'The price of accuracy (203 x 82): time per bond update against the error vs float128 at 10 us'
-set xlabel 'error vs float128 at 10 µs'
+set xlabel 'error vs reference at 10 µs'
 set ylabel 'ns per bond update (ns)'
 set logscale x
 set format x '1e%T'

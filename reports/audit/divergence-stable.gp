@@ -1,0 +1,32 @@
+if (!exists('brittle_output')) brittle_output = 'divergence-stable.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Mirror-pair divergence in float, difference against stable stretch, search order, plain sums (404 x 162)'
+set xlabel 'time (µs)'
+set ylabel '|d_y(a) + d_y(b)| / |d_y(a)|'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'divergence-stable.csv' using ($1*1000000):($2*1) skip 1 with lines title 'm-float-search-plain-sym: float, search, plain, symmetric', \
+     'divergence-stable.csv' using ($1*1000000):($3*1) skip 1 with lines title 'm-float-search-plain-sym-stable: float, search, plain, symmetric, stable stretch', \
+     'divergence-stable.csv' using ($1*1000000):($4*1) skip 1 with lines title 'm-float-search-plain-biased: float, search, plain, biased', \
+     'divergence-stable.csv' using ($1*1000000):($5*1) skip 1 with lines title 'm-float-search-plain-biased-stable: float, search, plain, biased, stable stretch', \
+     'divergence-stable.csv' using ($1*1000000):($6*1) skip 1 with lines title 'm-double-search-plain-biased: double, search, plain, biased', \
+     'divergence-stable.csv' using ($1*1000000):($7*1) skip 1 with lines title 'm-double-search-plain-biased-stable: double, search, plain, biased, stable stretch', \
+     'divergence-stable-paper.csv' using ($1*1000000):($2*1) skip 1 with points pt 7 ps 1.5 title 'paper, symmetric', \
+     'divergence-stable-paper.csv' using ($1*1000000):($3*1) skip 1 with points pt 7 ps 1.5 title 'paper, biased'
+unset multiplot
