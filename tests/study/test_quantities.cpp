@@ -200,7 +200,7 @@ void damage_run(const std::string& dir, const std::string& name, const std::vect
   const double t = 5e-6;
   json s = {{"name", name}, {"scalar", "double"}, {"nx", nx}, {"ny", ny}, {"end_time", t},
             {"derived", {{"dx", 1e-3}, {"delta", 1e-3}}},
-            {"scene", {{"numerics", {{"time_step", 2.5e-8}}},
+            {"scene", {{"numerics", {{"time_step", 2.5e-8}}}, {"precrack", {{"counts_as_damage", false}}},
                        {"outputs", {{"snapshots", {t}}, {"crack", {{"damage_threshold", 0.35}, {"min_branch_length", 0.004}}}}}}}};
   std::ofstream(paths.summary) << s.dump();
   std::vector<double> damage(nx * ny, 0.0);
