@@ -566,6 +566,15 @@ def main():
            "The Fig. 4a scene, 400 steps of 12.5 ns with its samples (energies every 1 us, crack and mirror every "
            "0.5 us), no snapshot; `brittle run --threads 2` against `mpirun -np 2 ... --threads 1`, alternating "
            "(`python3 bench/run_bench.py --only-mpi` runs this row alone).", ""]
+    mpi_machine_path = os.path.join(args.results, "mpi_machine.json")
+    if mpi and os.path.exists(mpi_machine_path):
+        with open(mpi_machine_path) as f:
+            mm = json.load(f)
+        mp = mm.get("provenance", {})
+        md += [f"Measured {mm.get('date', '?')} on {mm.get('cpu', '?')} (AVX-512: {'yes' if mm.get('avx512f') else 'no'}), "
+               f"commit `{str(mp.get('commit', '?'))[:12]}`{' (dirty)' if mp.get('dirty') in (True, 'true') else ''}, "
+               f"SIMD packs {mp.get('packs', '?')}; 1-minute load before each run "
+               f"{min(float(r['load_before']) for r in mpi):.2f}..{max(float(r['load_before']) for r in mpi):.2f}.", ""]
     md += mpi_lines(mpi)
     md += ["", "## Against LAMMPS PERI (the peer)", ""]
     md += peer_lines(peer)

@@ -221,6 +221,9 @@ def main():
     if not args.skip_mpi and shutil.which("mpirun"):
         print("1 rank x 2 threads against 2 ranks x 1 thread ...", flush=True)
         grids = [tuple(int(v) for v in g.split("x")) for g in args.mpi_grids.split(",")] if args.mpi_grids else MPI_GRIDS
+        # `make bench-mpi` measures this row at another time than the rest: its own machine and build.
+        with open(os.path.join(args.out, "mpi_machine.json"), "w") as f:
+            json.dump(machine_info(brittle), f, indent=2)
         mpi_rows(brittle, args.out, args.reps, grids)
         loads["after_mpi"] = os.getloadavg()[0]
     loads["end"] = os.getloadavg()[0]
