@@ -72,6 +72,16 @@ std::string read_text(const H5File& f, const std::string& name) {
   return f.string_attribute("/", name, kMaxTextBytes);
 }
 
+// The recorded series' JSON: the dataset /meta/series, or the root attribute "series" in a
+// checkpoint written before the dataset.
+std::string read_series(const H5File& f) {
+  if (!f.exists("/meta/series")) return read_text(f, "series");
+  const std::vector<hsize_t> shape = f.shape("/meta/series");
+  if (shape.size() != 1 || shape[0] > kMaxTextBytes) throw CheckpointError("dataset /meta/series has the wrong shape");
+  const std::vector<std::uint8_t> bytes = f.read<std::uint8_t>("/meta/series");
+  return std::string(bytes.begin(), bytes.end());
+}
+
 }  // namespace
 
 CheckpointPaths checkpoint_paths(const std::string& dir_and_name) {
@@ -108,7 +118,9 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
     f.attribute("/", "scene", id.scene.dump());
     f.attribute("/", "scalar", id.scalar);
     f.attribute("/", "build", id.build);
-    f.attribute("/", "series", series_text);
+    // A dataset, not an attribute: HDF5 keeps attributes in the object header, at most 64 KiB,
+    // and a long run's series outgrow that (60,000 steps at 0.5 us sampling did).
+    f.write("/meta/series", std::vector<std::uint8_t>(series_text.begin(), series_text.end()), {hsize_t(series_text.size())});
     f.write<std::int64_t>("/meta/step", {cp.step}, {1});
     f.write<double>("/meta/loop_seconds", {cp.loop_seconds}, {1});
     const hsize_t n = hsize_t(cp.state.nodes());
@@ -170,7 +182,7 @@ Checkpoint<S> read_checkpoint(const std::string& path, const CheckpointIdentity&
     cp.broken_energy = read_exact<S>(f, "/bonds/broken_energy", n);
     if (expected.scene.at("loading").at("mode") == "preloaded")
       cp.complementary_work = read_exact<Wide<S>>(f, "/state/complementary_work", n);
-    const std::string series_text = read_text(f, "series");
+    const std::string series_text = read_series(f);
     const auto series = nlohmann::json::parse(series_text, nullptr, false);
     if (series.is_discarded()) throw CheckpointError("the recorded series are not valid JSON");
     try {

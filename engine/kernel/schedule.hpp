@@ -26,6 +26,30 @@ inline bool evaluated_at_tile_edge(int edge, int column) {
   return (left_is_foreign && column < 0) || (right_is_foreign && column > 0);
 }
 
+// Moves the edges between contiguous ranges of rows (a thread's band, a rank's rows; range r is
+// [starts[r], starts[r + 1])) toward the faster range, given each range's smoothed time: an edge
+// moves only if the two times differ by more than 2.5 rows' time (a step's time varies by a few %
+// from step to step), by half the rows that would make them equal, at least 1 and at most
+// `max_rows`, and every range keeps a row. The first and last start stay. True if an edge moved.
+inline bool move_edges_toward_faster(std::vector<int>& starts, const std::vector<double>& seconds, int max_rows) {
+  bool moved = false;
+  for (std::size_t b = 1; b + 1 < starts.size(); ++b) {
+    const int below = starts[b] - starts[b - 1], above = starts[b + 1] - starts[b];
+    const double slow_below = seconds[b - 1] - seconds[b];
+    // How many rows to move: half the way to equal times, in [1, max_rows] and leaving a row.
+    auto rows = [&](int room) {
+      if (max_rows <= 1 || below < 1 || above < 1) return 1;
+      const double half_way = 0.5 * std::abs(slow_below) / (seconds[b - 1] / below + seconds[b] / above);
+      return std::clamp(int(std::min(half_way, double(max_rows))), 1, room);
+    };
+    if (below > 1 && slow_below > 2.5 * seconds[b - 1] / below) starts[b] -= rows(below - 1);
+    else if (above > 1 && -slow_below > 2.5 * seconds[b] / above) starts[b] += rows(above - 1);
+    else continue;
+    moved = true;
+  }
+  return moved;
+}
+
 class Schedule {
  public:
   // `width`: lanes per pack.
@@ -87,22 +111,14 @@ class Schedule {
   // Moves band edges toward the faster thread. A core can be slower than the other for seconds
   // at a time (other work on it), and with fixed bands every step waits for the slower one;
   // since the split never changes the bits, the bands may follow the threads' speeds. Smoothed
-  // times, one row per move, only for a difference of more than 2.5 rows' time (a step's time
-  // varies by a few % from step to step) and a pause after each move (it costs the two bands
-  // their cached row plans). Measurements: bench/notes.md.
+  // times, one row per move (move_edges_toward_faster) and a pause after each move (it costs
+  // the two bands their cached row plans). Measurements: bench/notes.md.
   void rebalance(int team) {
     if (team < 2 || int(band_seconds_.size()) != team) return;
     for (int t = 0; t < team; ++t) band_seconds_[t] = 0.75 * band_seconds_[t] + 0.25 * seconds_[t];
     constexpr int kPauseSteps = 16;
     if (++steps_since_move_ < kPauseSteps) return;
-    for (int b = 1; b < team; ++b) {
-      const int below = band_starts_[b] - band_starts_[b - 1], above = band_starts_[b + 1] - band_starts_[b];
-      const double slow_below = band_seconds_[b - 1] - band_seconds_[b];
-      if (below > 1 && slow_below > 2.5 * band_seconds_[b - 1] / below) --band_starts_[b];
-      else if (above > 1 && -slow_below > 2.5 * band_seconds_[b] / above) ++band_starts_[b];
-      else continue;
-      steps_since_move_ = 0;
-    }
+    if (move_edges_toward_faster(band_starts_, band_seconds_, 1)) steps_since_move_ = 0;
   }
 
   // For tests: the bands of the next evaluation (the first row of each, then ny), so that a

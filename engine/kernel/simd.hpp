@@ -4,7 +4,7 @@
 // floats; otherwise (long double, float128, or a build for neither) it is one scalar. Only
 // correctly rounded IEEE operations are used (add, sub, mul, div, sqrt, compare, select, negate,
 // abs, min as `a < b ? a : b`): no fused multiply-add, no reciprocal or square-root
-// approximations. (AVX2 packs rebuild |xi| from integer steps of its bit pattern, exactly:
+// approximations. (The packs rebuild |xi| from integer steps of its bit pattern, exactly:
 // stencil_geometry.hpp.) Every lane therefore computes exactly what the scalar code computes, and
 // results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
 #include "core/scalar.hpp"

@@ -25,6 +25,8 @@ class Solo final : public Communicator {
   int size() const override { return 1; }
   void exchange_halo(const std::vector<NodeArray>&, int, const RowStarts&, int) override {}
   void gather_rows(const std::vector<NodeArray>&, int, const RowStarts&) override {}
+  void move_rows(const std::vector<NodeArray>&, int, const RowStarts&, const RowStarts&) override {}
+  std::vector<double> gather_all(double value) override { return {value}; }
   bool any(bool flag) override { return flag; }
   int lowest(int value) override { return value; }
   void broadcast(std::string&, int) override {}

@@ -34,6 +34,11 @@ class Communicator {
   // Rank 0 receives every other rank's rows of every array (the whole plate on rank 0, which
   // alone checks, samples and writes; the others keep their own rows and halos).
   virtual void gather_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) = 0;
+  // Rows change owners, from the split `from` to the split `to`: every rank receives, from its
+  // old owner, each row it owns in `to` and did not own in `from`, for every array.
+  virtual void move_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& from, const RowStarts& to) = 0;
+  // Every rank's `value`, by rank, on every rank.
+  virtual std::vector<double> gather_all(double value) = 0;
   // True on every rank if `flag` is true on any; the smallest `value` of any rank.
   virtual bool any(bool flag) = 0;
   virtual int lowest(int value) = 0;

@@ -24,35 +24,26 @@ class World final : public Communicator {
   void exchange_halo(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int width) override {
     // Rank q sends rank r the rows of q's that lie in r's halo [first - width, first) and
     // [end, end + width); any rank may be a partner when ranks own fewer rows than the width.
-    std::vector<MPI_Request> requests;
     const int ny = starts.back();
-    auto halo_overlap = [&](int r, int q, auto&& each) {  // rows of q's in r's halo
-      const int q0 = starts[q], q1 = starts[q + 1];
-      const int below0 = std::max(0, starts[r] - width), below1 = starts[r];
-      const int above0 = starts[r + 1], above1 = std::min(ny, starts[r + 1] + width);
-      for (auto [a, b] : {std::pair{below0, below1}, std::pair{above0, above1}}) {
-        const int lo = std::max(a, q0), hi = std::min(b, q1);
-        if (lo < hi) each(lo, hi);
-      }
+    auto in_halo = [&](int r, int q, auto&& each) {  // rows of q's in r's halo
+      const int below0 = std::max(0, starts[r] - width), above1 = std::min(ny, starts[r + 1] + width);
+      each(std::max(below0, starts[q]), std::min(starts[r], starts[q + 1]));
+      each(std::max(starts[r + 1], starts[q]), std::min(above1, starts[q + 1]));
     };
-    for (int q = 0; q < size_; ++q) {
-      if (q == rank_) continue;
-      for (std::size_t k = 0; k < arrays.size(); ++k) {
-        const NodeArray& a = arrays[k];
-        auto post = [&](bool send, int peer) {
-          return [&, send, peer](int lo, int hi) {
-            char* at = static_cast<char*>(a.data) + std::size_t(lo) * nx * a.bytes;
-            const int count = checked_count(std::size_t(hi - lo) * nx * a.bytes);
-            requests.emplace_back();
-            if (send) MPI_Isend(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
-            else MPI_Irecv(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
-          };
-        };
-        halo_overlap(q, rank_, post(true, q));   // my rows in q's halo
-        halo_overlap(rank_, q, post(false, q));  // q's rows in my halo
-      }
-    }
-    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    copy_rows(arrays, nx, in_halo);
+  }
+
+  void move_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& from, const RowStarts& to) override {
+    auto moving = [&](int r, int q, auto&& each) {  // rows r owns in `to` that q owned in `from`
+      if (r != q) each(std::max(to[r], from[q]), std::min(to[r + 1], from[q + 1]));
+    };
+    copy_rows(arrays, nx, moving);
+  }
+
+  std::vector<double> gather_all(double value) override {
+    std::vector<double> all(std::size_t(size_), 0.0);
+    MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD);
+    return all;
   }
 
   void gather_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) override {
@@ -96,6 +87,30 @@ class World final : public Communicator {
   }
 
  private:
+  // Copies rows between ranks, all at once: `rows(r, q, each)` calls each(lo, hi) for the rows
+  // [lo, hi) of rank q's that rank r receives (an empty range when hi <= lo).
+  template <class Rows> void copy_rows(const std::vector<NodeArray>& arrays, int nx, Rows&& rows) {
+    std::vector<MPI_Request> requests;
+    for (int q = 0; q < size_; ++q) {
+      if (q == rank_) continue;
+      for (std::size_t k = 0; k < arrays.size(); ++k) {
+        auto post = [&, k](bool send, int peer) {
+          return [&, k, send, peer](int lo, int hi) {
+            if (lo >= hi) return;
+            char* at = static_cast<char*>(arrays[k].data) + std::size_t(lo) * nx * arrays[k].bytes;
+            const int count = checked_count(std::size_t(hi - lo) * nx * arrays[k].bytes);
+            requests.emplace_back();
+            if (send) MPI_Isend(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
+            else MPI_Irecv(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
+          };
+        };
+        rows(q, rank_, post(true, q));   // my rows that q receives
+        rows(rank_, q, post(false, q));  // q's rows that I receive
+      }
+    }
+    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  }
+
   // MPI counts are ints: an array of more than 2 GiB per message would need derived types.
   static int checked_count(std::size_t bytes) {
     if (bytes > std::size_t(INT_MAX)) throw std::runtime_error("MPI message over 2 GiB (not supported)");

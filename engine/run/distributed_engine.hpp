@@ -13,7 +13,10 @@
 #include "discretization/stencil.hpp"
 #include "run/engine.hpp"
 
+#include "kernel/schedule.hpp"
+
 #include <chrono>
+#include <cstdlib>
 
 namespace brittle {
 
@@ -32,6 +35,7 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
   if (!kernel_->set_rows(first, end))
     throw InputError("numerics.kernel", "only the fast kernel runs on more than one rank (mpirun -np 1 for this scene)");
   comm_ = &comm;
+  shuffle_rank_rows_ = std::getenv("BRITTLE_TEST_SHUFFLE_RANK_ROWS") != nullptr;
 }
 
 // The halo: what the partners' evaluations read (u, and s_crit for the damage-dependent model).
@@ -74,15 +78,50 @@ template <class S, class Acc> void Engine<S, Acc>::energy_density(std::vector<Wi
 template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   const std::int64_t nx = grid_.shape.nx, first = rows_[comm_->rank()] * nx, end = rows_[comm_->rank() + 1] * nx;
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
-  const std::vector<S> uy_before = load_changes ? state_.uy : std::vector<S>();
-  kick_drift(state_, half_dt_, dt_, threads_, first, end);
-  if (load_changes) advance_load(uy_before, first, end);
+  double seconds = 0;  // this rank's work, without the waits in the halo exchange
+  std::vector<S> uy_before;
+  timed(seconds, [&] {
+    if (load_changes) uy_before = state_.uy;
+    kick_drift(state_, half_dt_, dt_, threads_, first, end);
+    if (load_changes) advance_load(uy_before, first, end);
+  });
   timed(communication_.halo_seconds, [&] {
     comm_->exchange_halo(node_arrays(Arrays::Halo), int(nx), rows_, stencil_radius(scene_.grid.horizon_factor));
   });
-  evaluate_accelerations();
-  kick(state_, half_dt_, threads_, first, end);
+  timed(seconds, [&] {
+    evaluate_accelerations();
+    kick(state_, half_dt_, threads_, first, end);
+  });
   ++step_;
+  rebalance_ranks(seconds);
+}
+
+// The ranks' rows follow their measured speeds, as the thread bands do (kernel/schedule.hpp): a
+// rank's core can be slower than another's for seconds at a time, and with fixed rows every step
+// waits for the slowest rank in the halo exchange. Every kBalanceSteps steps the ranks share their
+// smoothed times (one small collective), every rank moves the same edges, and the moved rows'
+// state goes to its new owners. The split never changes a bit (the rows are the same rows).
+// A test sets BRITTLE_TEST_SHUFFLE_RANK_ROWS to move edges at every step, whatever the times.
+template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double seconds) {
+  constexpr int kBalanceSteps = 16;
+  constexpr int kMaxRowsPerMove = 8;
+  rank_seconds_ = rank_seconds_ == 0 ? seconds : 0.75 * rank_seconds_ + 0.25 * seconds;
+  RowStarts next = rows_;
+  if (shuffle_rank_rows_) {
+    for (std::size_t b = 1; b + 1 < next.size(); ++b) {  // -2..2 rows, the same on every rank
+      const int shift = int((step_ * 7 + std::int64_t(b) * 3) % 5) - 2;
+      next[b] = std::clamp(next[b] + shift, next[b - 1] + 1, next[b + 1] - 1);
+    }
+  } else {
+    if (++steps_since_balance_ < kBalanceSteps) return;
+    steps_since_balance_ = 0;
+    if (!move_edges_toward_faster(next, comm_->gather_all(rank_seconds_), kMaxRowsPerMove)) return;
+  }
+  if (next == rows_) return;
+  comm_->move_rows(node_arrays(Arrays::Everything), grid_.shape.nx, rows_, next);
+  rows_ = std::move(next);
+  kernel_->set_rows(rows_[comm_->rank()], rows_[comm_->rank() + 1]);
+  ++communication_.row_moves;
 }
 
 }  // namespace brittle

@@ -75,10 +75,13 @@ template <class S, class Acc> class Engine {
   // rank computes its own rows and rank 0 receives the others' (called by every rank).
   void energy_density(std::vector<Wide<S>>& out) const;
   Communicator* communicator() const { return comm_; }
-  // This rank's wall time in the halo exchanges and in the gathers to rank 0 (this session).
+  // This rank's wall time in the halo exchanges and in the gathers to rank 0 (this session),
+  // and how often the ranks' rows moved toward the faster ranks (rebalance_ranks).
   struct Communication {
     double halo_seconds = 0, gather_seconds = 0;
+    std::int64_t row_moves = 0;
   };
+  const RowStarts& rank_rows() const { return rows_; }
   const Communication& communication() const { return communication_; }
 
  private:
@@ -99,7 +102,11 @@ template <class S, class Acc> class Engine {
   Communicator* comm_ = nullptr;  // distribute(): the processes and each one's rows
   RowStarts rows_;
   mutable Communication communication_;
+  double rank_seconds_ = 0;  // this rank's smoothed time of a step without the halo exchange
+  int steps_since_balance_ = 0;
+  bool shuffle_rank_rows_ = false;  // BRITTLE_TEST_SHUFFLE_RANK_ROWS (distribute)
   void distributed_step();
+  void rebalance_ranks(double seconds);
   enum class Arrays { Halo, Samples, Everything };
   std::vector<NodeArray> node_arrays(Arrays which);  // where they are now (restore moves them)
 

@@ -23,6 +23,9 @@ struct RunTiming {
   // ranks > 1: rank 0's wall time in the halo exchanges (waits for the other ranks included) and
   // in the gathers to rank 0 (Engine::Communication)
   double halo_seconds = 0, gather_seconds = 0;
+  // ranks > 1: how often the ranks' rows moved toward the faster ranks, and the last split
+  std::int64_t row_moves = 0;
+  std::vector<int> rank_rows;
 };
 
 template <class S, class Acc>
@@ -52,7 +55,10 @@ nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, c
   s["ranks"] = timing.ranks;
   s["loop_seconds"] = timing.loop_seconds;
   s["wall_seconds"] = timing.wall_seconds;
-  if (timing.ranks > 1) s["communication_seconds"] = {{"halo", timing.halo_seconds}, {"gather", timing.gather_seconds}};
+  if (timing.ranks > 1) {
+    s["communication_seconds"] = {{"halo", timing.halo_seconds}, {"gather", timing.gather_seconds}};
+    s["rank_rows"] = {{"moves", timing.row_moves}, {"last_starts", timing.rank_rows}};
+  }
   s["ns_per_bond_update"] = steps > 0 && bonds > 0 ? timing.loop_seconds * 1e9 / (double(steps) * double(bonds)) : 0.0;
   s["state_sha256"] = state_sha256(engine.state(), engine.kernel());
   s["derived"] = derived_json(derived);

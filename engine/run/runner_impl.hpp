@@ -222,6 +222,8 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   timing.ranks = processes.size();
   timing.halo_seconds = engine.communication().halo_seconds;
   timing.gather_seconds = engine.communication().gather_seconds;
+  timing.row_moves = engine.communication().row_moves;
+  timing.rank_rows = engine.rank_rows();
   timing.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   nlohmann::json summary;
   on_root(processes, [&] {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -76,6 +78,61 @@ void expect_split_matches_whole(const std::string& model, const std::vector<int>
 TEST(ScheduleRows, SplitKernelsGiveTheWholeKernelsBitsConstant) { expect_split_matches_whole("constant", {0, 2, 13, 24}); }
 TEST(ScheduleRows, SplitKernelsGiveTheWholeKernelsBitsDamageDependent) {
   expect_split_matches_whole("damage_dependent", {0, 11, 12, 24});
+}
+
+// The rule that moves band and rank edges (move_edges_toward_faster), on hand-made times.
+TEST(MoveEdges, EqualTimesOrSmallDifferencesStay) {
+  std::vector<int> starts{0, 80, 160};
+  EXPECT_FALSE(move_edges_toward_faster(starts, {1.0, 1.0}, 8));
+  // 2.5 rows' time of the slower range (1.03 / 80 per row: 0.032) is more than the 0.03 difference.
+  EXPECT_FALSE(move_edges_toward_faster(starts, {1.03, 1.0}, 8));
+  EXPECT_EQ(starts, (std::vector<int>{0, 80, 160}));
+}
+
+TEST(MoveEdges, HalfTheWayTowardTheFasterRangeAtMostMaxRows) {
+  // Below 1.2 s for 80 rows (0.015 s a row), above 1.0 s for 80 (0.0125): equal after
+  // 0.2 / 0.0275 = 7.3 rows move up; half of that, whole rows: 3.
+  std::vector<int> starts{0, 80, 160};
+  EXPECT_TRUE(move_edges_toward_faster(starts, {1.2, 1.0}, 8));
+  EXPECT_EQ(starts, (std::vector<int>{0, 77, 160}));
+  starts = {0, 80, 160};  // at most one row (the thread bands' rule)
+  EXPECT_TRUE(move_edges_toward_faster(starts, {1.2, 1.0}, 1));
+  EXPECT_EQ(starts, (std::vector<int>{0, 79, 160}));
+  starts = {0, 80, 160};  // the other way, capped at max_rows = 2
+  EXPECT_TRUE(move_edges_toward_faster(starts, {1.0, 2.0}, 2));
+  EXPECT_EQ(starts, (std::vector<int>{0, 82, 160}));
+}
+
+// Ranges whose time is their rows times a per-row cost (a core 25 % or 30 % slower than the
+// others), the rule applied until it stops: the times end within the rule's tolerance (2.5 rows'
+// time of the slower range) of each other, within a few moves, every range with rows.
+TEST(MoveEdges, TimesProportionalToRowsSettleEqualWithinTheTolerance) {
+  struct Case {
+    std::vector<int> starts;
+    std::vector<double> cost_per_row;
+  };
+  for (const Case& c : {Case{{0, 81, 162}, {1.25, 1.0}}, Case{{0, 214, 428, 642}, {1.0, 1.3, 1.0}},
+                        Case{{0, 3, 4, 10}, {10.0, 1.0, 1.0}}}) {
+    std::vector<int> starts = c.starts;
+    auto times = [&] {
+      std::vector<double> t;
+      for (std::size_t r = 0; r + 1 < starts.size(); ++r) t.push_back((starts[r + 1] - starts[r]) * c.cost_per_row[r]);
+      return t;
+    };
+    int moves = 0;
+    while (move_edges_toward_faster(starts, times(), 8)) ASSERT_LT(++moves, 20) << "no end to the moves";
+    EXPECT_LE(moves, 6);
+    EXPECT_EQ(starts.front(), c.starts.front());
+    EXPECT_EQ(starts.back(), c.starts.back());
+    const std::vector<double> t = times();
+    for (std::size_t r = 0; r + 1 < starts.size(); ++r) {
+      EXPECT_GE(starts[r + 1] - starts[r], 1);
+      if (r + 2 < starts.size()) {
+        const double slower = std::max(t[r] / (starts[r + 1] - starts[r]), t[r + 1] / (starts[r + 2] - starts[r + 1]));
+        EXPECT_LE(std::abs(t[r] - t[r + 1]), 2.5 * slower * 1.0000001 + 1e-12) << r;
+      }
+    }
+  }
 }
 
 }  // namespace

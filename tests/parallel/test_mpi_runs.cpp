@@ -25,9 +25,10 @@ using nlohmann::json;
 
 // mpirun as root needs --allow-run-as-root; oversubscribed ranks must yield when they wait
 // (otherwise a waiting rank spins on the core the rank it waits for needs).
-std::string mpirun(int ranks) {
-  return "mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -x OMP_WAIT_POLICY=PASSIVE -np " +
-         std::to_string(ranks) + " " + BRITTLE_BIN;
+// `options`: more mpirun options (an environment variable for the ranks, say).
+std::string mpirun(int ranks, const std::string& options = "") {
+  return "mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -x OMP_WAIT_POLICY=PASSIVE " + options +
+         " -np " + std::to_string(ranks) + " " + BRITTLE_BIN;
 }
 
 test::CommandResult shell(const std::string& command) {
@@ -81,7 +82,8 @@ std::map<std::string, std::string> datasets(const std::string& path) {
 
 // The summary without what measures the machine (times) or names the split (ranks).
 json comparable(json summary) {
-  for (const char* key : {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks", "communication_seconds"}) summary.erase(key);
+  for (const char* key : {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks", "communication_seconds", "rank_rows"})
+    summary.erase(key);
   if (summary.contains("preload")) summary["preload"].erase("solve_seconds");  // the static solve's time
   return summary;
 }
@@ -103,24 +105,62 @@ std::string scene_file(const std::string& name) { return std::string(BRITTLE_SOU
 const std::string kSmall = "--set grid.nx=60 --set grid.ny=24";
 
 // One scene variant, the serial run against several rank counts: 2 (two halves), 3, 5 and 8
-// (3 rows each, fewer than the stencil's radius of 4: halos from ranks two away).
-void expect_same_bits(const std::string& scene, const std::string& sets, const std::vector<int>& ranks) {
+// (3 rows each, fewer than the stencil's radius of 4: halos from ranks two away). Returns the
+// split runs' summaries.
+std::vector<json> expect_same_bits(const std::string& scene, const std::string& sets, const std::vector<int>& ranks,
+                                   const std::string& mpirun_options = "") {
   test::TempDir dir;
+  std::vector<json> summaries;
   const Outputs serial = run(BRITTLE_BIN, scene, sets, dir.file("serial"));
-  ASSERT_FALSE(serial.h5.empty());
+  EXPECT_FALSE(serial.h5.empty());
+  if (serial.h5.empty()) return summaries;
   EXPECT_EQ(serial.summary["ranks"], 1);
   for (int n : ranks) {
-    const Outputs split = run(mpirun(n), scene, sets, dir.file("np" + std::to_string(n)));
-    ASSERT_FALSE(split.h5.empty()) << n << " ranks";
+    const Outputs split = run(mpirun(n, mpirun_options), scene, sets, dir.file("np" + std::to_string(n)));
+    EXPECT_FALSE(split.h5.empty()) << n << " ranks";
+    if (split.h5.empty()) return summaries;
+    summaries.push_back(split.summary);
     EXPECT_EQ(split.summary["ranks"], n);
     EXPECT_EQ(split.summary["state_sha256"], serial.summary["state_sha256"]) << n << " ranks, " << sets;
     EXPECT_EQ(comparable(split.summary), comparable(serial.summary)) << n << " ranks, " << sets;
     EXPECT_EQ(split.h5.size(), serial.h5.size());
     for (const auto& [path, bytes] : serial.h5) EXPECT_TRUE(split.h5.count(path) && split.h5.at(path) == bytes) << path << ", " << n << " ranks";
   }
+  return summaries;
 }
 
 TEST(MpiRun, Fig4aSameBitsForAnyRanks) { expect_same_bits(scene_file("fig4a"), kSmall, {2, 3, 8}); }
+
+// Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -2..2
+// rows, whatever the times; rebalance_ranks): each moved row's whole state (u, v, a, the bond
+// bits of both ends, broken energies, s_crit) goes to its new owner, so the bits are the serial
+// run's. The damage-dependent law with Kahan sums has the most per-node state to move.
+TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
+  const std::string sets = kSmall + " --set fracture.model=damage_dependent --set numerics.accumulator=kahan "
+                                    "--set 'outputs.fields=[\"damage\",\"displacement\",\"velocity\"]'";
+  for (const json& s : expect_same_bits(scene_file("fig4c"), sets, {2, 3}, "-x BRITTLE_TEST_SHUFFLE_RANK_ROWS=1")) {
+    // Of the run's steps (1840: 46 us / 25 ns), the shuffle leaves an edge in place at 1 in 5.
+    EXPECT_GT(s["rank_rows"]["moves"].get<int>(), 1000) << s["rank_rows"].dump();
+  }
+}
+
+// Rows follow the ranks' measured speeds: with rank 0 at the lowest priority and three ranks on
+// this machine's two cores, rank 0 is the slow one, and the edges move (the same bits).
+TEST(MpiRun, RowsMoveAwayFromASlowRank) {
+  test::TempDir dir;
+  const std::string scene = scene_file("fig4a"), args = " run " + scene + " " + kSmall + " --quiet --threads 1 --out ";
+  ASSERT_EQ(shell(std::string(BRITTLE_BIN) + args + dir.file("serial")).status, 0);
+  const std::string launch = "mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -x OMP_WAIT_POLICY=PASSIVE";
+  const auto r = shell(launch + " -np 1 nice -n 19 " + BRITTLE_BIN + args + dir.file("split") + " : -np 2 " + BRITTLE_BIN +
+                       args + dir.file("split"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json serial = test::read_json(dir.file("serial") + "/fig4a.summary.json");
+  const json split = test::read_json(dir.file("split") + "/fig4a.summary.json");
+  EXPECT_EQ(split["state_sha256"], serial["state_sha256"]);
+  EXPECT_GT(split["rank_rows"]["moves"].get<int>(), 0) << split["rank_rows"].dump();
+  // The split at the start: balanced_row_starts(24, 3, 1.67) = {0, 9, 17, 24}; rank 0 ends with fewer rows.
+  EXPECT_LT(split["rank_rows"]["last_starts"][1].get<int>(), 9) << split["rank_rows"].dump();
+}
 
 // The damage-dependent law reads the partners' s_crit(D), which the halo carries.
 TEST(MpiRun, DamageDependentKahanFloatMirroredBiasedSameBits) {

@@ -5,6 +5,7 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <algorithm>
 
@@ -105,6 +106,34 @@ TEST(CheckpointSignals, SigintStopsCleanlyWithACheckpoint) {
   EXPECT_NE(log.find("brittle run --resume " + out + "/cp"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out + "/cp.h5"));
   EXPECT_TRUE(fs::exists(out + "/cp.checkpoint.h5"));
+  const int resumed = test::spawn_brittle({"run", "--resume", out + "/cp", "--quiet"}, dir.file("log2"));
+  EXPECT_EQ(test::wait_child(resumed), 0) << test::read_file(dir.file("log2"));
+  EXPECT_EQ(summary_hash(out + "/cp.summary.json"), uninterrupted_hash(scene));
+}
+
+// A long run's recorded series outgrow the 64 KiB that HDF5 allows an attribute: with the
+// energies at every step, the checkpoint at step 4000 holds 4000 samples. It keeps them in a
+// dataset, and the resumed run has the bits of the run never stopped.
+TEST(CheckpointSignals, SeriesLongerThan64KiBAreKeptAndResumed) {
+  json scene = checkpoint_scene("double");
+  scene["time"]["end"] = 1e-3;                      // 40000 steps of 25 ns
+  scene["outputs"]["energies"]["every"] = 2.5e-8;   // every step
+  scene["outputs"]["snapshots"] = {1e-3};
+  test::TempDir dir;
+  const auto scene_path = test::write_json(dir, "scene.json", scene);
+  const std::string out = dir.file("out");
+  const int pid = test::spawn_brittle(
+      {"run", scene_path, "--out", out, "--quiet", "--threads", "1", "--checkpoint-every", "2000"}, dir.file("log"));
+  ASSERT_TRUE(wait_for(out + "/cp.checkpoint.previous.h5", 120)) << test::read_file(dir.file("log"));
+  kill(pid, SIGINT);
+  ASSERT_EQ(test::wait_child(pid), 130) << test::read_file(dir.file("log"));
+  const hid_t file = H5Fopen((out + "/cp.checkpoint.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const hid_t set = H5Dopen2(file, "/meta/series", H5P_DEFAULT);
+  EXPECT_GE(set, 0);
+  const hid_t space = H5Dget_space(set);
+  EXPECT_GT(H5Sget_simple_extent_npoints(space), 65536) << "the series this test is about";
+  H5Sclose(space), H5Dclose(set), H5Fclose(file);
   const int resumed = test::spawn_brittle({"run", "--resume", out + "/cp", "--quiet"}, dir.file("log2"));
   EXPECT_EQ(test::wait_child(resumed), 0) << test::read_file(dir.file("log2"));
   EXPECT_EQ(summary_hash(out + "/cp.summary.json"), uninterrupted_hash(scene));
