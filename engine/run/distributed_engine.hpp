@@ -104,7 +104,7 @@ template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
 // A test sets BRITTLE_TEST_SHUFFLE_RANK_ROWS to move edges at every step, whatever the times.
 template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double seconds) {
   constexpr int kBalanceSteps = 16;
-  constexpr int kMaxRowsPerMove = 8;
+  constexpr int kMaxRowsPerMove = 32;
   rank_seconds_ = rank_seconds_ == 0 ? seconds : 0.75 * rank_seconds_ + 0.25 * seconds;
   RowStarts next = rows_;
   if (shuffle_rank_rows_) {

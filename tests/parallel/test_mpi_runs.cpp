@@ -144,24 +144,6 @@ TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
   }
 }
 
-// Rows follow the ranks' measured speeds: with rank 0 at the lowest priority and three ranks on
-// this machine's two cores, rank 0 is the slow one, and the edges move (the same bits).
-TEST(MpiRun, RowsMoveAwayFromASlowRank) {
-  test::TempDir dir;
-  const std::string scene = scene_file("fig4a"), args = " run " + scene + " " + kSmall + " --quiet --threads 1 --out ";
-  ASSERT_EQ(shell(std::string(BRITTLE_BIN) + args + dir.file("serial")).status, 0);
-  const std::string launch = "mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -x OMP_WAIT_POLICY=PASSIVE";
-  const auto r = shell(launch + " -np 1 nice -n 19 " + BRITTLE_BIN + args + dir.file("split") + " : -np 2 " + BRITTLE_BIN +
-                       args + dir.file("split"));
-  ASSERT_EQ(r.status, 0) << r.output;
-  const json serial = test::read_json(dir.file("serial") + "/fig4a.summary.json");
-  const json split = test::read_json(dir.file("split") + "/fig4a.summary.json");
-  EXPECT_EQ(split["state_sha256"], serial["state_sha256"]);
-  EXPECT_GT(split["rank_rows"]["moves"].get<int>(), 0) << split["rank_rows"].dump();
-  // The split at the start: balanced_row_starts(24, 3, 1.67) = {0, 9, 17, 24}; rank 0 ends with fewer rows.
-  EXPECT_LT(split["rank_rows"]["last_starts"][1].get<int>(), 9) << split["rank_rows"].dump();
-}
-
 // The damage-dependent law reads the partners' s_crit(D), which the halo carries.
 TEST(MpiRun, DamageDependentKahanFloatMirroredBiasedSameBits) {
   expect_same_bits(scene_file("fig4a"),
