@@ -108,8 +108,8 @@ template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double second
   rank_seconds_ = rank_seconds_ == 0 ? seconds : 0.75 * rank_seconds_ + 0.25 * seconds;
   RowStarts next = rows_;
   if (shuffle_rank_rows_) {
-    for (std::size_t b = 1; b + 1 < next.size(); ++b) {  // -2..2 rows, the same on every rank
-      const int shift = int((step_ * 7 + std::int64_t(b) * 3) % 5) - 2;
+    for (std::size_t b = 1; b + 1 < next.size(); ++b) {  // -6..6 rows, the same on every rank
+      const int shift = int((step_ * 7 + std::int64_t(b) * 3) % 13) - 6;
       next[b] = std::clamp(next[b] + shift, next[b - 1] + 1, next[b + 1] - 1);
     }
   } else {
@@ -121,6 +121,8 @@ template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double second
   comm_->move_rows(node_arrays(Arrays::Everything), grid_.shape.nx, rows_, next);
   rows_ = std::move(next);
   kernel_->set_rows(rows_[comm_->rank()], rows_[comm_->rank() + 1]);
+  // The new halo rows too: the samples taken before the next step (the energy density) read them.
+  comm_->exchange_halo(node_arrays(Arrays::Halo), int(grid_.shape.nx), rows_, stencil_radius(scene_.grid.horizon_factor));
   ++communication_.row_moves;
 }
 

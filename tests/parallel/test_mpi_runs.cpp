@@ -131,15 +131,15 @@ std::vector<json> expect_same_bits(const std::string& scene, const std::string& 
 
 TEST(MpiRun, Fig4aSameBitsForAnyRanks) { expect_same_bits(scene_file("fig4a"), kSmall, {2, 3, 8}); }
 
-// Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -2..2
-// rows, whatever the times; rebalance_ranks): each moved row's whole state (u, v, a, the bond
+// Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -6..6
+// rows, whatever the times, more than the stencil radius of 4; rebalance_ranks): each moved row's whole state (u, v, a, the bond
 // bits of both ends, broken energies, s_crit) goes to its new owner, so the bits are the serial
 // run's. The damage-dependent law with Kahan sums has the most per-node state to move.
 TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
   const std::string sets = kSmall + " --set fracture.model=damage_dependent --set numerics.accumulator=kahan "
                                     "--set 'outputs.fields=[\"damage\",\"displacement\",\"velocity\"]'";
   for (const json& s : expect_same_bits(scene_file("fig4c"), sets, {2, 3}, "-x BRITTLE_TEST_SHUFFLE_RANK_ROWS=1")) {
-    // Of the run's steps (1840: 46 us / 25 ns), the shuffle leaves an edge in place at 1 in 5.
+    // Of the run's steps (1840: 46 us / 25 ns), the shuffle leaves the edges in place at few.
     EXPECT_GT(s["rank_rows"]["moves"].get<int>(), 1000) << s["rank_rows"].dump();
   }
 }
