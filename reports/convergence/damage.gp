@@ -1,6 +1,6 @@
 if (!exists('brittle_output')) brittle_output = 'damage.png'
 set encoding utf8
-set terminal pngcairo size 3586,1506 font 'DejaVu Sans,11' noenhanced
+set terminal pngcairo size 6786,2788 font 'DejaVu Sans,11' noenhanced
 set output brittle_output
 set datafile separator ','
 set linetype 1 lc rgb '#0072B2' lw 2
@@ -54,8 +54,22 @@ unset logscale cb
 set format cb '%g'
 set cbrange [0:1]
 set cblabel 'damage D'
-set colorbox
+unset colorbox
 unset arrow
 set arrow 1 from -50,0 to -7.105427358e-15,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/conv-1603-damage-46us.png' binary filetype=png flipy dx=0.06238303182 dy=0.06238303182 origin=(-49.96880848,-19.9937617) with rgbimage notitle, NaN with points palette notitle
+
+# conv-3203: 3203 x 1282, delta ~ 0.125 mm, dt 0.5 us / 159, t = 46 µs
+set title 'conv-3203: 3203 x 1282, delta ~ 0.125 mm, dt 0.5 us / 159, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.01248829:20.01248829]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to -7.105427358e-15,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/conv-3203-damage-46us.png' binary filetype=png flipy dx=0.03122073057 dy=0.03122073057 origin=(-49.98438963,-19.99687793) with rgbimage notitle, NaN with points palette notitle
 unset multiplot

@@ -50,4 +50,16 @@ plot 'energies-conv-1603.csv' using ($1*1000000):($2*1) skip 1 with lines title 
      'energies-conv-1603.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
      'energies-conv-1603.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
      'energies-conv-1603.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
+
+set title 'conv-3203: 3203 x 1282, delta ~ 0.125 mm, dt 0.5 us / 159'
+set xlabel 'time (µs)'
+set ylabel 'energy per unit thickness (J/m)'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'energies-conv-3203.csv' using ($1*1000000):($2*1) skip 1 with lines title 'kinetic', \
+     'energies-conv-3203.csv' using ($1*1000000):($3*1) skip 1 with lines title 'elastic', \
+     'energies-conv-3203.csv' using ($1*1000000):($4*1) skip 1 with lines title 'work of the loads', \
+     'energies-conv-3203.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fracture (broken bonds)', \
+     'energies-conv-3203.csv' using ($1*1000000):($7*1) skip 1 with lines title '|balance| = |kinetic + elastic + fracture - work|'
 unset multiplot

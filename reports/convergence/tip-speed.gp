@@ -23,5 +23,6 @@ set format y '%g'
 set yrange [*:*]
 plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'conv-404: 404 x 162, delta ~ 1 mm, dt 25 ns', \
      'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'conv-803: 803 x 322, delta ~ 0.5 mm, dt 12.5 ns', \
-     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'conv-1603: 1603 x 642, delta ~ 0.25 mm, dt 6.25 ns'
+     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'conv-1603: 1603 x 642, delta ~ 0.25 mm, dt 6.25 ns', \
+     'tip-speed.csv' using ($1*1000000):($5*1) skip 1 with lines title 'conv-3203: 3203 x 1282, delta ~ 0.125 mm, dt 0.5 us / 159'
 unset multiplot
