@@ -421,7 +421,13 @@ def mpi_lines(mpi):
                           for nx, ny in grids)
               + " (3 messages with the damage-dependent s_crit; a rank between two others twice that). Halo "
               "seconds are rank 0's wall time in the exchange, waits for the other rank included; gathers: "
-              "the samples' arrays (56 bytes per node in double) of the other ranks' rows to rank 0 every 20 steps."]
+              "the samples' arrays (56 bytes per node in double) of the other ranks' rows to rank 0 every 20 steps.",
+              "", "What the same bits cost: every rank but the lowest also evaluates the bonds crossing its lower edge "
+              f"(their other end's rank evaluates them too), {crossing} rows' worth, i.e. (P - 1) x {crossing} / ny of "
+              "all bond evaluations: " + ", ".join(f"{nx}x{ny} at 2 ranks {100 * crossing / ny:.2f} %" for nx, ny in grids)
+              + " (counted from the stencil, not timed). A reduction across ranks (each crossing bond evaluated once, "
+              "its term sent back to the other rank) would save that and add a second message per neighbour and "
+              "step (the terms one by one, so that each node still adds them in its family order)."]
     # The model, from the smaller grid's pair: compute per node-step c (1 x 2: two cores), the halo per
     # step h (constant per rank for row strips), the gather per step g (rank 0 receives the other
     # ranks' rows: grows as (1 - 1/P) times the plate).
