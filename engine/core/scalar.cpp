@@ -13,6 +13,17 @@ const char* scalar_name(ScalarKind kind) {
   return "?";
 }
 
+int mantissa_bits(ScalarKind kind) {
+  switch (kind) {
+    case ScalarKind::Float: return ScalarTraits<float>::mantissa_bits;
+    case ScalarKind::Double: return ScalarTraits<double>::mantissa_bits;
+    case ScalarKind::LongDouble: return ScalarTraits<long double>::mantissa_bits;
+    case ScalarKind::Float128: return ScalarTraits<float128>::mantissa_bits;
+    case ScalarKind::DoubleDouble: return ScalarTraits<dd_real>::mantissa_bits;
+  }
+  return 0;
+}
+
 bool parse_scalar(const std::string& text, ScalarKind& kind) {
   if (text == "float") kind = ScalarKind::Float;
   else if (text == "double") kind = ScalarKind::Double;

@@ -62,6 +62,8 @@ template <> struct WideOf<dd_real> { using type = dd_real; };  // its own 106 bi
 template <class S> using Wide = typename WideOf<S>::type;
 
 const char* scalar_name(ScalarKind kind);
+// The significand bits of the kind (ScalarTraits<S>::mantissa_bits).
+int mantissa_bits(ScalarKind kind);
 bool parse_scalar(const std::string& text, ScalarKind& kind);
 
 template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // dd_real: QD's ::to_double

@@ -22,9 +22,12 @@ void preamble(std::ostringstream& gp, int width, int height) {
      << "set terminal pngcairo size " << width << "," << height << " font 'DejaVu Sans,11' noenhanced\n"
      << "set output brittle_output\n"
      << "set datafile separator ','\n";
-  // Okabe-Ito colours: distinguishable with colour-blindness and in grey print.
+  // Okabe-Ito colours: distinguishable with colour-blindness and in grey print; past seven lines
+  // the same colours dashed (a figure of the conventions or the audit has up to 14), then again.
   const char* colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
-  for (int k = 0; k < 7; ++k) gp << "set linetype " << k + 1 << " lc rgb '" << colours[k] << "' lw 2\n";
+  for (int k = 0; k < 14; ++k)
+    gp << "set linetype " << k + 1 << " lc rgb '" << colours[k % 7] << "' lw 2" << (k < 7 ? "" : " dt 2") << "\n";
+  gp << "set linetype cycle 14\n";
 }
 
 }  // namespace

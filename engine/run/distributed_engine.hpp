@@ -53,14 +53,15 @@ template <class S, class Acc> std::vector<NodeArray> Engine<S, Acc>::node_arrays
   return out;
 }
 
-namespace {
+namespace detail {
 // Adds the wall time of `work` to `seconds`.
-template <class F> void timed(double& seconds, F&& work) {
+template <class F> inline void timed(double& seconds, F&& work) {
   const auto start = std::chrono::steady_clock::now();
   work();
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-}  // namespace
+}  // namespace detail
+using detail::timed;
 
 template <class S, class Acc> void Engine<S, Acc>::synchronize(Gather what) {
   if (!comm_) return;

@@ -18,20 +18,9 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-// The arithmetics a run can be measured against, and each one's significand (core/scalar.hpp):
-// a reference must carry more bits than its run.
+// The arithmetics a run can be measured against (a reference must carry more significand bits
+// than its run: mantissa_bits, core/scalar.hpp).
 bool is_reference_scalar(ScalarKind k) { return k == ScalarKind::Float128 || k == ScalarKind::DoubleDouble; }
-int mantissa_bits(ScalarKind k) {
-  switch (k) {
-    case ScalarKind::Float: return ScalarTraits<float>::mantissa_bits;
-    case ScalarKind::Double: return ScalarTraits<double>::mantissa_bits;
-    case ScalarKind::LongDouble: return ScalarTraits<long double>::mantissa_bits;
-    case ScalarKind::Float128: return ScalarTraits<float128>::mantissa_bits;
-    case ScalarKind::DoubleDouble: return ScalarTraits<dd_real>::mantissa_bits;
-  }
-  return 0;
-}
-
 void check_name(const std::string& name, const std::string& key, const std::string& where) {
   bool ok = !name.empty() && name.find("..") == std::string::npos;
   for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');

@@ -15,6 +15,16 @@ TEST(Scalar, MantissaBits) {
   EXPECT_EQ(brittle::ScalarTraits<float128>::mantissa_bits, std::numeric_limits<float128>::digits);
 }
 
+// The run-time kind gives its type's significand (the audit's reference rule reads it).
+TEST(Scalar, MantissaBitsOfEachKindAreItsTypes) {
+  using brittle::ScalarKind;
+  EXPECT_EQ(brittle::mantissa_bits(ScalarKind::Float), std::numeric_limits<float>::digits);
+  EXPECT_EQ(brittle::mantissa_bits(ScalarKind::Double), std::numeric_limits<double>::digits);
+  EXPECT_EQ(brittle::mantissa_bits(ScalarKind::LongDouble), std::numeric_limits<long double>::digits);
+  EXPECT_EQ(brittle::mantissa_bits(ScalarKind::Float128), std::numeric_limits<float128>::digits);
+  EXPECT_EQ(brittle::mantissa_bits(ScalarKind::DoubleDouble), 2 * std::numeric_limits<double>::digits);  // hi + lo
+}
+
 TEST(Scalar, LongDoubleIsX87Extended) {
 #if defined(__x86_64__) || defined(__i386__)
   // x86: the 80-bit extended format, 64-bit mantissa with explicit integer bit.

@@ -24,6 +24,20 @@ TEST(Gnuplot, CurvesFigureIsRepeatable) {
   EXPECT_EQ(test::list_files(dir.path()), (std::vector<std::string>{"a.gp", "a.png", "d.csv"}));
 }
 
+// Fourteen lines, fourteen looks: the seven colours solid, then dashed (the conventions' and
+// the audit's figures have more than seven curves; gnuplot's own eighth colour repeated one).
+TEST(Gnuplot, LinesPastSevenAreDashed) {
+  test::TempDir dir;
+  write_csv(dir.file("d.csv"), {{"t", "v"}, {{0, 1}, {1e-6, 2}}});
+  std::vector<CurveSeries> lines;
+  for (int k = 0; k < 9; ++k) lines.push_back({"v" + std::to_string(k), "d.csv", 1, 2, 1e6, 1, false});
+  draw_curves(dir.path(), "a.png", {CurvePanel{"t", "x", "y", false, lines}}, 1);
+  const std::string script = test::read_file(dir.file("a.gp"));
+  EXPECT_NE(script.find("set linetype 1 lc rgb '#0072B2' lw 2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("set linetype 8 lc rgb '#0072B2' lw 2 dt 2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("set linetype cycle 14"), std::string::npos) << script;
+}
+
 TEST(Gnuplot, FailingScriptLeavesNoImage) {
   test::TempDir dir;
   EXPECT_THROW(run_gnuplot("set output brittle_output\nplot 'missing.csv'\n", dir.path(), "bad.png"), RunFailure);
