@@ -144,6 +144,14 @@ TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
   }
 }
 
+// Convention 7 (the pre-cut bonds count as damage, in eq. 11 and in the damage field): the crack
+// tracker and the snapshots read the damage without the pre-cut bonds, which rank 0 computes
+// from the gathered bond bits (damage_excluding_precrack).
+TEST(MpiRun, PrecutBondsCountingAsDamageSameBits) {
+  expect_same_bits(scene_file("fig4c"),
+                   kSmall + " --set fracture.model=damage_dependent --set precrack.counts_as_damage=true", {3});
+}
+
 // The damage-dependent law reads the partners' s_crit(D), which the halo carries.
 TEST(MpiRun, DamageDependentKahanFloatMirroredBiasedSameBits) {
   expect_same_bits(scene_file("fig4a"),
