@@ -10,8 +10,12 @@ if(GIT_FOUND AND EXISTS "${SOURCE_DIR}/.git")
   if(NOT rc EQUAL 0)
     set(BRITTLE_COMMIT "none")
   endif()
-  # Dirty: tracked files differ from HEAD (untracked run outputs are git-ignored).
-  execute_process(COMMAND "${GIT_EXECUTABLE}" status --porcelain --untracked-files=no
+  # Dirty: tracked files differ from HEAD (untracked run outputs are git-ignored), apart from
+  # the generated pages and benchmark results (reports/, bench/results/): a binary built while
+  # `make bench` or a study had rewritten them was built from the commit's sources, and calling
+  # it dirty marked every run it made (bench/notes.md, 2026-12-18).
+  execute_process(COMMAND "${GIT_EXECUTABLE}" status --porcelain --untracked-files=no -- .
+                          ":(exclude)reports" ":(exclude)bench/results"
                   WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE status ERROR_QUIET)
   if(status STREQUAL "")
     set(BRITTLE_DIRTY "false")
