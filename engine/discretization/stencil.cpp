@@ -6,6 +6,13 @@ namespace brittle {
 
 int stencil_radius(double horizon_factor) { return static_cast<int>(std::floor(horizon_factor)); }
 
+double rows_crossing_an_edge(const std::vector<Offset>& search) {
+  const std::size_t half = search.size() / 2;  // the forward slots: dj > 0, or dj == 0 and di > 0
+  double rows = 0;
+  for (std::size_t k = half; k < search.size(); ++k) rows += search[k].dj;
+  return half == 0 ? 0.0 : rows / double(search.size() - half);
+}
+
 std::vector<Offset> search_order_stencil(double horizon_factor) {
   const int r = stencil_radius(horizon_factor);
   const double m2 = horizon_factor * horizon_factor;

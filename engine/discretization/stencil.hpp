@@ -26,6 +26,11 @@ std::vector<Offset> search_order_stencil(double horizon_factor);
 // k-th term of a node's sum is the mirror image of the k-th term of its mirror node's sum.
 std::vector<Offset> mirrored_stencil(const std::vector<Offset>& search);
 
+// Rows' worth of bonds crossing an edge between two ranges of rows (thread bands, a run's ranks):
+// the mean dj over the forward half of a search-order stencil (1.67 at m = 4.01). The range
+// above an edge also evaluates those bonds, so splits give it that many fewer rows.
+double rows_crossing_an_edge(const std::vector<Offset>& search);
+
 // Index of offset (di, dj) in the search-order stencil, or -1.
 int stencil_index(const std::vector<Offset>& search, int di, int dj);
 

@@ -56,10 +56,7 @@ class Schedule {
   template <class S>
   Schedule(const StencilGeometry<S>& geo, int width)
       : nx_(geo.nx), ny_(geo.ny), blocks_(geo.blocks), width_(width), radius_(geo.radius),
-        max_tile_columns_(int(512 * sizeof(double) / sizeof(S))) {
-    for (const Offset& o : geo.forward) crossing_ += o.dj;
-    crossing_ /= geo.half;
-  }
+        max_tile_columns_(int(512 * sizeof(double) / sizeof(S))), crossing_(rows_crossing_an_edge(geo.stencil)) {}
 
   // First row of thread t's band of nt. Every band but the lowest also evaluates the bonds that
   // cross its lower edge (a bond of forward slot f crosses in dj_f rows), about
@@ -169,7 +166,7 @@ class Schedule {
  private:
   int nx_, ny_, blocks_, width_, radius_, max_tile_columns_;
   int rows_first_ = 0, rows_end_ = ny_;  // set_rows
-  double crossing_ = 0;               // rows' worth of bonds crossing a band's lower edge
+  double crossing_;                   // rows' worth of bonds crossing a band's lower edge
   std::vector<int> band_starts_;      // first row of each thread's band, then ny (rebalance)
   std::vector<double> band_seconds_;  // smoothed time of each band's evaluation
   std::vector<double> seconds_;       // each band's time in the last evaluation

@@ -26,11 +26,7 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
   if (comm.size() > g.ny)
     throw InputError("mpirun -np", "at most one rank per row: " + std::to_string(g.ny) + " for this grid; got " +
                                        std::to_string(comm.size()));
-  double crossing = 0;  // rows' worth of bonds crossing a rank's lower edge: sum of dj over the forward slots / slots
-  int forward = 0;
-  for (const Offset& o : search_order_stencil(scene_.grid.horizon_factor))
-    if (o.dj > 0 || (o.dj == 0 && o.di > 0)) crossing += o.dj, ++forward;
-  rows_ = balanced_row_starts(g.ny, comm.size(), crossing / forward);
+  rows_ = balanced_row_starts(g.ny, comm.size(), rows_crossing_an_edge(search_order_stencil(scene_.grid.horizon_factor)));
   const int first = rows_[comm.rank()], end = rows_[comm.rank() + 1];
   if (!kernel_->set_rows(first, end))
     throw InputError("numerics.kernel", "only the fast kernel runs on more than one rank (mpirun -np 1 for this scene)");
@@ -76,6 +72,10 @@ template <class S, class Acc> void Engine<S, Acc>::energy_density(std::vector<Wi
         [&] { comm_->gather_rows({{out.data(), sizeof(Wide<S>)}}, grid_.shape.nx, rows_); });
 }
 
+template <class S, class Acc> void Engine<S, Acc>::exchange_halo() {
+  comm_->exchange_halo(node_arrays(Arrays::Halo), int(grid_.shape.nx), rows_, stencil_radius(scene_.grid.horizon_factor));
+}
+
 template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   const std::int64_t nx = grid_.shape.nx, first = rows_[comm_->rank()] * nx, end = rows_[comm_->rank() + 1] * nx;
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
@@ -86,9 +86,7 @@ template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
     kick_drift(state_, half_dt_, dt_, threads_, first, end);
     if (load_changes) advance_load(uy_before, first, end);
   });
-  timed(communication_.halo_seconds, [&] {
-    comm_->exchange_halo(node_arrays(Arrays::Halo), int(nx), rows_, stencil_radius(scene_.grid.horizon_factor));
-  });
+  timed(communication_.halo_seconds, [&] { exchange_halo(); });
   timed(seconds, [&] {
     evaluate_accelerations();
     kick(state_, half_dt_, threads_, first, end);
@@ -122,8 +120,7 @@ template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double second
   comm_->move_rows(node_arrays(Arrays::Everything), grid_.shape.nx, rows_, next);
   rows_ = std::move(next);
   kernel_->set_rows(rows_[comm_->rank()], rows_[comm_->rank() + 1]);
-  // The new halo rows too: the samples taken before the next step (the energy density) read them.
-  comm_->exchange_halo(node_arrays(Arrays::Halo), int(grid_.shape.nx), rows_, stencil_radius(scene_.grid.horizon_factor));
+  exchange_halo();  // the new halo rows too: the samples taken before the next step (the energy density) read them
   ++communication_.row_moves;
 }
 

@@ -107,6 +107,7 @@ template <class S, class Acc> class Engine {
   bool shuffle_rank_rows_ = false;  // BRITTLE_TEST_SHUFFLE_RANK_ROWS (distribute)
   void distributed_step();
   void rebalance_ranks(double seconds);
+  void exchange_halo();  // this rank's halo rows from their owners (u; s_crit if damage-dependent)
   enum class Arrays { Halo, Samples, Everything };
   std::vector<NodeArray> node_arrays(Arrays which);  // where they are now (restore moves them)
 
