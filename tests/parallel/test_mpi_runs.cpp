@@ -144,6 +144,15 @@ TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
   }
 }
 
+// float128 travels as its bytes (MPI_BYTE) and gives the serial run's bits too; 4 us (160
+// steps) on 60x24 keeps the software arithmetic short.
+TEST(MpiRun, Float128SameBits) {
+  expect_same_bits(scene_file("fig4a"),
+                   kSmall + " --set numerics.scalar=float128 --set time.end=4e-6 --set outputs.snapshots=[4e-6] "
+                            "--set numerics.accumulator=kahan",
+                   {3});
+}
+
 // Convention 7 (the pre-cut bonds count as damage, in eq. 11 and in the damage field): the crack
 // tracker and the snapshots read the damage without the pre-cut bonds, which rank 0 computes
 // from the gathered bond bits (damage_excluding_precrack).
