@@ -1,12 +1,14 @@
 #include "io/hdf5_file.hpp"
 
 #include "core/errors.hpp"
+#include "core/scalar.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <type_traits>
 
 namespace brittle {
 namespace {
@@ -124,7 +126,18 @@ void H5File::write(const std::string& path, const std::vector<T>& data, const st
     H5Sclose(space);
     throw RunFailure("HDF5: cannot create " + path);
   }
-  const herr_t status = H5Dwrite(set, hdf5_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  herr_t status;
+  if constexpr (std::is_same_v<T, long double>) {
+    // x87 long double uses 10 of its 16 bytes; the other 6 are whatever memory held (they differed
+    // between a serial and a 3-rank run's damage field): written as zeros, so the file's bytes
+    // depend on the values alone.
+    std::vector<unsigned char> bytes(data.size() * sizeof(T), 0);
+    for (std::size_t i = 0; i < data.size(); ++i)
+      std::memcpy(bytes.data() + i * sizeof(T), &data[i], ScalarTraits<T>::significant_bytes);
+    status = H5Dwrite(set, hdf5_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+  } else {
+    status = H5Dwrite(set, hdf5_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  }
   H5Dclose(set);
   H5Sclose(space);
   check(status, "write " + path + " (disk full?)");

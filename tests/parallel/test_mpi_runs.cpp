@@ -144,13 +144,15 @@ TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
   }
 }
 
-// float128 travels as its bytes (MPI_BYTE) and gives the serial run's bits too; 4 us (160
-// steps) on 60x24 keeps the software arithmetic short.
-TEST(MpiRun, Float128SameBits) {
-  expect_same_bits(scene_file("fig4a"),
-                   kSmall + " --set numerics.scalar=float128 --set time.end=4e-6 --set outputs.snapshots=[4e-6] "
-                            "--set numerics.accumulator=kahan",
-                   {3});
+// The wide scalars travel as their bytes (MPI_BYTE): long double (x87: 10 of 16 bytes carry the
+// value; the files hold zeros in the other 6) and float128 give the serial run's bits and
+// datasets too; 4 us (160 steps) on 60x24 keeps float128's software arithmetic short.
+TEST(MpiRun, LongDoubleAndFloat128SameBits) {
+  for (const char* scalar : {"'long double'", "float128"})
+    expect_same_bits(scene_file("fig4a"),
+                     kSmall + " --set numerics.scalar=" + scalar +
+                         " --set time.end=4e-6 --set outputs.snapshots=[4e-6] --set numerics.accumulator=kahan",
+                     {3});
 }
 
 // Convention 7 (the pre-cut bonds count as damage, in eq. 11 and in the damage field): the crack
