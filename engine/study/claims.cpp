@@ -5,7 +5,10 @@
 #include "study/quantities.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace brittle {
@@ -81,6 +84,25 @@ std::vector<double> paper_numbers(const json& section, const std::string& dotted
   return out;
 }
 
+namespace {
+
+bool valid_date(const std::string& d) {
+  if (d.size() != 10 || d[4] != '-' || d[7] != '-') return false;
+  for (size_t k : {0, 1, 2, 3, 5, 6, 8, 9})
+    if (!std::isdigit(static_cast<unsigned char>(d[k]))) return false;
+  const int month = std::stoi(d.substr(5, 2)), day = std::stoi(d.substr(8, 2));
+  return month >= 1 && month <= 12 && day >= 1 && day <= 31;
+}
+
+}  // namespace
+
+bool valid_configuration(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
 std::vector<Claim> parse_claims(const json& section, const std::string& section_path, const std::string& where) {
   std::vector<Claim> out;
   if (!section.contains("claims")) return out;
@@ -90,17 +112,29 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string path = element_path(section_path + ".claims", i);
     const JsonFields f(list[i], path,
-                       {"id", "statement", "interpretation", "source", "values", "test", "value", "range", "than",
-                        "factor", "paper"},
+                       {"id", "statement", "interpretation", "source", "fixed", "fixed_on", "statement_id", "configuration",
+                        "values", "test", "value", "range", "than", "factor", "margin", "than_at_least", "paper"},
                        where);
     Claim c;
     c.path = path;
+    c.section = section_path;
     c.id = f.text("id");
     if (std::find(ids.begin(), ids.end(), c.id) != ids.end()) f.fail("id", "duplicate claim id '" + c.id + "'");
     ids.push_back(c.id);
     c.statement = f.text("statement");
     c.interpretation = f.text_or("interpretation", "");
     c.source = f.text_or("source", "");
+    c.fixed = f.choice("fixed", fixed_names(), "'fixed' (when the test was written)");
+    c.fixed_on = f.text("fixed_on");
+    if (!valid_date(c.fixed_on)) f.fail("fixed_on", "expected a date YYYY-MM-DD, got '" + c.fixed_on + "'");
+    c.statement_id = f.text_or("statement_id", "");
+    if (c.statement_id == c.id) f.fail("statement_id", "names the claim itself; leave it out for the paper's configuration");
+    c.configuration = f.text_or("configuration", "paper");
+    if (!valid_configuration(c.configuration))
+      f.fail("configuration", "'" + c.configuration + "' may use only lower-case letters, digits and '_'");
+    if (c.statement_id.empty() && c.configuration != "paper")
+      f.fail("configuration", "a claim in another configuration than the paper's names its statement ('statement_id')");
+    if (c.statement_id.empty()) c.statement_id = c.id;
     c.values = operands(f, "values", where);
     using T = ClaimTest;
     c.test = f.choice("test", claim_tests(), "test");
@@ -112,10 +146,22 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
       c.range[0] = r[0];
       c.range[1] = r[1];
     }
+    if (c.test != T::LessThan)
+      for (const char* key : {"margin", "than_at_least"})
+        if (f.has(key)) f.fail(key, "only a less_than test takes this key");
     if (c.test == T::LessThan) {
       c.than = operands(f, "than", where);
       if (c.than.size() != c.values.size())
         f.fail("than", "has " + std::to_string(c.than.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
+      if (f.has("factor")) {
+        c.factor = f.number("factor");
+        if (!(c.factor > 1)) f.fail("factor", "must be above 1 (than > factor x values)");
+      }
+      if (f.has("margin")) {
+        c.margin = f.number("margin");
+        if (!(c.margin > 0)) f.fail("margin", "must be above 0 (than - values > margin)");
+      }
+      c.than_at_least = f.number_if("than_at_least");
     }
     if (c.test == T::WithinFactor) {
       c.factor = f.number("factor");
@@ -124,12 +170,66 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
       c.paper = p.is_string() ? paper_numbers(section, p.get<std::string>(), f.path("paper")) : f.numbers("paper");
       if (c.paper.size() != c.values.size())
         f.fail("paper", "has " + std::to_string(c.paper.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
+    } else if (c.test != T::LessThan && f.has("factor")) {
+      f.fail("factor", "only within_factor and less_than tests take this key");
     }
     if ((c.test == T::Increasing || c.test == T::Decreasing) && c.values.size() < 2)
       f.fail("values", "a trend needs at least two values");
     out.push_back(std::move(c));
   }
   return out;
+}
+
+std::vector<Claim> parse_paper_claims(const json& paper, const std::string& where) {
+  std::vector<Claim> all;
+  if (!paper.is_object()) throw InputError("", "expected an object of sections in " + where);
+  for (auto it = paper.begin(); it != paper.end(); ++it) {
+    if (!it->is_object() || !it->contains("claims")) continue;
+    auto claims = parse_claims(*it, it.key(), where);
+    all.insert(all.end(), claims.begin(), claims.end());
+  }
+  std::map<std::string, const Claim*> by_id;
+  for (const auto& c : all) {
+    const auto [at, fresh] = by_id.emplace(c.id, &c);
+    if (!fresh) throw InputError(c.path + ".id", "claim id '" + c.id + "' is also " + at->second->path + " in " + where);
+  }
+  std::vector<std::string> ids;
+  for (const auto& [id, c] : by_id) ids.push_back(id);
+  for (const auto& c : all) {
+    if (c.statement_id == c.id) continue;
+    const auto it = by_id.find(c.statement_id);
+    if (it == by_id.end())
+      throw InputError(c.path + ".statement_id", "no claim '" + c.statement_id + "' in " + where + "; " + did_you_mean(c.statement_id, ids));
+    if (it->second->statement_id != it->second->id)
+      throw InputError(c.path + ".statement_id", "'" + c.statement_id + "' itself tests the statement of '" +
+                                                     it->second->statement_id + "'; name that one, in " + where);
+  }
+  return all;
+}
+
+std::string Claim::key() const { return borrowed ? id + "@" + configuration : id; }
+
+Claim with_runs(const Claim& claim, const std::map<std::string, std::string>& runs, const std::string& configuration) {
+  Claim out = claim;
+  for (auto* list : {&out.values, &out.than})
+    for (auto& op : *list)
+      if (!op.run.empty()) op.run = runs.at(op.run);
+  out.configuration = configuration;
+  out.borrowed = true;
+  return out;
+}
+
+std::vector<std::string> claim_runs(const Claim& claim) {
+  std::vector<std::string> out;
+  for (const auto* list : {&claim.values, &claim.than})
+    for (const auto& op : *list)
+      if (!op.run.empty() && std::find(out.begin(), out.end(), op.run) == out.end()) out.push_back(op.run);
+  return out;
+}
+
+const NameTable<Fixed>& fixed_names() {
+  static const NameTable<Fixed> table = {{Fixed::BeforeRuns, "before_runs"}, {Fixed::AfterRuns, "after_runs"}};
+  return table;
 }
 
 const NameTable<ClaimTest>& claim_tests() {
@@ -146,6 +246,7 @@ const char* outcome_name(Outcome o) {
     case Outcome::Agrees: return "agrees";
     case Outcome::Differs: return "differs";
     case Outcome::NotMeasured: return "not measured";
+    case Outcome::Exploratory: return "exploratory";
   }
   return "?";
 }
@@ -171,6 +272,45 @@ std::string grouped(const std::vector<OperandText>& texts) {
   return join(parts, "; ");
 }
 
+// Indices of the smallest and the largest finite value (0, 0 if there is none).
+std::pair<size_t, size_t> extremes(const std::vector<double>& v) {
+  size_t lo = v.size(), hi = v.size();
+  for (size_t k = 0; k < v.size(); ++k) {
+    if (!std::isfinite(v[k])) continue;
+    if (lo == v.size() || v[k] < v[lo]) lo = k;
+    if (hi == v.size() || v[k] > v[hi]) hi = k;
+  }
+  return lo == v.size() ? std::make_pair(size_t(0), size_t(0)) : std::make_pair(lo, hi);
+}
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", x);
+  return text;
+}
+
+// Every operand the test read, one row each: the claim's CSV beside its page.
+std::string claim_csv(const Claim& c, const std::vector<double>& v, const std::vector<double>& than) {
+  std::string out = "role,run,quantity,at,value,paper,ratio\n";
+  auto row = [&](const char* role, const Operand& op, double x, double paper) {
+    const bool figure = !op.figure.empty();
+    out += std::string(role) + "," + csv_cell(figure ? op.figure : op.run) + "," + csv_cell(figure ? "function" : op.quantity) + "," +
+           (figure ? csv_number(op.at) : op.time ? csv_number(*op.time) : std::string()) + "," + csv_number(x) + "," +
+           csv_number(paper) + "," + (std::isfinite(paper) && paper != 0 ? csv_number(x / paper) : std::string()) + "\n";
+  };
+  for (size_t k = 0; k < c.values.size(); ++k) row("values", c.values[k], v[k], c.paper.empty() ? NAN : c.paper[k]);
+  for (size_t k = 0; k < c.than.size(); ++k) row("than", c.than[k], than[k], NAN);
+  return out;
+}
+
 }  // namespace
 
 Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe, const ThresholdText& show_in) {
@@ -191,52 +331,93 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
     than.push_back(x.value_or(NAN));
   }
   Verdict out;
-  std::string test_text;
+  out.csv = claim_csv(c, v, than);
   bool holds = true;
+  const size_t n = v.size();
+  // The one-line summaries below show at most three values; `complete` says whether that is all.
+  auto smallest_largest = [&](const std::vector<double>& x, const std::vector<OperandText>& texts) {
+    const auto [lo, hi] = extremes(x);
+    return "smallest: " + full(texts[lo]) + "; largest: " + full(texts[hi]);
+  };
   using T = ClaimTest;
-  if (c.test == T::Equals) {
-    test_text = "expected " + show(c.value);
-    for (double x : v) holds = holds && close(x, c.value);
-  } else if (c.test == T::AtLeast) {
-    test_text = "expected >= " + show(c.value);
-    for (double x : v) holds = holds && x >= c.value;
-  } else if (c.test == T::AtMost) {
-    test_text = "expected <= " + show(c.value);
-    for (double x : v) holds = holds && x <= c.value;
-  } else if (c.test == T::Between) {
-    test_text = "expected in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
-    for (double x : v) holds = holds && x >= c.range[0] && x <= c.range[1];
+  if (c.test == T::Equals || c.test == T::AtLeast || c.test == T::AtMost || c.test == T::Between) {
+    for (double x : v) {
+      if (c.test == T::Equals) holds = holds && close(x, c.value);
+      if (c.test == T::AtLeast) holds = holds && x >= c.value;
+      if (c.test == T::AtMost) holds = holds && x <= c.value;
+      if (c.test == T::Between) holds = holds && x >= c.range[0] && x <= c.range[1];
+    }
+    out.test = c.test == T::Equals    ? "equals " + show(c.value)
+               : c.test == T::AtLeast ? ">= " + show(c.value)
+               : c.test == T::AtMost  ? "<= " + show(c.value)
+                                      : "in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
+    if (n > 1) out.test = "each " + out.test;
+    out.complete = n <= 3;
+    out.numbers = out.complete ? grouped(shown) : smallest_largest(v, shown);
   } else if (c.test == T::Increasing || c.test == T::Decreasing) {
     const bool up = c.test == T::Increasing;
-    test_text = std::string("expected strictly ") + (up ? "increasing" : "decreasing") + " in this order";
-    for (size_t k = 1; k < v.size(); ++k) holds = holds && (up ? v[k] > v[k - 1] : v[k] < v[k - 1]);
+    out.test = std::string("strictly ") + (up ? "increasing" : "decreasing") + " in this order";
+    size_t against = 0;  // first step against the trend (0: none)
+    for (size_t k = 1; k < n; ++k) {
+      const bool step = up ? v[k] > v[k - 1] : v[k] < v[k - 1];
+      if (!step && against == 0) against = k;
+      holds = holds && step;
+    }
+    out.complete = n <= 3;
+    if (out.complete) out.numbers = grouped(shown);
+    else if (against) out.numbers = "first step against the trend: " + grouped({shown[against - 1], shown[against]});
+    else out.numbers = "first: " + full(shown.front()) + "; last: " + full(shown.back());
   } else if (c.test == T::LessThan) {
-    for (size_t k = 0; k < v.size(); ++k) holds = holds && v[k] < than[k];
-    if (v.size() == 1) {
-      out.numbers = full(shown[0]) + ", " + full(shown_than[0]) + "; expected the first below the second";
+    std::vector<double> closeness(n);  // than / values (all positive) or than - values: smallest = closest to failing
+    bool positive = true;
+    for (size_t k = 0; k < n; ++k) positive = positive && v[k] > 0 && than[k] > 0;
+    int in_order = 0;
+    for (size_t k = 0; k < n; ++k) {
+      bool ok = v[k] < than[k];
+      if (c.factor > 1) ok = ok && than[k] > c.factor * v[k];
+      if (c.margin > 0) ok = ok && than[k] - v[k] > c.margin;
+      if (c.than_at_least) ok = ok && than[k] >= *c.than_at_least;
+      in_order += ok;
+      holds = holds && ok;
+      closeness[k] = positive ? than[k] / v[k] : than[k] - v[k];
+    }
+    out.test = std::string(n > 1 ? "each " : "") + "first below the second";
+    if (c.factor > 1) out.test += ", the second above " + display_number(c.factor) + " x the first";
+    if (c.margin > 0) out.test += ", by more than " + show(c.margin);
+    if (c.than_at_least) out.test += ", the second >= " + show(*c.than_at_least);
+    out.complete = n == 1;
+    if (out.complete) {
+      out.numbers = full(shown[0]) + "; " + full(shown_than[0]);
     } else {
-      out.numbers = grouped(shown) + "; " + grouped(shown_than) + "; expected each of the first below its partner in the second";
+      const size_t k = extremes(closeness).first;
+      out.numbers = "closest pair: " + full(shown[k]) + "; " + full(shown_than[k]) + " (" + std::to_string(in_order) + " of " +
+                    std::to_string(n) + " pairs pass)";
     }
   } else if (c.test == T::WithinFactor) {
-    std::vector<std::string> paper, ratios;
-    for (size_t k = 0; k < v.size(); ++k) {
-      const double ratio = v[k] / c.paper[k];
-      holds = holds && ratio >= 1 / c.factor && ratio <= c.factor;
-      paper.push_back(show(c.paper[k]));
-      ratios.push_back(display_number(ratio));
+    std::vector<double> ratios(n);
+    std::vector<OperandText> ratio_texts;
+    for (size_t k = 0; k < n; ++k) {
+      ratios[k] = v[k] / c.paper[k];
+      holds = holds && ratios[k] >= 1 / c.factor && ratios[k] <= c.factor;
+      ratio_texts.push_back({shown[k].subject + " / paper", shown[k].at, std::isfinite(ratios[k]) ? display_number(ratios[k]) : "n/a"});
     }
-    out.numbers = grouped(shown) + "; paper " + join(paper, ", ") + "; ratios " + join(ratios, ", ") +
-                  ", expected each within a factor " + display_number(c.factor);
+    out.test = std::string(n > 1 ? "each " : "") + "ours / paper within [1/" + display_number(c.factor) + ", " +
+               display_number(c.factor) + "]";
+    out.complete = n == 1;
+    if (n == 1) out.numbers = full(shown[0]) + "; ours / paper = " + ratio_texts[0].value;
+    else if (n <= 3) out.numbers = grouped(ratio_texts);
+    else out.numbers = smallest_largest(ratios, ratio_texts);
   } else if (c.test == T::RelativeSpreadAtMost) {
-    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    const auto [lo, hi] = extremes(v);
     double mean = 0;
-    for (double x : v) mean += x / double(v.size());
-    const double spread = (*hi - *lo) / std::abs(mean);
+    for (double x : v) mean += x / double(n);
+    const double spread = (v[hi] - v[lo]) / std::abs(mean);
     holds = spread <= c.value;
-    test_text = "relative spread (max - min) / mean = " + display_number(spread) + ", expected <= " + display_number(c.value);
+    out.test = "relative spread (max - min) / mean <= " + display_number(c.value);
+    out.complete = n <= 2;
+    out.numbers = (out.complete ? grouped(shown) : smallest_largest(v, shown)) + "; relative spread = " + display_number(spread);
   }
-  if (out.numbers.empty()) out.numbers = grouped(shown) + "; " + test_text;
-  out.outcome = missing ? Outcome::NotMeasured : holds ? Outcome::Agrees : Outcome::Differs;
+  out.outcome = c.exploratory() ? Outcome::Exploratory : missing ? Outcome::NotMeasured : holds ? Outcome::Agrees : Outcome::Differs;
   return out;
 }
 

@@ -26,6 +26,9 @@ std::vector<QuantityInfo> build() {
        "side branches shorter than the lasting length: attempted branchings"},
       {Q::TipsAndAttempts, "tips_and_attempts", "tips + attempts", "", 1, T::Required, true,
        "lasting branches plus attempts at a damage snapshot: 2 or more once a branching is attempted"},
+      {Q::ArrestedAttempts, "arrested_attempts", "arrested attempts", "", 1, T::Required, true,
+       "attempts at a damage snapshot that leave their branch more than two horizons from every lasting branch point of "
+       "the finished run: branchings that stopped, not the young start of a branch that lasts"},
       {Q::FirstBranchX, "first_branch_x", "first branch x", "mm", 1e3, T::None, false,
        "x of the earliest lasting branch point (symmetric frame, pre-crack tip at x = 0)"},
       {Q::FirstBranchY, "first_branch_y", "first branch y", "mm", 1e3, T::None, false, "y of the earliest lasting branch point"},
@@ -257,6 +260,23 @@ Value reference_crack_distance(const RunOutputs& run, double time) {
   return std::sqrt(std::max(farthest_nearest(a, mine, theirs), farthest_nearest(a, theirs, mine))) * a.dx;
 }
 
+// Attempts of a snapshot whose attempt point is farther than two horizons from every lasting
+// branch point of the whole run (the tracker's own merging radius is one horizon): those never
+// became a lasting branch.
+int arrested_attempts(const RunOutputs& run, const CrackState& st) {
+  const json* c = crack(run);
+  const double reach = 2 * run.horizon();
+  int count = 0;
+  for (const auto& a : st.attempt_points) {
+    bool lasting = false;
+    if (c)
+      for (const auto& bp : c->at("branch_points"))
+        lasting = lasting || std::hypot(bp.at("x").get<double>() - a.x, bp.at("y").get<double>() - a.y) <= reach;
+    count += !lasting;
+  }
+  return count;
+}
+
 Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
   if (!run.snapshot_index(time)) return std::nullopt;
   if (q.id == Quantity::MirrorDistance) return mirror_distance(run, time);
@@ -266,6 +286,7 @@ Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
     case Quantity::SideBranches: return double(st.branch_points.size());
     case Quantity::Attempts: return double(st.attempts.size());
     case Quantity::TipsAndAttempts: return double(st.tips.size() + st.attempts.size());
+    case Quantity::ArrestedAttempts: return double(arrested_attempts(run, st));
     case Quantity::MirrorSymmetry: return st.mirror_symmetry;
     case Quantity::DamagedNodes: return double(st.damaged_nodes);
     case Quantity::SecondaryCracks: return double(secondary_crack_count(st, kSecondaryCrackAngle));

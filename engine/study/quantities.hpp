@@ -17,7 +17,7 @@ enum class TimeUse {
 
 // What a study can measure; the table quantities() gives each its study-file name.
 enum class Quantity {
-  LastingBranches, SideBranches, Attempts, TipsAndAttempts, FirstBranchX, FirstBranchY, FirstBranchTime,
+  LastingBranches, SideBranches, Attempts, TipsAndAttempts, ArrestedAttempts, FirstBranchX, FirstBranchY, FirstBranchTime,
   BranchTimesSpan, MirrorSymmetry, DamagedNodes, MirrorDistance, MaxTipX, TipSpreadY, CrackLength,
   CrackStartTime, EdgeArrivalTime, MeanTipSpeed, PeakTipSpeed, Divergence, WholeField, SecondaryCracks,
   FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,

@@ -52,7 +52,7 @@ class Loader {
         throw InputError("--set " + key, "unknown scene key; " + did_you_mean(key, keys));
       }
     const json doc = read_json_input(s_.file, "study");
-    const JsonFields top(doc, "", {"name", "title", "description", "order", "discussion", "paper", "runs", "tables", "figures"},
+    const JsonFields top(doc, "", {"name", "title", "description", "order", "discussion", "paper", "claims_from", "runs", "tables", "figures"},
                          where_);
     s_.name = top.text("name");
     check_name(s_.name, "name", where_);
@@ -412,17 +412,66 @@ class Loader {
     if (!(t.factor > 1)) f.fail("factor", "allowed: a number > 1");
   }
 
+  // Another section's claims evaluated on this study's runs, as another configuration of their
+  // statements: every claim of the section whose runs are all mapped.
+  void load_claims_from(const JsonFields& top, const json& doc, const std::vector<Claim>& all) {
+    const json& list = top.array_or_empty("claims_from");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const JsonFields f(list[i], element_path("claims_from", i), {"section", "configuration", "runs"}, where_);
+      const std::string section = f.text("section");
+      if (!doc.contains(section) || !doc.at(section).is_object())
+        f.fail("section", "'" + s_.paper_file + "' has no section '" + section + "'");
+      const std::string configuration = f.text("configuration");
+      if (!valid_configuration(configuration))
+        f.fail("configuration", "'" + configuration + "' may use only lower-case letters, digits and '_'");
+      const json& runs = f.at("runs");
+      if (!runs.is_object() || runs.empty()) f.fail("runs", "expected an object from the section's run names to this study's runs");
+      std::map<std::string, std::string> mapping;
+      for (auto it = runs.begin(); it != runs.end(); ++it) {
+        const std::string key = f.path("runs") + "." + it.key();
+        if (!it->is_string()) throw InputError(key, "expected the name of one of this study's runs, in " + where_);
+        run_named(it->get<std::string>(), key);
+        mapping[it.key()] = it->get<std::string>();
+      }
+      int taken = 0;
+      for (const auto& c : all) {
+        if (c.section != section) continue;
+        const auto reads = claim_runs(c);
+        bool mapped = !reads.empty();
+        for (const auto& r : reads) mapped = mapped && mapping.count(r);
+        if (!mapped) continue;
+        Claim borrowed = with_runs(c, mapping, configuration);
+        for (const auto& other : s_.claims)
+          if (other.key() == borrowed.key())
+            f.fail("configuration", "claim '" + borrowed.key() + "' is evaluated twice in this study");
+        s_.claims.push_back(std::move(borrowed));
+        ++taken;
+      }
+      if (taken == 0) f.fail("runs", "no claim of section '" + section + "' has all its runs mapped");
+    }
+  }
+
   void load_paper(const JsonFields& top) {
-    if (!top.has("paper")) return;
+    if (!top.has("paper")) {
+      if (top.has("claims_from")) top.fail("claims_from", "needs the study's 'paper' file");
+      return;
+    }
     const JsonFields p(top.at("paper"), "paper", {"file", "section"}, where_);
     s_.paper_file = relative(p.text("file"));
-    s_.paper_section = p.text("section");
+    s_.paper_section = p.text_or("section", "");
     const json doc = read_json_input(s_.paper_file, "paper.file");
-    if (!doc.is_object() || !doc.contains(s_.paper_section))
-      p.fail("section", "'" + s_.paper_file + "' has no section '" + s_.paper_section + "'");
-    s_.paper = doc.at(s_.paper_section);
     const std::string paper_where = s_.paper_file;
-    s_.claims = parse_claims(s_.paper, s_.paper_section, paper_where);
+    const std::vector<Claim> all = parse_paper_claims(doc, paper_where);
+    if (!s_.paper_section.empty()) {
+      if (!doc.is_object() || !doc.contains(s_.paper_section))
+        p.fail("section", "'" + s_.paper_file + "' has no section '" + s_.paper_section + "'");
+      s_.paper = doc.at(s_.paper_section);
+      for (const auto& c : all)
+        if (c.section == s_.paper_section) s_.claims.push_back(c);
+    } else if (!top.has("claims_from")) {
+      p.fail("section", "give the paper file's section of this study (or 'claims_from')");
+    }
+    load_claims_from(top, doc, all);
     // Claims name this study's runs and figures: check them here, before anything runs.
     for (const auto& c : s_.claims)
       for (const auto* list : {&c.values, &c.than})
@@ -437,7 +486,7 @@ class Loader {
           try {
             check_quantity(op.run, op.quantity, op.time, op.path);
           } catch (const InputError& e) {
-            throw InputError("", std::string(e.what()) + " (claim " + c.id + " in " + paper_where + ")");
+            throw InputError("", std::string(e.what()) + " (claim " + c.key() + " in " + paper_where + ")");
           }
         }
     for (const auto& t : s_.tables) {

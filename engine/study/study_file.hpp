@@ -6,6 +6,8 @@
 //
 //   {"name": "fig4", "title": "...", "description": "...", "order": 2, "discussion": ["...", "..."],
 //    "paper": {"file": "../reference/paper.json", "section": "fig4"},
+//    "claims_from": [{"section": "fig4", "configuration": "authors_code",
+//                     "runs": {"fig4a": "fig4a-authors", "fig4b": "fig4b-authors"}}],
 //    "runs": [{"name": "fig4a", "scene": "scenes/fig4a.json", "set": ["grid.frame=biased"],
 //              "label": "symmetric frame, 12 MPa"}],
 //    "tables": [{"kind": "runs", "quantities": ["lasting_branches", {"quantity": "divergence", "time": 5e-6}]},
@@ -18,7 +20,9 @@
 //                {"name": "s-crit", "kind": "function", "function": "critical_stretch_ratio",
 //                 "parameters": {"alpha": 0.2, "beta": 0.2, "gamma": 1.4}}]}
 //
-// Paths (scenes, the paper file) are relative to the study file's directory.
+// Paths (scenes, the paper file) are relative to the study file's directory. "claims_from"
+// evaluates another section's claims on this study's runs: every claim of that section whose
+// runs are all mapped, with the runs replaced, as that configuration of the same statement.
 #include "scene/scene.hpp"
 #include "study/claims.hpp"
 #include "study/name_table.hpp"
@@ -112,9 +116,9 @@ struct Study {
   std::string name, title, description;
   std::vector<std::string> discussion;    // paragraphs: what the verdicts mean (mechanisms, not numbers)
   int order = 0;                          // position in reports/README.md
-  std::string paper_file, paper_section;  // empty: no claims
+  std::string paper_file, paper_section;  // empty: no claims (a section may be empty with claims_from)
   nlohmann::json paper;                   // that section of the paper file
-  std::vector<Claim> claims;
+  std::vector<Claim> claims;              // the section's, then those of claims_from
   std::vector<StudyRun> runs;
   std::vector<StudyTable> tables;
   std::vector<StudyFigure> figures;

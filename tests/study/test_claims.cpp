@@ -1,10 +1,12 @@
 // Verdicts: each test of a claim agrees, differs, or reports a missing value, on operand values
-// given directly (the quantities themselves are tested in test_quantities.cpp).
+// given directly (the quantities themselves are tested in test_quantities.cpp); an exploratory
+// claim never gets a verdict; the page shows at most three values of a claim.
 #include "core/errors.hpp"
 #include "study/claims.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 namespace brittle {
@@ -17,6 +19,8 @@ using json = nlohmann::json;
 Verdict judge(json body, const std::vector<std::optional<double>>& values, const std::vector<double>& times = {1, 2, 3}) {
   body["id"] = "c";
   body["statement"] = "s";
+  if (!body.contains("fixed")) body["fixed"] = "before_runs";
+  if (!body.contains("fixed_on")) body["fixed_on"] = "2026-12-13";
   if (!body.contains("values")) body["values"] = {{"run", "r"}, {"quantity", "crack_length"}, {"times", times}};
   const json section = {{"data", {{"paper", {1.0, 2.0, 3.0}}}}, {"claims", {body}}};
   const auto claims = parse_claims(section, "sec", "test");
@@ -57,7 +61,7 @@ TEST(Claims, WithinFactorOfThePapersNumbers) {
   EXPECT_EQ(judge(body, {0.11, 19.0, 3.0}).outcome, Outcome::Agrees);
   const Verdict far = judge(body, {0.05, 2.0, 3.0});
   EXPECT_EQ(far.outcome, Outcome::Differs);
-  EXPECT_NE(far.numbers.find("ratios 0.05, 1, 1"), std::string::npos) << far.numbers;
+  EXPECT_NE(far.numbers.find("r / paper at 1.000000, 2.000000, 3.000000 = 0.05, 1, 1"), std::string::npos) << far.numbers;
 }
 
 TEST(Claims, RelativeSpread) {
@@ -73,9 +77,136 @@ TEST(Claims, MissingValueIsNotMeasured) {
 
 TEST(Claims, VerdictLineCarriesTheNumbers) {
   const Verdict v = judge({{"test", "at_least"}, {"value", 0.9}}, {0.5, 1.0, 1.0});
-  // One subject ("r"), its three times and three values, then the test.
-  EXPECT_EQ(v.numbers,
-            "r at 1.000000, 2.000000, 3.000000 = 0.500000, 1.000000, 1.000000; expected >= 0.9");
+  // One subject ("r"), its three times and three values; the test beside them.
+  EXPECT_EQ(v.numbers, "r at 1.000000, 2.000000, 3.000000 = 0.500000, 1.000000, 1.000000");
+  EXPECT_EQ(v.test, "each >= 0.9");
+  EXPECT_TRUE(v.complete);
+}
+
+// The values after " = " in a numbers line: what the page rule (at most three) counts.
+int shown_values(const std::string& numbers) {
+  int count = 0;
+  for (size_t at = numbers.find(" = "); at != std::string::npos; at = numbers.find(" = ", at + 3)) {
+    const size_t end = numbers.find_first_of(";(", at + 3);
+    const std::string values = numbers.substr(at + 3, end == std::string::npos ? std::string::npos : end - at - 3);
+    count += 1 + int(std::count(values.begin(), values.end(), ','));
+  }
+  return count;
+}
+
+TEST(Claims, AtMostThreeValuesShownTheRestInTheCsv) {
+  const std::vector<double> times = {1, 2, 3, 4, 5};
+  // Five values: the smallest and the largest are shown; every value is in the CSV.
+  const Verdict v = judge({{"test", "at_least"}, {"value", 0.9}}, {0.95, 0.5, 1.0, 0.7, 0.99}, times);
+  EXPECT_FALSE(v.complete);
+  EXPECT_EQ(v.numbers, "smallest: r at 2.000000 = 0.500000; largest: r at 3.000000 = 1.000000");
+  EXPECT_EQ(shown_values(v.numbers), 2);
+  EXPECT_EQ(std::count(v.csv.begin(), v.csv.end(), '\n'), 6) << v.csv;  // header + five operands
+  EXPECT_NE(v.csv.find("values,r,crack_length,4,0.7,,"), std::string::npos) << v.csv;
+  // A trend that breaks: the first step against it.
+  const Verdict trend = judge({{"test", "increasing"}}, {1.0, 2.0, 3.0, 2.5, 4.0}, times);
+  EXPECT_EQ(trend.outcome, Outcome::Differs);
+  EXPECT_EQ(trend.numbers, "first step against the trend: r at 3.000000, 4.000000 = 3.000000, 2.500000");
+  // Ratios to the paper (1, 2, 3 of the section in judge()): smallest and largest.
+  const Verdict ratios = judge({{"test", "within_factor"}, {"factor", 10}, {"paper", "data.paper"}}, {0.5, 8.0, 3.0});
+  EXPECT_EQ(ratios.numbers, "r / paper at 1.000000, 2.000000, 3.000000 = 0.5, 4, 1");
+  EXPECT_LE(shown_values(ratios.numbers), 3);
+  // Every summary keeps to three values, whatever the test.
+  json pairs = {{"test", "less_than"}, {"than", {{"run", "s"}, {"quantity", "crack_length"}, {"times", times}}}};
+  const Verdict lt = judge(pairs, {1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 3.0, 1.5, 4.0, 5.0}, times);
+  EXPECT_EQ(lt.numbers, "closest pair: r at 3.000000 = 1.000000; s at 3.000000 = 1.500000 (5 of 5 pairs pass)");
+  EXPECT_EQ(shown_values(judge({{"test", "relative_spread_at_most"}, {"value", 0.2}}, {1.0, 1.1, 0.9, 1.0, 1.05}, times).numbers), 3);
+}
+
+TEST(Claims, LessThanWithAFactorAMarginAndASizeIsStrict) {
+  json body = {{"test", "less_than"}, {"than", {{"run", "s"}, {"quantity", "crack_length"}, {"times", {1, 2, 3}}}}};
+  // A tie never passes a comparison.
+  EXPECT_EQ(judge(body, {1.0, 2.0, 3.0, 1.0, 3.0, 4.0}).outcome, Outcome::Differs);
+  body["factor"] = 2;  // than > 2 values
+  EXPECT_EQ(judge(body, {1.0, 2.0, 3.0, 2.5, 4.5, 7.0}).outcome, Outcome::Agrees);
+  EXPECT_EQ(judge(body, {1.0, 2.0, 3.0, 2.5, 4.0, 7.0}).outcome, Outcome::Differs);  // 4 = 2 x 2 is a tie
+  body["than_at_least"] = 3;  // and than >= 3
+  EXPECT_EQ(judge(body, {1.0, 2.0, 3.0, 2.5, 4.5, 7.0}).outcome, Outcome::Differs);
+  EXPECT_EQ(judge(body, {1.0, 2.0, 3.0, 3.0, 4.5, 7.0}).outcome, Outcome::Agrees);
+  json margin = {{"test", "less_than"}, {"margin", 1}, {"than", {{"run", "s"}, {"quantity", "crack_length"}, {"times", {1, 2, 3}}}}};
+  EXPECT_EQ(judge(margin, {1.0, 2.0, 3.0, 2.5, 3.5, 4.5}).outcome, Outcome::Agrees);
+  EXPECT_EQ(judge(margin, {1.0, 2.0, 3.0, 2.5, 3.0, 4.5}).outcome, Outcome::Differs);  // 3 - 2 = 1 is a tie
+  EXPECT_THROW(judge({{"test", "at_least"}, {"value", 1}, {"margin", 1}}, {}), InputError);  // only less_than
+  EXPECT_THROW(judge({{"test", "less_than"}, {"factor", 1}, {"than", body["than"]}}, {}), InputError);
+}
+
+TEST(Claims, AnExploratoryClaimNeverGetsAVerdict) {
+  // The same numbers that agree and that differ when the test was fixed before the runs.
+  for (const auto& values : {std::vector<std::optional<double>>{1.0, 1.0, 1.0}, {0.1, 0.1, 0.1}, {1.0, std::nullopt, 1.0}}) {
+    const Verdict v = judge({{"test", "at_least"}, {"value", 0.9}, {"fixed", "after_runs"}}, values);
+    EXPECT_EQ(v.outcome, Outcome::Exploratory);
+    EXPECT_FALSE(v.numbers.empty());  // its numbers are still shown
+  }
+  EXPECT_STREQ(outcome_name(Outcome::Exploratory), "exploratory");
+}
+
+TEST(Claims, WhenTheTestWasFixedIsRequiredAndChecked) {
+  json body = {{"id", "c"}, {"statement", "s"}, {"values", {{"run", "r"}, {"quantity", "crack_length"}}},
+               {"test", "at_least"}, {"value", 1}};
+  auto parse = [](const json& claim) { return parse_claims({{"claims", {claim}}}, "sec", "test"); };
+  EXPECT_THROW(parse(body), InputError);  // no "fixed"
+  body["fixed"] = "before";
+  body["fixed_on"] = "2026-12-13";
+  try {
+    parse(body);
+    ADD_FAILURE() << "an unknown 'fixed' was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'before_runs'"), std::string::npos) << e.what();
+  }
+  body["fixed"] = "before_runs";
+  body["fixed_on"] = "13.12.2026";
+  EXPECT_THROW(parse(body), InputError);
+  body["fixed_on"] = "2026-12-13";
+  const Claim c = parse(body).at(0);
+  EXPECT_EQ(c.fixed, Fixed::BeforeRuns);
+  EXPECT_EQ(c.statement_id, "c");  // its own statement, in the paper's configuration
+  EXPECT_EQ(c.configuration, "paper");
+  body["configuration"] = "float";  // another configuration must name its statement
+  EXPECT_THROW(parse(body), InputError);
+  body["statement_id"] = "c";  // not itself
+  EXPECT_THROW(parse(body), InputError);
+}
+
+TEST(Claims, StatementLinksAcrossThePaperFile) {
+  auto claim = [](const std::string& id, json extra) {
+    json c = {{"id", id}, {"statement", "s"}, {"fixed", "before_runs"}, {"fixed_on", "2026-12-13"},
+              {"values", {{"run", "r"}, {"quantity", "crack_length"}}}, {"test", "at_least"}, {"value", 1}};
+    if (extra.is_object()) c.update(extra);
+    return c;
+  };
+  json paper = {{"paper", "a paper"},
+                {"one", {{"claims", {claim("a", {})}}}},
+                {"two", {{"claims", {claim("a-float", {{"statement_id", "a"}, {"configuration", "float"}})}}}}};
+  const auto all = parse_paper_claims(paper, "paper.json");
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[1].statement_id, "a");
+  EXPECT_EQ(all[1].section, "two");
+  json unknown = paper;
+  unknown["two"]["claims"][0]["statement_id"] = "b";
+  EXPECT_THROW(parse_paper_claims(unknown, "paper.json"), InputError);
+  json chained = paper;  // a statement is a claim of the paper's configuration, not another configuration
+  chained["two"]["claims"].push_back(claim("a-authors", {{"statement_id", "a-float"}, {"configuration", "authors_code"}}));
+  EXPECT_THROW(parse_paper_claims(chained, "paper.json"), InputError);
+  json twice = paper;  // ids are unique across sections
+  twice["two"]["claims"].push_back(claim("a", {}));
+  EXPECT_THROW(parse_paper_claims(twice, "paper.json"), InputError);
+}
+
+TEST(Claims, ClaimsFromAnotherStudyTakeItsRuns) {
+  json body = {{"id", "c"}, {"statement", "s"}, {"fixed", "before_runs"}, {"fixed_on", "2026-12-13"},
+               {"values", {{"run", "r"}, {"quantity", "crack_length"}}}, {"than", {{"run", "q"}, {"quantity", "crack_length"}}},
+               {"test", "less_than"}};
+  const Claim c = parse_claims({{"claims", {body}}}, "sec", "test").at(0);
+  const Claim b = with_runs(c, {{"r", "r-authors"}, {"q", "q-authors"}}, "authors_code");
+  EXPECT_EQ(claim_runs(b), (std::vector<std::string>{"r-authors", "q-authors"}));
+  EXPECT_EQ(b.key(), "c@authors_code");
+  EXPECT_EQ(b.statement_id, "c");
+  EXPECT_EQ(c.key(), "c");
 }
 
 TEST(Claims, BadClaimsAreInputErrors) {

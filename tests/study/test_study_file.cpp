@@ -150,7 +150,7 @@ TEST(StudyFile, QuantityThatNeedsATimeWithoutOne) {
 TEST(StudyFile, ClaimNamingAnUnknownRun) {
   Fixture f;
   test::write_json(f.dir, "paper.json",
-                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"values", {{"run", "z"}, {"quantity", "lasting_branches"}}},
+                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"fixed", "before_runs"}, {"fixed_on", "2026-12-13"}, {"values", {{"run", "z"}, {"quantity", "lasting_branches"}}},
                                            {"test", "equals"}, {"value", 2}}}}}}});
   f.study["paper"] = {{"file", "paper.json"}, {"section", "tiny"}};
   const std::string e = f.error();
@@ -161,11 +161,47 @@ TEST(StudyFile, ClaimNamingAnUnknownRun) {
 TEST(StudyFile, ClaimWithAnUnknownTest) {
   Fixture f;
   test::write_json(f.dir, "paper.json",
-                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"values", {{"run", "a"}, {"quantity", "lasting_branches"}}},
+                   {{"tiny", {{"claims", {{{"id", "x"}, {"statement", "s"}, {"fixed", "before_runs"}, {"fixed_on", "2026-12-13"}, {"values", {{"run", "a"}, {"quantity", "lasting_branches"}}},
                                            {"test", "equal"}, {"value", 2}}}}}}});
   f.study["paper"] = {{"file", "paper.json"}, {"section", "tiny"}};
   const std::string e = f.error();
   EXPECT_NE(e.find("tiny.claims[0].test: unknown test 'equal'; did you mean 'equals'?"), std::string::npos) << e;
+}
+
+// A claim of the paper file's section "other" on runs "p" and "q", fixed before its runs.
+json other_section_claim() {
+  return {{"id", "o"}, {"statement", "s"}, {"fixed", "before_runs"}, {"fixed_on", "2026-12-13"},
+          {"values", {{"run", "p"}, {"quantity", "lasting_branches"}}}, {"than", {{"run", "q"}, {"quantity", "lasting_branches"}}},
+          {"test", "less_than"}};
+}
+
+TEST(StudyFile, ClaimsFromAnotherSectionRunOnThisStudysRuns) {
+  Fixture f;
+  test::write_json(f.dir, "paper.json", {{"other", {{"claims", {other_section_claim()}}}}});
+  f.study["paper"] = {{"file", "paper.json"}};
+  f.study["claims_from"] = {{{"section", "other"}, {"configuration", "authors_code"}, {"runs", {{"p", "a"}, {"q", "b"}}}}};
+  const Study s = load_study(f.write(), {});
+  ASSERT_EQ(s.claims.size(), 1u);
+  EXPECT_EQ(s.claims[0].key(), "o@authors_code");
+  EXPECT_EQ(s.claims[0].statement_id, "o");
+  EXPECT_EQ(claim_runs(s.claims[0]), (std::vector<std::string>{"a", "b"}));
+  // A mapping that leaves a run of every claim out evaluates nothing, and says so.
+  f.study["claims_from"][0]["runs"] = {{"p", "a"}};
+  EXPECT_NE(f.error().find("no claim of section 'other' has all its runs mapped"), std::string::npos) << f.error();
+  f.study["claims_from"][0]["runs"] = {{"p", "a"}, {"q", "c"}};  // a run this study does not have
+  EXPECT_NE(f.error().find("unknown run 'c'"), std::string::npos) << f.error();
+  f.study["claims_from"][0]["runs"] = {{"p", "a"}, {"q", "b"}};
+  f.study["claims_from"][0]["configuration"] = "Authors";
+  EXPECT_NE(f.error().find("lower-case"), std::string::npos) << f.error();
+}
+
+TEST(StudyFile, AClaimWithoutItsDateIsRefused) {
+  Fixture f;
+  json claim = other_section_claim();
+  claim.erase("fixed_on");
+  test::write_json(f.dir, "paper.json", {{"other", {{"claims", {claim}}}}});
+  f.study["paper"] = {{"file", "paper.json"}, {"section", "other"}};
+  EXPECT_NE(f.error().find("other.claims[0].fixed_on"), std::string::npos) << f.error();
 }
 
 TEST(StudyFile, CommandLineExitsTwoAndWritesNothing) {
