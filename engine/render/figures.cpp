@@ -132,4 +132,39 @@ void draw_scatter(const std::string& directory, const std::string& output, const
   run_gnuplot(gp.str(), directory, output);
 }
 
+void draw_grid(const std::string& directory, const std::string& output, const GridPanel& p) {
+  size_t widest_row = 0;
+  for (const auto& r : p.rows) widest_row = std::max(widest_row, r.size());
+  const int width = 260 + int(widest_row) * 7 + 120 * int(std::max<size_t>(1, p.columns.size()));
+  const int height = 260 + 22 * int(std::max<size_t>(1, p.rows.size()));
+  std::ostringstream gp;
+  preamble(gp, width, height);
+  gp << "set title " << gp_quote(p.title) << "\n"
+     << "set key below horizontal\nset tics nomirror scale 0\nunset border\n"
+     << "set xrange [-0.5:" << num(double(p.columns.size()) - 0.5) << "]\n"
+     << "set yrange [" << num(double(p.rows.size()) - 0.5) << ":-0.5]\n";  // first row on top
+  gp << "set xtics rotate by 30 right (";
+  for (size_t k = 0; k < p.columns.size(); ++k) gp << (k ? ", " : "") << gp_quote(p.columns[k]) << " " << k;
+  gp << ")\nset ytics (";
+  for (size_t k = 0; k < p.rows.size(); ++k) gp << (k ? ", " : "") << gp_quote(p.rows[k]) << " " << k;
+  gp << ")\n";
+  const int shapes[] = {7, 6, 2, 1, 5, 4};  // filled circle, open circle, cross, plus, squares
+  gp << "plot ";
+  bool first = true;
+  for (size_t c = 0; c < p.categories.size(); ++c) {
+    gp << (first ? "" : ", \\\n     ") << gp_quote(p.data) << " using 2:(($3 == " << c
+       << ") ? $1 : NaN):(0.47):(0.47) skip 1 with boxxyerror fs solid 1.0 noborder fc rgb " << gp_quote(p.categories[c].colour)
+       << " title " << gp_quote(p.categories[c].label);
+    first = false;
+  }
+  for (size_t m = 0; m < p.marks.size(); ++m) {
+    gp << (first ? "" : ", \\\n     ") << gp_quote(p.data) << " using 2:(($4 == " << m << ") ? $1 : NaN) skip 1 with points pt "
+       << shapes[m % 6] << " ps 1.3 lc rgb '#000000' title " << gp_quote(p.marks[m]);
+    first = false;
+  }
+  if (first) gp << "NaN notitle";
+  gp << "\n";
+  run_gnuplot(gp.str(), directory, output);
+}
+
 }  // namespace brittle

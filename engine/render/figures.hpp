@@ -55,4 +55,20 @@ struct ScatterPanel {
 
 void draw_scatter(const std::string& directory, const std::string& output, const ScatterPanel& panel);
 
+// A table of coloured cells from a CSV file with columns row,column,category,mark (a header row
+// first; 0-based indices, rows drawn top to bottom): the category sets the cell's colour, the
+// mark (-1: none) a symbol in it. Both index their legend lists.
+struct GridPanel {
+  std::string title;
+  std::vector<std::string> rows, columns;
+  std::string data;                  // CSV file, relative to the figure's directory
+  struct Category {
+    std::string label, colour;       // colour as '#rrggbb'
+  };
+  std::vector<Category> categories;
+  std::vector<std::string> marks;    // legend of the marks: filled circle, open circle, cross, ...
+};
+
+void draw_grid(const std::string& directory, const std::string& output, const GridPanel& panel);
+
 }  // namespace brittle

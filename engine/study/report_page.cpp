@@ -55,7 +55,7 @@ std::optional<double> operand_value(const Study& study, const RunSet& runs, cons
 OperandText operand_text(const Operand& op, std::optional<double> v) {
   if (!op.figure.empty()) return {op.figure, "D = " + display_number(op.at), v ? display_number(*v) : "n/a"};
   const QuantityInfo& q = *find_quantity(op.quantity);
-  return {op.run + " " + q.label, op.time ? micro(*op.time) : "", display(q, v)};
+  return {"`" + op.run + "` " + q.label, op.time ? micro(*op.time) : "", display(q, v)};
 }
 
 // UTC date and time a run finished: when its summary (written last) was written.
@@ -159,8 +159,10 @@ void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable
      << ") but not at all: " << list(early) << ". Not even there: " << list(none) << ".\n";
 }
 
-void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs) {
-  for (const auto& t : s.tables) {
+// The study's tables [first, last).
+void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, size_t first, size_t last) {
+  for (size_t index = first; index < last && index < s.tables.size(); ++index) {
+    const StudyTable& t = s.tables[index];
     if (!t.title.empty()) md << "**" << cell(t.title) << "**\n\n";
     if (t.kind == TableKind::VersusPaper) {
       versus_paper_table(md, s, t, runs);
@@ -266,27 +268,88 @@ std::vector<ClaimResult> judge_claims(const Study& study, const RunSet& runs) {
   return out;
 }
 
+std::string claim_grid(const Study& study, const Claim& claim) {
+  std::vector<std::string> grids;
+  for (const auto& name : claim_runs(claim)) {
+    const StudyRun* run = study.run(name);
+    if (!run) continue;
+    const std::string g = std::to_string(run->scene.scene.grid.nx) + " x " + std::to_string(run->scene.scene.grid.ny);
+    if (std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
+  }
+  std::sort(grids.begin(), grids.end(), [](const std::string& a, const std::string& b) {
+    return std::make_pair(a.size(), a) < std::make_pair(b.size(), b);
+  });
+  std::string out;
+  for (const auto& g : grids) out += (out.empty() ? "" : ", ") + g;
+  return out;
+}
+
+std::string claim_csv_path(const Study& study, const Claim& claim) {
+  std::string file = claim.key();
+  std::replace(file.begin(), file.end(), '@', '.');
+  return study.name + "/claims/" + file + ".csv";
+}
+
+namespace {
+
+std::string verdict_cell(Outcome o) {
+  if (o == Outcome::Agrees || o == Outcome::Differs) return std::string("**") + outcome_name(o) + "**";
+  if (o == Outcome::Exploratory) return "*exploratory*";
+  return outcome_name(o);
+}
+
+std::string claim_label(const Claim& c) { return c.borrowed ? c.id + " (" + c.configuration + ")" : c.id; }
+
+// Each differing claim of the page with its cause, linked to the claims (and their pages) that
+// measure it.
+void causes_section(std::ostringstream& md, const StudyReport& r) {
+  std::vector<std::string> items;
+  for (const auto& c : r.claims) {
+    if (c.verdict.outcome != Outcome::Differs) continue;
+    const Claim& claim = *c.claim;
+    const CauseEntry* e = r.causes ? r.causes->find(claim.statement_id, claim.configuration, claim_grid(*r.study, claim)) : nullptr;
+    std::string item = "- **" + claim_label(claim) + "**: ";
+    if (!e) {
+      item += "no cause recorded in `reference/causes.json`.";
+    } else {
+      std::vector<std::string> refs;
+      for (const auto& ref : e->claims) refs.push_back(claim_reference(ref, r.evaluations));
+      std::string list;
+      for (size_t k = 0; k < refs.size(); ++k) list += (k ? "; " : "") + refs[k];
+      item += (e->unexplained ? "unexplained. " : "") + e->text + (e->unexplained ? " Ruled out: " : " Measured by ") +
+              (list.empty() ? std::string("none yet") : list) + ".";
+    }
+    items.push_back(item);
+  }
+  if (items.empty()) return;
+  md << "## Why it differs\n\n";
+  for (const auto& item : items) md << item << "\n";
+  md << "\n";
+}
+
+}  // namespace
+
 std::string report_markdown(const StudyReport& r) {
   const Study& s = *r.study;
   std::ostringstream md;
   md << "# " << s.title << "\n\n";
   if (!s.description.empty()) md << s.description << "\n\n";
-  md << "Study file `studies/" << fs::path(s.file).filename().string() << "`; regenerate with `make " << s.name
-     << "`. Back to the [index](README.md).\n\n";
-  // Answer first: the verdicts, what the runs show and the key figure (the study's first), then
-  // what they rest on; the runs and their provenance last.
-  md << "## Verdicts\n\n";
-  if (r.claims.empty()) md << "No claims to judge.\n\n";
-  else {
-    md << "| claim | the paper says | verdict | numbers |\n|---|---|---|---|\n";
-    for (const auto& c : r.claims)
-      md << "| " << c.claim->id << " | " << cell(c.claim->statement) << " | **" << outcome_name(c.verdict.outcome) << "** | "
-         << cell(c.verdict.numbers) << " |\n";
+  md << "[Index and ledger](README.md) · study file `studies/" << fs::path(s.file).filename().string() << "` · regenerate with `make "
+     << s.name << "`\n\n";
+  // Answer first: the verdicts and the key figure (the study's first), one short paragraph, the
+  // headline table (the study's first) and the causes; then the rest, the runs and their
+  // provenance last.
+  if (r.claims.empty()) {
+    md << "No claim of the paper is judged on this page.\n\n";
+  } else {
+    md << "| claim | the paper says | verdict | measured | test |\n|---|---|---|---|---|\n";
+    for (const auto& c : r.claims) {
+      std::string measured = c.verdict.numbers;
+      if (!c.verdict.complete) measured += " ([all values](" + claim_csv_path(s, *c.claim) + "))";
+      md << "| " << claim_label(*c.claim) << " | " << cell(c.claim->statement) << " | " << verdict_cell(c.verdict.outcome) << " | "
+         << cell(measured) << " | " << cell(c.verdict.test) << " |\n";
+    }
     md << "\n";
-  }
-  if (!s.discussion.empty()) {
-    md << "## What the runs show\n\n";
-    for (const auto& paragraph : s.discussion) md << paragraph << "\n\n";
   }
   const std::string dir = s.name + "/";
   auto image = [&](const RenderedFigure& f) {
@@ -294,14 +357,27 @@ std::string report_markdown(const StudyReport& r) {
     if (!f.caption.empty()) md << "*" << f.caption << "*\n\n";
   };
   if (!r.figures.empty()) image(r.figures.front());
+  if (!s.discussion.empty()) md << s.discussion.front() << "\n\n";
+  causes_section(md, r);
+  if (!s.tables.empty()) {
+    md << "## Findings\n\n";
+    tables_section(md, s, *r.runs, 0, 1);
+  }
+  if (s.discussion.size() > 1) {
+    md << "## What the runs show\n\n";
+    for (size_t k = 1; k < s.discussion.size(); ++k) md << s.discussion[k] << "\n\n";
+  }
 
   md << "## What the paper reports\n\n";
   if (s.paper.contains("source")) md << "Source: " << s.paper.at("source").get<std::string>() << ".\n\n";
   if (r.claims.empty()) md << "No checkable claims.\n\n";
   for (const auto& c : r.claims) {
-    md << "- **" << c.claim->id << "**: " << c.claim->statement;
-    if (!c.claim->source.empty()) md << " (" << c.claim->source << ")";
-    if (!c.claim->interpretation.empty()) md << ". Tested as: " << c.claim->interpretation;
+    const Claim& claim = *c.claim;
+    md << "- **" << claim_label(claim) << "**: " << claim.statement;
+    if (!claim.source.empty()) md << " (" << claim.source << ")";
+    if (!claim.interpretation.empty()) md << ". Tested as: " << claim.interpretation;
+    md << (claim.exploratory() ? ". Exploratory: the test was written on " + claim.fixed_on + ", after the runs had been seen"
+                               : ". Test written on " + claim.fixed_on + ", before the runs");
     md << "\n";
   }
   md << "\n## Our figures\n\n";
@@ -314,9 +390,10 @@ std::string report_markdown(const StudyReport& r) {
       md << (d ? "," : "") << " [" << fs::path(f.data[d]).filename().string() << "](" << dir << f.data[d] << ")";
     md << (f.data.empty() ? " none" : "") << "; gnuplot script [" << f.name << ".gp](" << dir << f.name << ".gp).\n\n";
   }
-  md << "## Our numbers\n\n";
-  if (s.tables.empty()) md << "No tables.\n\n";
-  tables_section(md, s, *r.runs);
+  if (s.tables.size() > 1) {
+    md << "## Our numbers\n\n";
+    tables_section(md, s, *r.runs, 1, s.tables.size());
+  }
 
   md << "## Runs\n\n";
   runs_section(md, s);
@@ -331,44 +408,65 @@ json report_results(const StudyReport& r) {
   out["title"] = s.title;
   out["order"] = s.order;
   out["page"] = s.name + ".md";
+  if (!r.paper_file.empty()) out["paper_file"] = r.paper_file;
   json overrides = json::array();
   for (const auto& [k, v] : s.overrides) overrides.push_back(k + "=" + v);
   out["overrides"] = overrides;
   json verdicts = json::array();
-  int agree = 0, differ = 0, unmeasured = 0;
+  int agree = 0, differ = 0, unmeasured = 0, exploratory = 0;
   for (const auto& c : r.claims) {
-    verdicts.push_back({{"id", c.claim->id}, {"statement", c.claim->statement}, {"verdict", outcome_name(c.verdict.outcome)},
-                        {"numbers", c.verdict.numbers}});
+    const Claim& claim = *c.claim;
+    json v = {{"id", claim.key()},
+              {"claim", claim.id},
+              {"statement_id", claim.statement_id},
+              {"configuration", claim.configuration},
+              {"section", claim.section},
+              {"source", claim.source},
+              {"statement", claim.statement},
+              {"fixed", name_of(fixed_names(), claim.fixed)},
+              {"fixed_on", claim.fixed_on},
+              {"verdict", outcome_name(c.verdict.outcome)},
+              {"numbers", c.verdict.numbers},
+              {"test", c.verdict.test},
+              {"runs", claim_runs(claim)},
+              {"grid", claim_grid(s, claim)}};
+    if (!c.verdict.complete) v["csv"] = claim_csv_path(s, claim);
+    verdicts.push_back(v);
     agree += c.verdict.outcome == Outcome::Agrees;
     differ += c.verdict.outcome == Outcome::Differs;
     unmeasured += c.verdict.outcome == Outcome::NotMeasured;
+    exploratory += c.verdict.outcome == Outcome::Exploratory;
   }
   out["verdicts"] = verdicts;
-  out["counts"] = {{"agrees", agree}, {"differs", differ}, {"not_measured", unmeasured}};
+  out["counts"] = {{"agrees", agree}, {"differs", differ}, {"not_measured", unmeasured}, {"exploratory", exploratory}};
   json figures = json::array();
   for (const auto& f : r.figures) figures.push_back(s.name + "/" + f.image);
   out["figures"] = figures;
   return out;
 }
 
-std::string report_index_markdown(const std::vector<json>& results) {
+std::string report_index_markdown(const std::vector<json>& results, const std::string& ledger) {
   std::vector<json> sorted = results;
   std::sort(sorted.begin(), sorted.end(), [](const json& a, const json& b) {
     return std::make_pair(a.value("order", 0), a.value("name", "")) < std::make_pair(b.value("order", 0), b.value("name", ""));
   });
   std::ostringstream md;
-  md << "# brittle: reproducing Ha & Bobaru (2011), study by study\n\n"
-     << "Each page below regenerates one table or figure of Ha & Bobaru, \"Characteristics of dynamic brittle fracture "
-        "captured with peridynamics\" (Eng. Fract. Mech. 2011): the paper's claims (from `reference/paper.json`), our "
-        "figures and numbers, one verdict per claim, and the provenance of every run. `make reproduce` runs every study "
-        "(runs that are up to date are skipped) and rewrites these pages; `make quick` does the same on the coarse grid "
-        "into `reports-quick/`; `make report-html` turns the pages into a small HTML site.\n\n"
+  md << "# brittle: reproducing Ha & Bobaru (2011)\n\n"
+     << "Which results of Ha & Bobaru, \"Characteristics of dynamic brittle fracture captured with peridynamics\" (Eng. "
+        "Fract. Mech. 2011) hold when the paper is rerun, which do not, and why.\n\n"
+     << ledger << "## The studies\n\n"
+     << "Each page regenerates one table or figure of the paper, or measures a cause: the paper's claims (from "
+        "`reference/paper.json`), our figures and numbers, one verdict per claim, and the provenance of every run. "
+        "`make reproduce` runs the paper's studies (runs that are up to date are skipped) and rewrites these pages; "
+        "`make quick` does the same on the coarse grid into `reports-quick/`; `make report-html` turns the pages into a "
+        "small HTML site.\n\n"
      << "| study | verdicts | figures |\n|---|---|---|\n";
   std::set<std::string> overrides;
   for (const auto& r : sorted) {
     const auto& c = r.at("counts");
     md << "| [" << cell(r.value("title", r.value("name", "?"))) << "](" << r.value("page", "") << ") | "
        << c.value("agrees", 0) << " agree, " << c.value("differs", 0) << " differ"
+       << (c.value("exploratory", 0) ? ", " + std::to_string(c.value("exploratory", 0)) + " exploratory" : "")
        << (c.value("not_measured", 0) ? ", " + std::to_string(c.value("not_measured", 0)) + " not measured" : "") << " | "
        << r.at("figures").size() << " |\n";
     std::string o;

@@ -2,10 +2,14 @@
 
 #include "core/build_info.hpp"
 #include "core/errors.hpp"
+#include "core/json_input.hpp"
 #include "io/atomic_file.hpp"
 #include "parallel/communicator.hpp"
+#include "render/figures.hpp"
 #include "render/gnuplot.hpp"
 #include "run/runner.hpp"
+#include "study/causes.hpp"
+#include "study/ledger.hpp"
 #include "study/report_page.hpp"
 #include "study/up_to_date.hpp"
 
@@ -14,6 +18,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
@@ -55,8 +60,7 @@ class IndexLock {
 
 }  // namespace
 
-void write_report_index(const std::string& reports_dir) {
-  IndexLock lock(reports_dir);
+std::vector<nlohmann::json> read_results(const std::string& reports_dir) {
   std::vector<nlohmann::json> results;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(reports_dir, ec)) {
@@ -69,7 +73,60 @@ void write_report_index(const std::string& reports_dir) {
       // A results file from another version of brittle: leave it out rather than fail.
     }
   }
-  write_file_atomically((fs::path(reports_dir) / "README.md").string(), report_index_markdown(results));
+  return results;
+}
+
+// The paper file the studies name (as seen from the reports directory; the first one in study
+// order if they name several), its claims, and the causes file beside it.
+struct PaperContext {
+  std::vector<Claim> claims;
+  Causes causes;
+};
+
+PaperContext paper_context(const std::string& paper_file) {
+  PaperContext out;
+  if (paper_file.empty() || !fs::exists(paper_file)) return out;
+  out.claims = parse_paper_claims(read_json_input(paper_file, "paper.file"), paper_file);
+  out.causes = load_causes((fs::path(paper_file).parent_path() / "causes.json").lexically_normal().string(), out.claims);
+  return out;
+}
+
+std::string results_paper_file(const std::string& reports_dir, const std::vector<nlohmann::json>& results) {
+  std::vector<const nlohmann::json*> sorted;
+  for (const auto& r : results) sorted.push_back(&r);
+  std::sort(sorted.begin(), sorted.end(), [](const nlohmann::json* a, const nlohmann::json* b) {
+    return std::make_pair(a->value("order", 0), a->value("name", "")) < std::make_pair(b->value("order", 0), b->value("name", ""));
+  });
+  for (const auto* r : sorted)
+    if (r->contains("paper_file")) return (fs::path(reports_dir) / r->value("paper_file", "")).lexically_normal().string();
+  return "";
+}
+
+void write_report_index(const std::string& reports_dir) {
+  IndexLock lock(reports_dir);
+  const std::vector<nlohmann::json> results = read_results(reports_dir);
+  const PaperContext paper = paper_context(results_paper_file(reports_dir, results));
+  const Ledger ledger = build_ledger(ledger_evaluations(results, paper.claims), paper.causes);
+  // On the paper's grids every difference needs a cause or an "unexplained" entry; runs
+  // overridden for every study (make quick) are not the paper's, so there the ledger only shows
+  // what is missing.
+  bool overridden = false;
+  for (const auto& r : results) overridden = overridden || (r.contains("overrides") && !r.at("overrides").empty());
+  if (!ledger.missing_causes.empty() && !overridden) {
+    std::string list;
+    for (const auto& m : ledger.missing_causes) list += "\n  " + m;
+    throw InputError(paper.causes.file.empty() ? "causes" : paper.causes.file,
+                     "no cause and no 'unexplained' entry for a difference, so " + (fs::path(reports_dir) / "README.md").string() +
+                         " was not rewritten:" + list);
+  }
+  const std::string figure_dir = (fs::path(reports_dir) / "ledger").string();
+  fs::create_directories(figure_dir);
+  std::string csv;
+  const GridPanel panel = ledger_figure(ledger, paper.causes, "ledger.csv", csv);
+  write_file_atomically((fs::path(figure_dir) / "ledger.csv").string(), csv);
+  draw_grid(figure_dir, "ledger.png", panel);
+  write_file_atomically((fs::path(reports_dir) / "README.md").string(),
+                        report_index_markdown(results, ledger_markdown(ledger, paper.causes, "ledger/ledger.png")));
 }
 
 // The figures, verdicts and pages of a study whose runs are done.
@@ -146,15 +203,30 @@ void write_study_pages(const Study& study, const StudyOptions& options, const st
     outcome.agrees += c.verdict.outcome == Outcome::Agrees;
     outcome.differs += c.verdict.outcome == Outcome::Differs;
     outcome.not_measured += c.verdict.outcome == Outcome::NotMeasured;
+    outcome.exploratory += c.verdict.outcome == Outcome::Exploratory;
   }
   fs::create_directories(page_dir);
   outcome.page = (fs::path(options.reports_dir) / (study.name + ".md")).string();
+  if (!study.paper_file.empty())
+    report.paper_file = fs::relative(fs::absolute(study.paper_file), fs::absolute(options.reports_dir)).lexically_normal().string();
+  // results.json first: the page links the causes of its differences to every study's claims.
   write_file_atomically((fs::path(page_dir) / "results.json").string(), report_results(report).dump(2) + "\n");
+  const PaperContext paper = paper_context(study.paper_file);
+  report.causes = &paper.causes;
+  report.evaluations = ledger_evaluations(read_results(options.reports_dir), paper.claims);
+  fs::remove_all(fs::path(page_dir) / "claims");  // CSVs of an earlier page
+  for (const auto& c : report.claims)
+    if (!c.verdict.complete) {
+      const fs::path csv = fs::path(options.reports_dir) / claim_csv_path(study, *c.claim);
+      fs::create_directories(csv.parent_path());
+      write_file_atomically(csv.string(), c.verdict.csv);
+    }
   write_file_atomically(outcome.page, report_markdown(report));
   write_report_index(options.reports_dir);
   log << "study " << study.name << ": " << outcome.ran << " ran, " << outcome.skipped << " skipped; "
       << report.figures.size() << " figure" << (report.figures.size() == 1 ? "" : "s") << "; claims: " << outcome.agrees
-      << " agree, " << outcome.differs << " differ" << (outcome.not_measured ? ", " + std::to_string(outcome.not_measured) + " not measured" : "")
+      << " agree, " << outcome.differs << " differ" << (outcome.exploratory ? ", " + std::to_string(outcome.exploratory) + " exploratory" : "")
+      << (outcome.not_measured ? ", " + std::to_string(outcome.not_measured) + " not measured" : "")
       << "; page " << outcome.page << "\n";
 }
 

@@ -20,7 +20,7 @@ struct StudyOptions {
 
 struct StudyOutcome {
   int ran = 0, skipped = 0;
-  int agrees = 0, differs = 0, not_measured = 0;
+  int agrees = 0, differs = 0, not_measured = 0, exploratory = 0;
   std::string page;
 };
 
@@ -28,7 +28,9 @@ struct StudyOutcome {
 StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ostream& log);
 
 // Rewrites REPORTS/README.md from every REPORTS/*/results.json (under a lock, so studies that
-// finish at the same time under `make -j` do not lose each other's line).
+// finish at the same time under `make -j` do not lose each other's line): the ledger, drawn into
+// REPORTS/ledger/, then the studies. Throws InputError, and leaves README.md as it was, if a
+// difference on the paper's grids has no entry in the causes file.
 void write_report_index(const std::string& reports_dir);
 
 }  // namespace brittle

@@ -1,0 +1,241 @@
+#include "study/ledger.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+
+const char* kConfigurationsShown[] = {"paper", "float", "authors_code"};
+
+std::string cell(std::string text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (size_t k = 0; k < parts.size(); ++k) out += (k ? sep : "") + parts[k];
+  return out;
+}
+
+// The column an evaluation goes to in the table and the figure: one of the three shown
+// configurations on the statement's own grid, or "CONFIGURATION GRID" in the others.
+std::string column_of(const LedgerEvaluation& e, const LedgerRow& row) {
+  const std::string& grid = row.first().grid;
+  return e.grid == grid || e.grid.empty() ? e.configuration : e.configuration + " " + e.grid;
+}
+
+bool is_shown(const std::string& column) {
+  for (const char* c : kConfigurationsShown)
+    if (column == c) return true;
+  return false;
+}
+
+const LedgerEvaluation* find_key(const std::vector<LedgerEvaluation>& all, const std::string& key) {
+  for (const auto& e : all)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<LedgerEvaluation> ledger_evaluations(const std::vector<json>& results, const std::vector<Claim>& paper_claims) {
+  std::vector<json> sorted = results;
+  std::sort(sorted.begin(), sorted.end(), [](const json& a, const json& b) {
+    return std::make_pair(a.value("order", 0), a.value("name", "")) < std::make_pair(b.value("order", 0), b.value("name", ""));
+  });
+  std::map<std::string, const Claim*> paper;
+  for (const auto& c : paper_claims) paper[c.id] = &c;
+  std::vector<LedgerEvaluation> out;
+  for (const auto& r : sorted) {
+    if (!r.contains("verdicts")) continue;
+    for (const auto& v : r.at("verdicts")) {
+      LedgerEvaluation e;
+      e.key = v.value("id", "");
+      e.claim = v.value("claim", e.key.substr(0, e.key.find('@')));
+      const auto it = paper.find(e.claim);
+      const Claim* c = it == paper.end() ? nullptr : it->second;
+      e.statement_id = v.value("statement_id", c ? c->statement_id : e.claim);
+      e.statement = v.value("statement", c ? c->statement : "");
+      e.source = v.value("source", c ? c->source : "");
+      e.configuration = v.value("configuration", c ? c->configuration : "paper");
+      e.grid = v.contains("grid") ? v.value("grid", "") : "not recorded";
+      e.verdict = v.value("verdict", "not measured");
+      if (c && c->exploratory()) e.verdict = "exploratory";
+      e.page = r.value("page", "");
+      if (v.contains("runs"))
+        for (const auto& run : v.at("runs")) e.runs.push_back(run.get<std::string>());
+      out.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+Ledger build_ledger(const std::vector<LedgerEvaluation>& evaluations, const Causes& causes) {
+  Ledger ledger;
+  ledger.evaluations = evaluations;
+  std::map<std::string, size_t> row_of;
+  std::vector<bool> heads(evaluations.size(), false);  // an evaluation that opens its statement's row
+  for (size_t k = 0; k < evaluations.size(); ++k) {
+    const LedgerEvaluation& e = evaluations[k];
+    if (e.key != e.claim || e.claim != e.statement_id || row_of.count(e.statement_id)) continue;
+    row_of[e.statement_id] = ledger.rows.size();
+    ledger.rows.push_back({e.statement_id, {e}, true});
+    heads[k] = true;
+  }
+  for (size_t k = 0; k < evaluations.size(); ++k) {
+    if (heads[k]) continue;
+    const LedgerEvaluation& e = evaluations[k];
+    const auto it = row_of.find(e.statement_id);
+    if (it != row_of.end()) {
+      ledger.rows[it->second].evaluations.push_back(e);
+      continue;
+    }
+    row_of[e.statement_id] = ledger.rows.size();
+    ledger.rows.push_back({e.statement_id, {e}, false});
+  }
+  for (const auto& row : ledger.rows)
+    for (const auto& e : row.evaluations)
+      if (e.verdict == "differs" && !causes.find(row.statement_id, e.configuration, e.grid))
+        ledger.missing_causes.push_back("statement '" + row.statement_id + "' differs in configuration '" + e.configuration + "'" +
+                                        (e.grid.empty() ? "" : " on " + e.grid) + " (claim " + e.key + ", " + e.page + ")");
+  return ledger;
+}
+
+std::string claim_reference(const std::string& reference, const std::vector<LedgerEvaluation>& evaluations,
+                            const std::string& page_prefix) {
+  const LedgerEvaluation* e = find_key(evaluations, reference);
+  if (!e) return "`" + reference + "` (not in these reports)";
+  std::string runs;
+  for (size_t k = 0; k < e->runs.size() && k < 2; ++k) runs += (k ? ", " : "") + ("`" + e->runs[k] + "`");
+  if (e->runs.size() > 2) runs += " and " + std::to_string(e->runs.size() - 2) + " more";
+  return "[" + reference + "](" + page_prefix + e->page + ")" + (runs.empty() ? "" : " on " + runs) + ": " + e->verdict;
+}
+
+std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const std::string& figure) {
+  int reproduced = 0, measured = 0, unexplained = 0, uncaused = 0, exploratory = 0, unmeasured = 0, elsewhere = 0;
+  for (const auto& row : ledger.rows) {
+    if (!row.has_own_claim) {
+      ++elsewhere;
+      continue;
+    }
+    const LedgerEvaluation& e = row.first();
+    if (e.verdict == "agrees") ++reproduced;
+    else if (e.verdict == "exploratory") ++exploratory;
+    else if (e.verdict != "differs") ++unmeasured;
+    else if (const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid)) (c->unexplained ? unexplained : measured) += 1;
+    else ++uncaused;
+  }
+  std::ostringstream md;
+  md << "## The ledger: which of the paper's statements hold here\n\n"
+     << "**" << ledger.rows.size() << " statements of the paper: " << reproduced << " reproduced, " << measured
+     << " differ with a measured cause, " << unexplained << " differ unexplained";
+  if (uncaused) md << ", " << uncaused << " differ with no cause recorded";
+  md << ", " << exploratory << " exploratory (numbers, no verdict)";
+  if (unmeasured) md << ", " << unmeasured << " not measured";
+  if (elsewhere) md << ", " << elsewhere << " tested only in other configurations";
+  md << ".**\n\n"
+     << "Each verdict is a claim of `reference/paper.json` judged on a study's runs; each cause is an entry of "
+        "`reference/causes.json` naming the claims that measure it. *paper*: the paper as written, in double precision, "
+        "with the conventions as brittle reads them; *float*: the same in single precision; *authors_code*: with the "
+        "conventions of the authors' code (`docs/authors-code-conventions.md`). "
+        "A claim whose test was written after its runs were seen is *exploratory*: its page shows its numbers, it has "
+        "no verdict. The counts are of the paper's configuration.\n\n"
+     << "![The ledger: statements down, configurations across](" << figure << ")\n\n"
+     << "*Colour: the verdict. Filled circle: the difference has a measured cause; open circle: unexplained (causes "
+        "ruled out); cross: no cause recorded; pale: not tested in that configuration.*\n\n";
+  md << "| statement | source | grid | paper (double) | float | authors_code | other configurations |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const auto& row : ledger.rows) {
+    const LedgerEvaluation& head = row.first();
+    std::map<std::string, std::vector<std::string>> shown;
+    std::vector<std::string> others;
+    for (const auto& e : row.evaluations) {
+      const std::string column = column_of(e, row);
+      const std::string link = "[" + e.verdict + "](" + e.page + ")";
+      const bool own = row.has_own_claim && &e == &row.first();
+      if (is_shown(column) && (own || column != "paper") && shown[column].empty())
+        shown[column].push_back(e.verdict == "agrees" || e.verdict == "differs" ? "**" + link + "**" : link);
+      else
+        others.push_back(column + " (`" + e.key + "`): " + link);
+    }
+    md << "| " << cell(row.statement_id + ": " + head.statement) << (row.has_own_claim ? "" : " (its own claim is in no study here)")
+       << " | " << cell(head.source) << " | " << (head.grid.empty() ? "none" : head.grid) << " |";
+    for (const char* c : kConfigurationsShown) md << " " << join(shown[c], ", ") << " |";
+    md << " " << cell(join(others, "; ")) << " |\n";
+  }
+  md << "\n## The differences and their causes\n\n";
+  std::vector<const CauseEntry*> used;
+  std::vector<std::string> missing;
+  for (const auto& row : ledger.rows)
+    for (const auto& e : row.evaluations) {
+      if (e.verdict != "differs") continue;
+      const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid);
+      if (!c) missing.push_back(row.statement_id + " (" + e.configuration + ", `" + e.key + "`)");
+      else if (std::find(used.begin(), used.end(), c) == used.end()) used.push_back(c);
+    }
+  if (used.empty() && missing.empty()) md << "No claim differs.\n\n";
+  if (!used.empty()) {
+    md << "| statement | configurations | cause | measured by (or ruled out) |\n|---|---|---|---|\n";
+    for (const CauseEntry* c : used) {
+      std::vector<std::string> refs;
+      for (const auto& r : c->claims) refs.push_back(claim_reference(r, ledger.evaluations));
+      md << "| " << c->statement << " | " << join(c->configurations, ", ") << (c->grid.empty() ? "" : " (" + c->grid + ")") << " | "
+         << (c->unexplained ? "unexplained: " : "") << cell(c->text) << " | " << (c->unexplained ? "ruled out: " : "")
+         << cell(refs.empty() ? std::string("none yet") : join(refs, "; ")) << " |\n";
+    }
+    md << "\n";
+  }
+  if (!missing.empty()) md << "No cause recorded for: " << join(missing, ", ") << ".\n\n";
+  return md.str();
+}
+
+GridPanel ledger_figure(const Ledger& ledger, const Causes& causes, const std::string& data_file, std::string& data_csv) {
+  GridPanel p;
+  p.title = "The paper's statements: verdicts by configuration";
+  p.data = data_file;
+  p.categories = {{"agrees", "#009E73"},
+                  {"differs", "#D55E00"},
+                  {"exploratory (no verdict)", "#9ECAE9"},
+                  {"not measured", "#BBBBBB"},
+                  {"not tested", "#F0F0F0"}};
+  p.marks = {"measured cause", "unexplained", "no cause recorded"};
+  for (const char* c : kConfigurationsShown) p.columns.push_back(c);
+  data_csv = "row,column,category,mark\n";
+  std::vector<std::vector<bool>> tested(ledger.rows.size());
+  for (size_t r = 0; r < ledger.rows.size(); ++r) {
+    const LedgerRow& row = ledger.rows[r];
+    p.rows.push_back(row.statement_id);
+    std::vector<std::string> drawn;
+    for (const auto& e : row.evaluations) {
+      const std::string column = column_of(e, row);
+      if (std::find(drawn.begin(), drawn.end(), column) != drawn.end()) continue;  // the first of a column is drawn
+      drawn.push_back(column);
+      auto at = std::find(p.columns.begin(), p.columns.end(), column);
+      if (at == p.columns.end()) at = p.columns.insert(p.columns.end(), column);
+      const int category = e.verdict == "agrees" ? 0 : e.verdict == "differs" ? 1 : e.verdict == "exploratory" ? 2 : 3;
+      int mark = -1;
+      if (category == 1) {
+        const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid);
+        mark = !c ? 2 : c->unexplained ? 1 : 0;
+      }
+      const size_t column_index = size_t(at - p.columns.begin());
+      if (tested[r].size() <= column_index) tested[r].resize(column_index + 1, false);
+      tested[r][column_index] = true;
+      data_csv += std::to_string(r) + "," + std::to_string(column_index) + "," + std::to_string(category) + "," +
+                  std::to_string(mark) + "\n";
+    }
+  }
+  // The cells no claim tests, drawn pale so the grid reads as a table.
+  for (size_t r = 0; r < ledger.rows.size(); ++r)
+    for (size_t c = 0; c < p.columns.size(); ++c)
+      if (c >= tested[r].size() || !tested[r][c]) data_csv += std::to_string(r) + "," + std::to_string(c) + ",4,-1\n";
+  return p;
+}
+
+}  // namespace brittle
