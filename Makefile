@@ -3,11 +3,11 @@
 #   make test        set up, build, run the whole test suite
 #   make test-portable  the golden hashes and kernel comparisons in a build without -march=native (one-node packs)
 #   make quick       every study on the coarse grid (203 x 82), same code path, into runs-quick/ and reports-quick/
-#   make table1 fig4 fig6 fig7 fig9 fig10 fig11 preload   one study each (preload: issue 23)
+#   make table1 fig4 fig6 fig7 fig9 fig10 fig11 preload   one study each (preload: a quasi-static preload, then a pulse)
 #   make audit       the precision audit (every scalar x order x accumulator x frame, stretch forms, double-double references; not part of reproduce: it takes longer)
-#   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
-#   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
-#   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
+#   make sensitivity controlled perturbations of the exactly symmetric computation (not part of reproduce)
+#   make conventions the authors' code's unstated conventions, each alone and all together (not part of reproduce)
+#   make convergence Fig. 7's delta-convergence to 3203 x 1282 (under mpirun if present; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
@@ -59,20 +59,20 @@ $(STUDIES): build
 
 reproduce: $(STUDIES)
 
-# The precision audit (issues 4 and 20): 76 runs, float128 and double-double among them (about 25 minutes
+# The precision audit: 76 runs, float128 and double-double among them (about 25 minutes
 # on 2 idle cores, a third of it the 404 x 162 double-double reference), so it is its own target.
 audit: build
 	$(BRITTLE) study studies/audit.json $(STUDY_FLAGS)
 
-# Controlled perturbations of the exactly symmetric computation (issue 20): 25 runs on 404 x 162.
+# Controlled perturbations of the exactly symmetric computation: 25 runs on 404 x 162.
 sensitivity: build
 	$(BRITTLE) study studies/sensitivity.json $(STUDY_FLAGS)
 
-# The authors' code's conventions (issue 19): 45 runs on 203 x 82, most on the reference kernel.
+# The authors' code's conventions: 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
 
-# Fig. 7's delta-convergence past the paper (issue 21): up to 3203 x 1282, so it is its own target;
+# Fig. 7's delta-convergence past the paper: up to 3203 x 1282, so it is its own target;
 # under mpirun when there is one, a run per rank (one thread each; as root mpirun needs --allow-run-as-root).
 MPIRUN := $(shell command -v mpirun 2>/dev/null)
 MPI_RANKS ?= $(JOBS)
@@ -103,7 +103,8 @@ report-html:
 	@echo "open $(REPORTS)-html/index.html"
 
 # Opens coarse runs of every scalar in ParaView's XDMF and XDMF3 readers and in h5py, renders a
-# damage map to clients/, and checks make report-html's site in headless Chromium (issue 24).
+# damage map to clients/, and checks make report-html's site in headless Chromium, the ledger figure
+# of index.html included.
 test-clients: build
 	@scripts/install-deps.sh core clients html
 	scripts/test-clients/run.sh $(BRITTLE) clients
@@ -116,7 +117,7 @@ bench: build
 	python3 bench/run_bench.py --build $(BUILD)
 	python3 bench/report.py
 
-# The 1 rank x 2 threads against 2 ranks x 1 thread row alone (issue 21; part of `make bench` too).
+# The 1 rank x 2 threads against 2 ranks x 1 thread row alone (part of `make bench` too).
 bench-mpi: build
 	python3 bench/run_bench.py --build $(BUILD) --only-mpi
 	python3 bench/report.py
@@ -130,7 +131,7 @@ bench-peer: build
 clean:
 	rm -rf $(BUILD)
 
-# ---- hard-case tooling (issue 5) ----
+# ---- hard-case tooling ----
 .PHONY: test-sanitize fuzz
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz

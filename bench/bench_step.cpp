@@ -28,7 +28,7 @@ namespace brittle {
 namespace {
 
 const char* kScene = BRITTLE_SOURCE_DIR "/studies/scenes/fig4a.json";
-constexpr int kWarmSteps = 400;  // 10 us at 25 ns: the crack has left the notch (BENCHMARK.md's 5-9 us)
+constexpr int kWarmSteps = 400;  // 10 us at 25 ns: the crack has left the notch (it starts at 5 to 9 us)
 
 Scene scene_with(const Overrides& overrides) { return load_scene_file(kScene, overrides).scene; }
 
@@ -215,7 +215,7 @@ template <class S> void register_pairs(const std::string& scalar) {
       [=] { return make_stepper<S, Plain>(scene("constant", "search"), 2); });
 }
 
-// numerics.stretch = stable over difference (issue 22's "fewer divisions"): one division per
+// numerics.stretch = stable over difference ("fewer divisions"): one division per
 // bond instead of two and a division-free break test, against a few more multiplications.
 template <class S> void register_stretch_pair(const std::string& scalar) {
   using Plain = PlainSum<S>;

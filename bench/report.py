@@ -354,7 +354,7 @@ def targets_lines(micro, runs, peer, paired):
     floor = {scalar: micro.get(("divider_floor", scalar, 1), {}).get("ns", float("nan")) for scalar in ("float", "double")}
 
     def floor_row(median1, median2c, best1, floor_ns, limit):
-        """Issue 22's target: the 1-thread median within `limit` times the divide/square-root floor
+        """The target: the 1-thread median within `limit` times the divide/square-root floor
         measured in the same run; the per-core figures of both thread counts follow."""
         ratio = median1 / floor_ns
         text = (f"{fmt(ratio, 2)}x the floor: {fmt(median1)} ns per bond update (1 thread; fastest repetition "
@@ -568,7 +568,7 @@ def main():
         md += ["", f"![cost per step against nodes]({os.path.basename(png)})",
                "", f"Data: [`{os.path.basename(png).replace('.png', '.csv')}`]({os.path.basename(png).replace('.png', '.csv')})."]
     mpi = read_csv(os.path.join(args.results, "mpi.csv")) if os.path.exists(os.path.join(args.results, "mpi.csv")) else []
-    md += ["", "## MPI: 1 rank x 2 threads against 2 ranks x 1 thread (issue 21)", "",
+    md += ["", "## MPI: 1 rank x 2 threads against 2 ranks x 1 thread", "",
            "The Fig. 4a scene, 400 steps of 12.5 ns with its samples (energies every 1 us, crack and mirror every "
            "0.5 us), no snapshot; `brittle run --threads 2` against `mpirun -np 2 ... --threads 1`, alternating "
            "(`python3 bench/run_bench.py --only-mpi` runs this row alone).", ""]

@@ -9,7 +9,7 @@
                   1-thread runs side by side (the machine's ceiling for the speed-up)
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
   mpi.csv         1 rank x 2 threads against 2 ranks x 1 thread (mpirun), alternating, on 404x162
-                  and 1603x642: loop seconds, rank 0's halo and gather seconds (issue 21)
+                  and 1603x642: loop seconds, rank 0's halo and gather seconds
   machine.json    CPU, cores, date, compiler flags, commit
 
 Runs alternate between configurations (1, 2, 1, 2 threads ...), so that a slow spell on this
@@ -29,7 +29,7 @@ import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIG4A = os.path.join(REPO, "studies", "scenes", "fig4a.json")
-# The benchmark's grids (BENCHMARK.md) and one finer, all with the 0.1 x 0.04 m aspect.
+# The paper's grids (docs/problem.md) and one finer, all with the 0.1 x 0.04 m aspect.
 GRIDS = [(203, 82), (404, 162), (803, 322), (1603, 642)]
 # 400 steps of 12.5 ns (half the benchmark's dt: the 1603-wide grid's stability bound is 17 ns;
 # a step costs the same whatever dt is): long enough to time, loads everywhere, the first breaks.

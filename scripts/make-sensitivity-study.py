@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes studies/sensitivity.json: the sensitivity study's runs, tables and figures (issue 20).
+"""Writes studies/sensitivity.json: the sensitivity study's runs, tables and figures.
 
 The study file is the source of truth (brittle reads only it); this script exists because the
 ladder (kind x epsilon) is long to write by hand. Edit the lists below and rerun:

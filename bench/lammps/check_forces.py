@@ -5,7 +5,7 @@
 
 Writes a plate (make_plate.py) into a temporary folder, runs in.plate.lmp with -var jiggle:
 LAMMPS makes the bonds in the reference configuration, moves every node at random by up to
-jiggle*dx in x and y, and dumps the forces once. Here the same forces from BENCHMARK.md:
+jiggle*dx in x and y, and dumps the forces once. Here the same forces from the model of docs/problem.md:
 f_i = sum_j c s (x_j - x_i)/|x_j - x_i| V_j + b_i over the family minus the pre-crack, with
 c = 9E/(pi delta^3), V_j = dx^2, b = +-sigma/dx on the outermost rows. LAMMPS's force is a
 force density, as this one is. Exit status 1 if the largest difference exceeds 1e-9 of the

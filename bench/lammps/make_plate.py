@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Write the LAMMPS input files of the benchmark plate (BENCHMARK.md) for bench/lammps/in.plate.lmp.
+"""Write the LAMMPS input files of the paper's plate (docs/problem.md) for bench/lammps/in.plate.lmp.
 
     make_plate.py [--nx 404] [--ny 162] [--out DIR]
 
@@ -30,7 +30,7 @@ import os
 
 import numpy as np
 
-HORIZON_FACTOR = 4.01  # BENCHMARK.md: delta = 4.01 dx
+HORIZON_FACTOR = 4.01  # docs/problem.md: delta = 4.01 dx
 PLATE_LENGTH = 0.1     # m
 DENSITY = 2235.0       # kg/m^3, Duran 50
 

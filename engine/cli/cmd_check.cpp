@@ -11,7 +11,7 @@ namespace brittle {
 
 namespace {
 
-// Every conventions.* key (issue 19) as key = value, and precrack.counts_as_damage, which the
+// Every conventions.* key (docs/authors-code-conventions.md) as key = value, and precrack.counts_as_damage, which the
 // authors_code preset also sets.
 std::string conventions_line(const nlohmann::json& resolved) {
   std::string out;

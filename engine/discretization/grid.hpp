@@ -61,7 +61,7 @@ struct GridSpec {
   int ny = 0;
   double length = 0;  // m
   Frame frame = Frame::Symmetric;
-  // Vertex placement (issue 19, conventions.node_placement): nodes edge to edge on an L x W
+  // Vertex placement (the authors' code's convention 1, conventions.node_placement): nodes edge to edge on an L x W
   // plate, dx = L / (nx - 1), dy = width / (ny - 1). Otherwise dy = dx = L / nx.
   bool vertex = false;
   double width = 0;  // m, vertex placement only

@@ -1,5 +1,5 @@
 #pragma once
-// The authors' code's discretisation (issue 19, conventions 1 and 2): nodes on the vertices of
+// The authors' code's discretisation (docs/authors-code-conventions.md, conventions 1 and 2): nodes on the vertices of
 // the plate, edge to edge, with tributary volumes, and the linear partial-volume factor for
 // partners near the horizon's rim. Brittle's default grid is cell-centred (grid.hpp).
 #include "discretization/stencil.hpp"

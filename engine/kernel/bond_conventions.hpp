@@ -1,5 +1,5 @@
 #pragma once
-// What the reference kernel needs to run the authors' code's conventions (issue 19,
+// What the reference kernel needs to run the authors' code's conventions (docs/authors-code-conventions.md,
 // model/conventions.hpp): per-entry partner volumes, per-node break flags and the two damage
 // rules. Empty vectors and the default rules are brittle's paper reading, bit for bit.
 #include "discretization/family.hpp"

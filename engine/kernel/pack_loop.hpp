@@ -75,7 +75,7 @@ BRITTLE_ALWAYS_INLINE typename simd::Pack<S>::V partner_lanes(const StencilGeome
 }
 
 // The reference's stretch of an entry, for the pack's nodes and their partners at t.column:
-// eta first, then xi + eta (BENCHMARK.md), |xi| from the table. In two halves, so that a loop
+// eta first, then xi + eta (docs/problem.md, "Model"), |xi| from the table. In two halves, so that a loop
 // can start several square roots before their divisions (PackLoop::sum_pack). The stable form
 // (numerics.stretch) also carries its numerator and denominator (kernel/bond_stretch.hpp).
 template <class S, StretchForm F = StretchForm::Difference> struct Reach {  // up to the square root: r = xi + eta and |r|

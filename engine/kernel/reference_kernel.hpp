@@ -20,7 +20,7 @@ namespace brittle {
 template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S> {
  public:
   // `threads`: KernelSetup::threads (the family holds the rest of the set-up). `conventions`:
-  // the authors' code's choices (issue 19); the default is the paper's reading.
+  // the authors' code's choices (docs/authors-code-conventions.md); the default is the paper's reading.
   ReferenceKernel(Family<S> family, const LawConstants<S>& law, int threads = 0, BondConventions<S> conventions = {})
       : family_(std::move(family)), law_(law), threads_(threads), conventions_(std::move(conventions)) {
     for (const S& w : conventions_.partner_weight) c_volume_entry_.push_back(law_.c_volume * w);
@@ -162,7 +162,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     const S c_volume = law_.c_volume, density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.break_before_force;
-    // In-loop damage (issue 19): node n's s_crit is refreshed as soon as its loop ends, so later
+    // In-loop damage (the authors' code's convention 6): node n's s_crit is refreshed as soon as its loop ends, so later
     // nodes see it; that order is the loop's, so the loop runs on one thread (same bits for any
     // thread count). Bond state is per entry, so a bond can break at one end only.
     const bool in_loop = std::is_same_v<Effect, DamageDependentCritical> && conventions_.update == DamageUpdate::InLoop;

@@ -1,5 +1,5 @@
 #pragma once
-// The choices the paper leaves unstated and the authors' code makes (issue 19; the facts and
+// The choices the paper leaves unstated and the authors' code makes (the facts and
 // their sources are in docs/authors-code-conventions.md). Each default is brittle's reading of
 // the paper, so a scene that names none of them computes what it always did.
 #include "model/material.hpp"

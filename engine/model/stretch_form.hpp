@@ -1,5 +1,5 @@
 #pragma once
-// How a bond's stretch is computed (numerics.stretch, issue 20). With eta = u_j - u_i and
+// How a bond's stretch is computed (numerics.stretch). With eta = u_j - u_i and
 // r = xi + eta:
 //   difference: s = (|r| - |xi|) / |xi|, the paper's form. At small strain |r| and |xi| agree
 //               in most of their bits, so the subtraction cancels them: relative error about

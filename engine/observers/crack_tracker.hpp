@@ -1,5 +1,5 @@
 #pragma once
-// Crack tips and branching points from a damage field (BENCHMARK.md, "Crack tips").
+// Crack tips and branching points from a damage field (docs/problem.md, "Probes and measures").
 // Nodes with D >= threshold form the crack. Path lengths are measured along the damaged band
 // from the pre-crack tip; a tip is a node no damaged node near it is farther along; a side
 // branch counts as a lasting branch when it is at least min_branch_length long beyond the

@@ -1,5 +1,5 @@
 #pragma once
-// conventions.preset = authors_code: the value of every key the preset sets (issue 19). A key
+// conventions.preset = authors_code: the value of every key the preset sets (docs/authors-code-conventions.md). A key
 // the scene gives explicitly keeps its own value.
 #include <nlohmann/json.hpp>
 

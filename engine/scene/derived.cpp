@@ -112,7 +112,7 @@ nlohmann::json derived_json(const Derived& d) {
           {"precrack_bonds", d.precrack_bonds},
           {"steps", d.steps},
           {"memory_bytes_estimate", d.memory_bytes}};
-  if (d.dy != d.dx) out["dy"] = d.dy;  // vertex grids only (issue 19), so other summaries keep their keys
+  if (d.dy != d.dx) out["dy"] = d.dy;  // vertex grids only (conventions.node_placement = vertex), so other summaries keep their keys
   return out;
 }
 

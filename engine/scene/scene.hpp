@@ -56,7 +56,7 @@ struct Scene {
     double alpha = 0, beta = 0, gamma = 1;  // eq. 11 of the paper
   } fracture;
 
-  Conventions conventions;  // issue 19: the authors' code's unstated choices (model/conventions.hpp)
+  Conventions conventions;  // the authors' code's unstated choices (model/conventions.hpp)
 
   struct Numerics {
     ScalarKind scalar = ScalarKind::Double;

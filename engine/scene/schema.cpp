@@ -143,7 +143,7 @@ std::vector<KeySpec> build_schema() {
   t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
                      "traction sigma on the top and bottom rows, Pa (body force +-sigma/dx): from t = 0 on (sudden), or reached at the end of the pulse (preloaded)",
                      [](Scene& s, double v) { s.loading.traction = v; }));
-  // The loading history (issue 23): a quasi-static preload, then a pulse up to loading.traction.
+  // The loading history (the alternative of the paper's Sec. 4.1): a quasi-static preload, then a pulse up to loading.traction.
   t.push_back(choice("loading.mode", "sudden", {"sudden", "preloaded"},
                      "sudden: loading.traction from t = 0 on; preloaded: start at rest in static equilibrium "
                      "under the preload, then raise the traction to loading.traction over loading.rise_time",
@@ -176,7 +176,7 @@ std::vector<KeySpec> build_schema() {
   t.push_back(number("fracture.gamma", 1.4, 1, true, kInf, false, "eq. 11 gamma (cap of s_crit / s0)",
                      [](Scene& s, double v) { s.fracture.gamma = v; }));
 
-  // The authors' code's unstated choices (issue 19, model/conventions.hpp): each default is
+  // The authors' code's unstated choices (model/conventions.hpp): each default is
   // today's behaviour; conventions.preset = authors_code selects the code's set, and a key
   // given explicitly overrides the preset (scene/convention_preset.hpp).
   t.push_back(choice("conventions.preset", "paper", {"paper", "authors_code"},
@@ -253,7 +253,7 @@ std::vector<KeySpec> build_schema() {
                       "accept a time step above the Silling-Askari stability bound",
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
 
-  // Controlled perturbations (issue 20), run/perturbation.hpp.
+  // Controlled perturbations, run/perturbation.hpp.
   t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity"},
                      "mirror-asymmetric perturbation of the upper half: none; coordinates (x, y += epsilon dx p; "
                      "runs on the reference kernel); traction (top row b_y *= 1 + epsilon p); velocity (v(0) = epsilon "

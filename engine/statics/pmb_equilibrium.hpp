@@ -2,7 +2,7 @@
 // The bond-based PMB equilibrium equations of the plate, sum_j f_ij V_j + b_i = 0, over the
 // reference kernel's data (the family's bond lists, each bond listed at both ends).
 //
-// Bond force (BENCHMARK.md): f = c s r / |r|, r = xi + eta, s = (|r| - |xi|) / |xi|. Its
+// Bond force (paper Sec. 2, docs/problem.md "Model"): f = c s r / |r|, r = xi + eta, s = (|r| - |xi|) / |xi|. Its
 // derivative with respect to eta (= u_j - u_i), with e = r / |r|:
 //   df/deta = c [ e e^T / |xi| + s / |r| (I - e e^T) ]
 // (d|r|/deta = e^T, de/deta = (I - e e^T) / |r|). At the reference configuration (eta = 0,

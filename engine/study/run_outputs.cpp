@@ -28,7 +28,7 @@ GridShape RunOutputs::grid() const {
   g.nx = summary_.at("nx").get<int>();
   g.ny = summary_.at("ny").get<int>();
   g.dx = summary_.at("derived").at("dx").get<double>();
-  g.dy = summary_.at("derived").value("dy", 0.0);  // only vertex grids (issue 19) write it
+  g.dy = summary_.at("derived").value("dy", 0.0);  // only vertex grids (conventions.node_placement = vertex) write it
   return g;
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make test-clients: the outputs opened by the tools people use (issue 24).
+# make test-clients: the outputs opened by the tools people use.
 #   1. a coarse Fig. 4a run of each scalar (two snapshots, all four fields) into OUT/runs/;
 #   2. each run's NAME.xmf in ParaView's XDMF and XDMF3 readers (pvbatch under xvfb-run), every
 #      attribute at every snapshot compared with the HDF5 datasets read by h5py;

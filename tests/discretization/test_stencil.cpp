@@ -9,7 +9,7 @@ using namespace brittle;
 
 TEST(Stencil, SearchOrderIsARowByRowScan) {
   const auto s = search_order_stencil(4.01);
-  ASSERT_EQ(s.size(), 48u);  // integer offsets with di^2 + dj^2 <= 4.01^2 (issue 6: "48 offsets")
+  ASSERT_EQ(s.size(), 48u);  // integer offsets with di^2 + dj^2 <= 4.01^2 (the 48 partners of docs/problem.md's m = 4.01)
   // dj = -4 first (only di = 0 fits: 0 + 16 <= 16.08), then dj = -3 with di = -2..2 (4 + 9 <= 16.08 < 9 + 9).
   EXPECT_EQ(s[0].di, 0);
   EXPECT_EQ(s[0].dj, -4);

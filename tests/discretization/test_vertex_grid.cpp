@@ -1,4 +1,4 @@
-// The authors' code's discretisation (issue 19, conventions 1 and 2): vertex nodes with
+// The authors' code's discretisation (docs/authors-code-conventions.md, conventions 1 and 2): vertex nodes with
 // tributary volumes, the strict family, and the linear partial-volume factor against the
 // exact area of a partner's cell inside the horizon.
 #include "discretization/family.hpp"
@@ -17,7 +17,7 @@ using namespace brittle;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// The paper's plate (BENCHMARK.md): 0.1 x 0.04 m.
+// The paper's plate (Fig. 1): 0.1 x 0.04 m.
 constexpr double kLength = 0.1, kWidth = 0.04;
 
 TEST(VertexGrid, TributaryVolumesSumToThePlateArea) {

@@ -1,4 +1,4 @@
-// The reference kernel's conventions of the authors' code (issue 19; kernel/bond_conventions.hpp):
+// The reference kernel's conventions of the authors' code (docs/authors-code-conventions.md; kernel/bond_conventions.hpp):
 // the in-loop damage update's order dependence, its determinism, and unbreakable edge rows.
 #include "io/state_hash.hpp"
 #include "kernel/reference_kernel.hpp"

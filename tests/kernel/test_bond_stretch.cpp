@@ -1,4 +1,4 @@
-// The two stretch forms of kernel/bond_stretch.hpp against a float128 reference (issue 20):
+// The two stretch forms of kernel/bond_stretch.hpp against a float128 reference:
 // the stable form removes the difference form's cancellation at small strain, by the factor
 // the rounding-error bounds predict; and its division-free break test decides as the quotient
 // would except in a window of 2 u around s_crit.
@@ -70,7 +70,7 @@ struct Errors {
 // rotated by up to |s_t| / 2, eta rounded to float as u_j - u_i would be.
 std::vector<BondSample> small_strain_bonds() {
   GridSpec spec;
-  spec.nx = 404, spec.ny = 162, spec.length = 0.1;  // the paper's grid (BENCHMARK.md)
+  spec.nx = 404, spec.ny = 162, spec.length = 0.1;  // the paper's grid (Sec. 3.1)
   const Grid<float> grid = make_grid<float>(spec);
   const std::vector<Offset> stencil = search_order_stencil(4.01);
   std::mt19937_64 random(20);  // fixed seed: the test is deterministic

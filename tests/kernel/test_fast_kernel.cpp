@@ -1,4 +1,4 @@
-// The fast kernel must give the reference kernel's bits (issue 6): state, accelerations, bond
+// The fast kernel must give the reference kernel's bits: state, accelerations, bond
 // state, damage, broken-bond count and energy, and energy density, for every scalar type,
 // family order, accumulator, frame, fracture model and break convention; and the same bits
 // for any thread count.

@@ -101,7 +101,7 @@ TEST(StencilGeometry, LengthStepsFitThePapersGridsAndNotFarWiderOnes) {
 TEST(StencilGeometry, ForwardSlotsAreTheSecondHalfOfTheSearchOrder) {
   const Scene scene = test::load(test::small_scene(41, 16)).scene;
   const StencilGeometry<double> g = make_stencil_geometry<double>(make_grid<double>(scene.grid), scene.grid.horizon_factor, 8);
-  // m = 4.01: the 48 lattice offsets with di^2 + dj^2 <= 16.08 (BENCHMARK.md), 24 per half.
+  // m = 4.01: the 48 lattice offsets with di^2 + dj^2 <= 16.08 (m = 4.01, docs/problem.md), 24 per half.
   EXPECT_EQ(g.slots, 48);
   EXPECT_EQ(g.half, 24);
   for (const Offset& o : g.forward) EXPECT_TRUE(o.dj > 0 || (o.dj == 0 && o.di > 0)) << o.di << "," << o.dj;

@@ -1,4 +1,4 @@
-// Convention 3 (issue 19): the authors' code's micromodulus 13.5 E / (pi delta^3) and its s0,
+// Convention 3 (docs/authors-code-conventions.md): the authors' code's micromodulus 13.5 E / (pi delta^3) and its s0,
 // against the energy density of a homogeneous strain: the continuum integral of eq. 7 and the
 // engine's own lattice sum (the kernel's energy density at an interior node).
 #include "model/conventions.hpp"
@@ -14,8 +14,8 @@ namespace {
 
 using namespace brittle;
 
-constexpr double kE = 65e9;      // Duran 50, BENCHMARK.md
-constexpr double kG0 = 204.0;    // J/m^2, BENCHMARK.md
+constexpr double kE = 65e9;      // Duran 50 (paper Sec. 1.2)
+constexpr double kG0 = 204.0;    // J/m^2 (paper Sec. 1.2)
 constexpr double kDelta = 1e-3;  // m, Fig. 4's delta ~ 1 mm
 constexpr double kPi = 3.14159265358979323846;
 

@@ -10,8 +10,8 @@ namespace {
 
 using namespace brittle;
 
-constexpr double kE = 65e9;       // Duran 50, BENCHMARK.md
-constexpr double kG0 = 204.0;     // J/m^2, BENCHMARK.md
+constexpr double kE = 65e9;       // Duran 50 (paper Sec. 1.2)
+constexpr double kG0 = 204.0;     // J/m^2 (paper Sec. 1.2)
 constexpr double kDelta = 1e-3;   // a horizon of 1 mm (fig. 4's delta ~ 1 mm)
 constexpr double kPi = 3.14159265358979323846;
 
@@ -54,7 +54,7 @@ TEST(Material, CriticalStretchReproducesFractureEnergy) {
 }
 
 TEST(Material, ClosedFormsForTheMediumGrid) {
-  // 404 x 162: dx = 0.1/404, delta = 4.01 dx (BENCHMARK.md). c = 9E / (pi delta^3),
+  // 404 x 162: dx = 0.1/404, delta = 4.01 dx (paper Sec. 2.1, docs/problem.md). c = 9E / (pi delta^3),
   // s0 = sqrt(4 pi G0 / (9 E delta)), typed out here independently of material.hpp.
   const double delta = 4.01 * 0.1 / 404;
   EXPECT_DOUBLE_EQ(micromodulus<double>(kE, delta), 9 * kE / (kPi * delta * delta * delta));

@@ -1,4 +1,4 @@
-// The benchmark's coarse case (issue 2): 203 x 82, 12 MPa, constant s0, symmetric frame,
+// The paper's coarse case (Fig. 7a's grid, docs/problem.md): 203 x 82, 12 MPa, constant s0, symmetric frame,
 // 46 us. The crack runs from the notch tip toward the right edge and branches once into two
 // lasting branches. Reference numbers: the LAMMPS deck (bench/lammps/README.md) finds on
 // 404 x 162 a single branching, tips at (41.21, +-15.47) mm at 46 us.

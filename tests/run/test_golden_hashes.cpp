@@ -65,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GoldenHash, ::testing::ValuesIn(golden_names())
 });
 
 TEST(GoldenHashes, CoverTheCasesTheyAreFor) {
-  // Issue 18's list: every scalar the suite pins on Fig. 4a, the other accumulator, order and
+  // The list: every scalar the suite pins on Fig. 4a, the other accumulator, order and
   // frame, and the damage-dependent law beside the constant one under the same load.
   std::vector<std::string> expected{"fig4a-coarse-double", "fig4a-coarse-float", "fig4a-coarse-long-double",
                                     "fig4a-coarse-kahan-mirrored-biased", "fig4c-coarse-5us", "fig9b-coarse-5us"};

@@ -41,7 +41,7 @@ double relative_l2(const std::vector<float128>& u, const std::vector<float128>& 
 // - Accumulation. The scheme is linear and stable below the time-step bound (Velocity-Verlet's
 //   amplification matrix has unit-modulus eigenvalues), so an error made at one step is carried
 //   along, not amplified; at worst N steps add up: N (4 / s + 3 + K) u.
-// - Numbers. s: the stretch of the loaded plate, sigma / E = 12 MPa / 65 GPa (BENCHMARK.md);
+// - Numbers. s: the stretch of the loaded plate, sigma / E = 12 MPa / 65 GPa (paper Secs. 1.2 and 3.1);
 //   K: the family size, pi m^2 with m = 4.01, about 50; u = 2^-53.
 // The estimate is worst-case (every rounding aligned); measured errors are far below it.
 double predicted_bound(double unit_roundoff, int steps) {

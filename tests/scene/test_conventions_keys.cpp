@@ -1,4 +1,4 @@
-// The conventions.* keys (issue 19): defaults are the paper's reading, the preset selects the
+// The conventions.* keys (docs/authors-code-conventions.md): defaults are the paper's reading, the preset selects the
 // authors' code's set, explicit keys override it, and the kernel follows what the set needs.
 #include "core/errors.hpp"
 #include "support/test_support.hpp"

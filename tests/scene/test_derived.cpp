@@ -49,7 +49,7 @@ TEST(Derived, SpacingHorizonAndSteps) {
   EXPECT_DOUBLE_EQ(d.dx, 0.1 / 404);
   EXPECT_DOUBLE_EQ(d.delta, 4.01 * 0.1 / 404);
   EXPECT_EQ(d.stencil_size, 48);       // offsets with di^2 + dj^2 <= 4.01^2
-  EXPECT_EQ(d.steps, 1840);            // 46 us / 25 ns (BENCHMARK.md: t = step dt)
+  EXPECT_EQ(d.steps, 1840);            // 46 us / 25 ns (paper Sec. 2.1; t = step dt, docs/problem.md)
   EXPECT_EQ(d.nodes, 404 * 162);
   EXPECT_DOUBLE_EQ(d.body_force, 12e6 / (0.1 / 404));  // b = sigma / dx
 }

@@ -25,7 +25,7 @@ InputError error_of(const json& scene, const Overrides& overrides = {}) {
 
 TEST(Scene, DefaultsAreTheBenchmark) {
   const Scene s = test::load({{"name", "x"}, {"time", {{"end", 1e-6}}}}).scene;
-  EXPECT_EQ(s.material.density, 2235.0);           // BENCHMARK.md: Duran 50
+  EXPECT_EQ(s.material.density, 2235.0);           // paper Sec. 1.2: Duran 50
   EXPECT_EQ(s.material.youngs_modulus, 65e9);
   EXPECT_EQ(s.material.fracture_energy, 204.0);
   EXPECT_EQ(s.grid.nx, 404);                        // the medium grid of Fig. 4

@@ -1,4 +1,4 @@
-// Degenerate grids and horizons (issue 5): each runs correctly or is refused with a clear message.
+// Degenerate grids and horizons: each runs correctly or is refused with a clear message.
 #include "core/errors.hpp"
 #include "run/runner.hpp"
 #include "support/test_support.hpp"

@@ -1,4 +1,4 @@
-// Energy accounting in hard cases (issue 5).
+// Energy accounting in hard cases.
 //
 // Bounds (stability_support.hpp states each term). Without fracture, Velocity-Verlet's energy
 // error is its truncation term, C(0) + C(t) with C = (h^2/8) sum_i m_i |a_i|^2 (exact for a

@@ -1,4 +1,4 @@
-// The time step and stability (issue 5): the bound `brittle check` reports, a run just below
+// The time step and stability: the bound `brittle check` reports, a run just below
 // it, a run above it refused at validation, and a forced unstable run stopped, not written.
 #include "scene/derived.hpp"
 #include "support/test_support.hpp"

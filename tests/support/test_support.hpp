@@ -10,7 +10,7 @@
 
 namespace brittle::test {
 
-// The benchmark's material and loading (BENCHMARK.md) on a small grid; override what a test needs.
+// The paper's material and loading (docs/problem.md) on a small grid; override what a test needs.
 nlohmann::json small_scene(int nx = 41, int ny = 16, const std::string& name = "small");
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides = {});
 
