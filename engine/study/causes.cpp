@@ -17,7 +17,8 @@ std::string claim_id_of(const std::string& reference) { return reference.substr(
 
 const CauseEntry* Causes::find(const std::string& statement, const std::string& configuration, const std::string& grid) const {
   for (const auto& e : entries) {
-    if (e.statement != statement || (!e.grid.empty() && e.grid != grid)) continue;
+    // A results file written before results recorded their grids matches an entry of any grid.
+    if (e.statement != statement || (!e.grid.empty() && e.grid != grid && grid != kGridNotRecorded)) continue;
     if (std::find(e.configurations.begin(), e.configurations.end(), configuration) != e.configurations.end()) return &e;
   }
   return nullptr;

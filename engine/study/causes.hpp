@@ -30,6 +30,9 @@ struct CauseEntry {
   std::string path;                     // "causes[3]", for messages
 };
 
+// The grid of an evaluation whose results file does not record it.
+inline constexpr const char* kGridNotRecorded = "not recorded";
+
 struct Causes {
   std::string file;
   std::vector<CauseEntry> entries;

@@ -64,10 +64,11 @@ std::vector<LedgerEvaluation> ledger_evaluations(const std::vector<json>& result
       e.statement = v.value("statement", c ? c->statement : "");
       e.source = v.value("source", c ? c->source : "");
       e.configuration = v.value("configuration", c ? c->configuration : "paper");
-      e.grid = v.contains("grid") ? v.value("grid", "") : "not recorded";
+      e.grid = v.contains("grid") ? v.value("grid", "") : kGridNotRecorded;
       e.verdict = v.value("verdict", "not measured");
       if (c && c->exploratory()) e.verdict = "exploratory";
       e.page = r.value("page", "");
+      e.stale = r.value("format", 1) < kResultsFormat;
       if (v.contains("runs"))
         for (const auto& run : v.at("runs")) e.runs.push_back(run.get<std::string>());
       out.push_back(std::move(e));
@@ -139,7 +140,15 @@ std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const st
   md << ", " << exploratory << " exploratory (numbers, no verdict)";
   if (unmeasured) md << ", " << unmeasured << " not measured";
   if (elsewhere) md << ", " << elsewhere << " tested only in other configurations";
-  md << ".**\n\n"
+  md << ".**\n\n";
+  std::vector<std::string> stale_pages;
+  for (const auto& e : ledger.evaluations)
+    if (e.stale && std::find(stale_pages.begin(), stale_pages.end(), e.page) == stale_pages.end()) stale_pages.push_back(e.page);
+  if (!stale_pages.empty())
+    md << "Out of date: " << join(stale_pages, ", ")
+       << " were written before their claims recorded their present tests; their verdicts here are as those pages give "
+          "them (exploratory claims excepted) until the studies are run again.\n\n";
+  md
      << "Each verdict is a claim of `reference/paper.json` judged on a study's runs; each cause is an entry of "
         "`reference/causes.json` naming the claims that measure it. *paper*: the paper as written, in double precision, "
         "with the conventions as brittle reads them; *float*: the same in single precision; *authors_code*: with the "
@@ -157,7 +166,7 @@ std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const st
     std::vector<std::string> others;
     for (const auto& e : row.evaluations) {
       const std::string column = column_of(e, row);
-      const std::string link = "[" + e.verdict + "](" + e.page + ")";
+      const std::string link = "[" + e.verdict + "](" + e.page + ")" + (e.stale ? " (page out of date)" : "");
       const bool own = row.has_own_claim && &e == &row.first();
       if (is_shown(column) && (own || column != "paper") && shown[column].empty())
         shown[column].push_back(e.verdict == "agrees" || e.verdict == "differs" ? "**" + link + "**" : link);

@@ -16,11 +16,15 @@
 
 namespace brittle {
 
+// The version of results.json that records each claim's test, grid and configuration.
+inline constexpr int kResultsFormat = 2;
+
 // One claim evaluated on one study's runs, as results.json records it (completed from the
 // paper file for results written before results.json carried it).
 struct LedgerEvaluation {
   std::string key, claim, statement_id, statement, source, configuration, grid, verdict, page;
   std::vector<std::string> runs;
+  bool stale = false;  // from a results file written before claims recorded their tests (page to regenerate)
 };
 
 // Every evaluation in the results, by key ("ID" or "ID@CONFIGURATION"), in study order. A

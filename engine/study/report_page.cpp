@@ -404,6 +404,7 @@ std::string report_markdown(const StudyReport& r) {
 json report_results(const StudyReport& r) {
   const Study& s = *r.study;
   json out;
+  out["format"] = kResultsFormat;
   out["name"] = s.name;
   out["title"] = s.title;
   out["order"] = s.order;
