@@ -8,7 +8,7 @@
 #   make sensitivity controlled perturbations of the exactly symmetric computation (not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (under mpirun if present; not part of reproduce)
-#   make report-html the report pages as one HTML site (pandoc) in reports-html/
+#   make report-html the report pages as one HTML site (pandoc) in reports-html/, the ledger figure on its index
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
 # threads of each run (default: all cores; with -j2 on two cores, THREADS=1 avoids oversubscription).

@@ -51,7 +51,7 @@ Causes load_causes(const std::string& file, const std::vector<Claim>& paper_clai
     e.configurations = f.texts_or("configurations");
     if (e.configurations.empty()) f.fail("configurations", "expected a non-empty list of configuration names");
     for (const auto& c : e.configurations)
-      if (!valid_configuration(c)) f.fail("configurations", "'" + c + "' may use only lower-case letters, digits and '_'");
+      if (!valid_configuration(c)) f.fail("configurations", "'" + c + "' may use only lower-case letters, digits, '_' and '-'");
     e.grid = f.text_or("grid", "");
     if (f.has("cause") == f.has("unexplained")) f.fail("cause", "give exactly one of 'cause' (with 'measured_by') and 'unexplained'");
     e.unexplained = f.has("unexplained");

@@ -99,7 +99,7 @@ bool valid_date(const std::string& d) {
 bool valid_configuration(const std::string& name) {
   if (name.empty()) return false;
   for (char c : name)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_')) return false;
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
   return true;
 }
 
@@ -131,7 +131,7 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     if (c.statement_id == c.id) f.fail("statement_id", "names the claim itself; leave it out for the paper's configuration");
     c.configuration = f.text_or("configuration", "paper");
     if (!valid_configuration(c.configuration))
-      f.fail("configuration", "'" + c.configuration + "' may use only lower-case letters, digits and '_'");
+      f.fail("configuration", "'" + c.configuration + "' may use only lower-case letters, digits, '_' and '-'");
     if (c.statement_id.empty() && c.configuration != "paper")
       f.fail("configuration", "a claim in another configuration than the paper's names its statement ('statement_id')");
     if (c.statement_id.empty()) c.statement_id = c.id;
@@ -364,8 +364,9 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
       holds = holds && step;
     }
     out.complete = n <= 3;
+    // An exploratory claim's numbers say nothing of its test: the first and the last value.
     if (out.complete) out.numbers = grouped(shown);
-    else if (against) out.numbers = "first step against the trend: " + grouped({shown[against - 1], shown[against]});
+    else if (against && !c.exploratory()) out.numbers = "first step against the trend: " + grouped({shown[against - 1], shown[against]});
     else out.numbers = "first: " + full(shown.front()) + "; last: " + full(shown.back());
   } else if (c.test == T::LessThan) {
     std::vector<double> closeness(n);  // than / values (all positive) or than - values: smallest = closest to failing
@@ -390,8 +391,8 @@ Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName
       out.numbers = full(shown[0]) + "; " + full(shown_than[0]);
     } else {
       const size_t k = extremes(closeness).first;
-      out.numbers = "closest pair: " + full(shown[k]) + "; " + full(shown_than[k]) + " (" + std::to_string(in_order) + " of " +
-                    std::to_string(n) + " pairs pass)";
+      out.numbers = "closest pair: " + full(shown[k]) + "; " + full(shown_than[k]);
+      if (!c.exploratory()) out.numbers += " (" + std::to_string(in_order) + " of " + std::to_string(n) + " pairs pass)";
     }
   } else if (c.test == T::WithinFactor) {
     std::vector<double> ratios(n);

@@ -89,7 +89,7 @@ std::vector<Claim> parse_claims(const nlohmann::json& section, const std::string
 // file that states its statement itself (has no statement_id of its own). Throws InputError.
 std::vector<Claim> parse_paper_claims(const nlohmann::json& paper, const std::string& where);
 
-// A configuration name: lower-case letters, digits and '_'.
+// A configuration name: lower-case letters, digits, '_' and '-'.
 bool valid_configuration(const std::string& name);
 
 // A copy of `claim` evaluated on other runs as another configuration of its statement: each

@@ -27,7 +27,8 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
 // configurations on the statement's own grid, or "CONFIGURATION GRID" in the others.
 std::string column_of(const LedgerEvaluation& e, const LedgerRow& row) {
   const std::string& grid = row.first().grid;
-  return e.grid == grid || e.grid.empty() ? e.configuration : e.configuration + " " + e.grid;
+  const bool same = e.grid == grid || e.grid.empty() || e.grid == kGridNotRecorded || grid == kGridNotRecorded;
+  return same ? e.configuration : e.configuration + " " + e.grid;
 }
 
 bool is_shown(const std::string& column) {

@@ -66,6 +66,11 @@ std::vector<QuantityInfo> build() {
       {Q::EnergyBalanceError, "energy_balance_error", "energy balance error", "", 1, T::None, false,
        "max |kinetic + elastic + broken - external work| over max |external work|"},
       {Q::Horizon, "horizon", "horizon delta", "mm", 1e3, T::None, false, "the run's horizon delta = m dx"},
+      {Q::CriticalStretch, "critical_stretch", "s0", "", 1, T::None, false,
+       "the run's critical stretch s0 (eq. 10, or the authors' code's form), which grows as delta^-1/2"},
+      {Q::CriticalTraction, "critical_traction", "sigma_crit", "MPa", 1e-6, T::None, false,
+       "preloaded runs: the largest static traction that breaks no bond on the run's grid (its static solve); n/a for a "
+       "sudden load"},
       {Q::WallSeconds, "wall_seconds", "wall time", "s", 1, T::None, false, "wall-clock time of the run"},
       {Q::NsPerBondUpdate, "ns_per_bond_update", "ns per bond update", "ns", 1, T::None, false,
        "stepping time over (steps x bond entries): the cost of one bond's force, both ends counted"},
@@ -424,6 +429,9 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
     case Q::EnergyBalanceError:
       return s.contains("energies") ? number_or_null(s.at("energies").at("relative_balance_error")) : Value();
     case Q::Horizon: return number_or_null(s.at("derived").at("delta"));
+    case Q::CriticalStretch: return number_or_null(s.at("derived").at("critical_stretch"));
+    case Q::CriticalTraction:
+      return s.contains("preload") ? number_or_null(s.at("preload").value("critical_traction", json())) : Value();
     case Q::WallSeconds: return number_or_null(s.at("wall_seconds"));
     case Q::NsPerBondUpdate: return s.contains("ns_per_bond_update") ? number_or_null(s.at("ns_per_bond_update")) : Value();
     case Q::MirrorDamageFirstDifference:

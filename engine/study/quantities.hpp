@@ -23,7 +23,7 @@ enum class Quantity {
   FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,
   MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference, PerturbationEpsilon,
   WholeFieldPerEpsilon, GrowthBeforeCrack, GrowthStraight, GrowthAfterBranching, GrowthBeforeCrackR2, GrowthStraightR2,
-  GrowthAfterBranchingR2, ReferenceCrackDistance, Horizon
+  GrowthAfterBranchingR2, ReferenceCrackDistance, Horizon, CriticalStretch, CriticalTraction
 };
 
 struct QuantityInfo {

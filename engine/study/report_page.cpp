@@ -159,6 +159,33 @@ void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable
      << ") but not at all: " << list(early) << ". Not even there: " << list(none) << ".\n";
 }
 
+// One row per label, one column per heading; a cell holds the table's quantities on one run,
+// in the order the line above the table names them.
+void pivot_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs) {
+  std::string order;
+  for (size_t k = 0; k < t.quantities.size(); ++k)
+    order += (k ? " / " : "") + heading(*find_quantity(t.quantities[k].quantity), t.quantities[k].time, t.quantities[k].label);
+  md << "*Each cell: " << order << ".*\n\n| |";
+  for (const auto& h : t.headings) md << " " << cell(h) << " |";
+  md << "\n|---|";
+  for (size_t k = 0; k < t.headings.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& row : t.pivot_rows) {
+    md << "| " << cell(row.label) << " |";
+    for (const auto& name : row.runs) {
+      const RunOutputs* run = name.empty() ? nullptr : find_run(runs, name);
+      std::string text = name.empty() ? "not run" : "";
+      for (size_t k = 0; run && k < t.quantities.size(); ++k) {
+        const QuantityInfo& q = *find_quantity(t.quantities[k].quantity);
+        text += (k ? " / " : "") + display(q, measure(*run, q.name, t.quantities[k].time), false);
+      }
+      if (!name.empty() && !run) text = "n/a";
+      md << " " << cell(text) << " |";
+    }
+    md << "\n";
+  }
+}
+
 // The study's tables [first, last).
 void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, size_t first, size_t last) {
   for (size_t index = first; index < last && index < s.tables.size(); ++index) {
@@ -166,6 +193,8 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, 
     if (!t.title.empty()) md << "**" << cell(t.title) << "**\n\n";
     if (t.kind == TableKind::VersusPaper) {
       versus_paper_table(md, s, t, runs);
+    } else if (t.kind == TableKind::Pivot) {
+      pivot_table(md, t, runs);
     } else if (t.kind == TableKind::Runs) {
       const bool ratios = !t.baseline.empty();
       md << "| run |";

@@ -331,7 +331,7 @@ class Loader {
     for (size_t i = 0; i < tables.size(); ++i) {
       const std::string path = element_path("tables", i);
       const JsonFields f(tables[i], path,
-                         {"kind", "title", "runs", "quantities", "times", "columns", "baseline", "quantity", "paper", "factor"},
+                         {"kind", "title", "runs", "quantities", "times", "columns", "baseline", "quantity", "paper", "factor", "rows"},
                          where_);
       StudyTable t;
       t.kind = f.choice("kind", table_kinds(), "table kind");
@@ -340,27 +340,19 @@ class Loader {
       if (t.kind != TableKind::VersusPaper)
         for (const char* k : {"quantity", "paper", "factor"})
           if (f.has(k)) f.fail(k, "only 'versus_paper' tables take this key");
+      if (t.kind != TableKind::Pivot && f.has("rows")) f.fail("rows", "only 'pivot' tables take this key");
       if (t.kind == TableKind::VersusPaper) {
         load_versus_paper(f, t);
+      } else if (t.kind == TableKind::Pivot) {
+        load_pivot(f, t);
       } else if (t.kind == TableKind::Runs) {
         t.runs = f.texts_or("runs");
         if (t.runs.empty())
           for (const auto& r : s_.runs) t.runs.push_back(r.name);
-        const json& qs = f.array("quantities");
-        for (size_t k = 0; k < qs.size(); ++k) {
-          const std::string key = element_path(f.path("quantities"), k);
-          QuantityColumn c;
-          if (qs[k].is_string()) {
-            c.quantity = qs[k].get<std::string>();
-          } else {
-            const JsonFields q(qs[k], key, {"quantity", "time", "label"}, where_);
-            c.quantity = q.text("quantity");
-            c.time = q.number_if("time");
-            c.label = q.text_or("label", "");
-          }
-          for (const auto& run : t.runs) check_quantity(run, c.quantity, c.time, key);
-          t.quantities.push_back(c);
-        }
+        t.quantities = quantity_columns(f);
+        for (size_t k = 0; k < t.quantities.size(); ++k)
+          for (const auto& run : t.runs)
+            check_quantity(run, t.quantities[k].quantity, t.quantities[k].time, element_path(f.path("quantities"), k));
         t.baseline = f.text_or("baseline", "");
         if (!t.baseline.empty()) run_named(t.baseline, f.path("baseline"));
         if (f.has("times") || f.has("columns")) f.fail(f.has("times") ? "times" : "columns", "only 'at_times' tables take this key");
@@ -379,6 +371,48 @@ class Loader {
         if (f.has("runs") || f.has("quantities")) f.fail(f.has("runs") ? "runs" : "quantities", "only 'runs' tables take this key");
       }
       s_.tables.push_back(std::move(t));
+    }
+  }
+
+  // A "quantities" list: names, or {"quantity", "time", "label"} objects.
+  std::vector<QuantityColumn> quantity_columns(const JsonFields& f) const {
+    std::vector<QuantityColumn> out;
+    const json& qs = f.array("quantities");
+    for (size_t k = 0; k < qs.size(); ++k) {
+      QuantityColumn c;
+      if (qs[k].is_string()) {
+        c.quantity = qs[k].get<std::string>();
+      } else {
+        const JsonFields q(qs[k], element_path(f.path("quantities"), k), {"quantity", "time", "label"}, where_);
+        c.quantity = q.text("quantity");
+        c.time = q.number_if("time");
+        c.label = q.text_or("label", "");
+      }
+      out.push_back(c);
+    }
+    return out;
+  }
+
+  void load_pivot(const JsonFields& f, StudyTable& t) {
+    for (const char* k : {"runs", "times", "baseline"})
+      if (f.has(k)) f.fail(k, "a pivot table names its runs in 'rows'");
+    t.headings = f.texts_or("columns");
+    if (t.headings.empty()) f.fail("columns", "expected a non-empty list of column headings");
+    t.quantities = quantity_columns(f);
+    if (t.quantities.empty()) f.fail("quantities", "expected at least one quantity per cell");
+    const json& rows = f.array("rows");
+    if (rows.empty()) f.fail("rows", "expected at least one row");
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const JsonFields row(rows[r], element_path(f.path("rows"), r), {"label", "runs"}, where_);
+      StudyTable::PivotRow pr{row.text("label"), row.texts_or("runs")};
+      if (pr.runs.size() != t.headings.size())
+        row.fail("runs", "has " + std::to_string(pr.runs.size()) + " runs for " + std::to_string(t.headings.size()) +
+                             " columns (\"\" for a cell without a run)");
+      for (size_t c = 0; c < pr.runs.size(); ++c) {
+        if (pr.runs[c].empty()) continue;
+        for (const auto& q : t.quantities) check_quantity(pr.runs[c], q.quantity, q.time, element_path(row.path("runs"), c));
+      }
+      t.pivot_rows.push_back(std::move(pr));
     }
   }
 
@@ -423,7 +457,7 @@ class Loader {
         f.fail("section", "'" + s_.paper_file + "' has no section '" + section + "'");
       const std::string configuration = f.text("configuration");
       if (!valid_configuration(configuration))
-        f.fail("configuration", "'" + configuration + "' may use only lower-case letters, digits and '_'");
+        f.fail("configuration", "'" + configuration + "' may use only lower-case letters, digits, '_' and '-'");
       const json& runs = f.at("runs");
       if (!runs.is_object() || runs.empty()) f.fail("runs", "expected an object from the section's run names to this study's runs");
       std::map<std::string, std::string> mapping;
@@ -519,7 +553,7 @@ const StudyRun* Study::run(const std::string& n) const {
 
 const NameTable<TableKind>& table_kinds() {
   static const NameTable<TableKind> table = {
-      {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}};
+      {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}, {TableKind::Pivot, "pivot"}};
   return table;
 }
 

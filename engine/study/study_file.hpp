@@ -12,7 +12,9 @@
 //              "label": "symmetric frame, 12 MPa"}],
 //    "tables": [{"kind": "runs", "quantities": ["lasting_branches", {"quantity": "divergence", "time": 5e-6}]},
 //               {"kind": "at_times", "times": [...], "columns": [{"label": "...", "run": "...",
-//                "quantity": "divergence"} | {"label": "...", "paper": "data.divergence.symmetric"}]}],
+//                "quantity": "divergence"} | {"label": "...", "paper": "data.divergence.symmetric"}]},
+//               {"kind": "pivot", "columns": ["Fig. 4a", "Fig. 9c"], "quantities": ["mirror_symmetry"],
+//                "rows": [{"label": "paper", "runs": ["c4a-paper", "c9c-paper"]}, {"label": "...", "runs": ["", "c9c-x"]}]}],
 //    "figures": [{"name": "damage", "kind": "maps", "columns": 3,
 //                 "panels": [{"run": "fig4a", "time": 4.6e-5, "field": "damage", "label": "(a)"}]},
 //                {"name": "speed", "kind": "curves", "series": "tip_speed", "runs": [...]},
@@ -50,8 +52,8 @@ struct QuantityColumn {
   std::string label;  // heading; default: the quantity's label (and the time)
 };
 
-enum class TableKind { Runs, AtTimes, VersusPaper };
-// "runs", "at_times", "versus_paper": the names a study file uses.
+enum class TableKind { Runs, AtTimes, VersusPaper, Pivot };
+// "runs", "at_times", "versus_paper", "pivot": the names a study file uses.
 const NameTable<TableKind>& table_kinds();
 
 struct StudyTable {
@@ -71,6 +73,14 @@ struct StudyTable {
     std::string label, run, quantity, paper;  // a quantity on a run, or paper numbers (a path in the section)
   };
   std::vector<Column> columns;           // at_times: columns
+  // pivot: one row per label, one column per heading, each cell the `quantities` of one run
+  // ("" in `runs`: no run for that cell).
+  std::vector<std::string> headings;
+  struct PivotRow {
+    std::string label;
+    std::vector<std::string> runs;
+  };
+  std::vector<PivotRow> pivot_rows;
 };
 
 struct MapPanelSpec {

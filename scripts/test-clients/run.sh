@@ -5,7 +5,7 @@
 #      attribute at every snapshot compared with the HDF5 datasets read by h5py;
 #   3. a damage map warped by displacement rendered to OUT/fig4a-damage-warped.png;
 #   4. the README's Python example on each run;
-#   5. make report-html's site in headless Chromium: every image loads, every local link exists.
+#   5. make report-html's site in headless Chromium: every image loads, every local link exists, the index shows the ledger figure.
 # Usage: scripts/test-clients/run.sh BRITTLE OUT
 set -euo pipefail
 brittle=$(realpath "$1")

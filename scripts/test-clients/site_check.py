@@ -1,5 +1,6 @@
 """Checks a static HTML site (make report-html's): every local link and image names a file that
-exists, and every image decodes in headless Chromium (naturalWidth > 0 after the page's load event).
+exists, every image decodes in headless Chromium (naturalWidth > 0 after the page's load event),
+and the index shows the ledger figure.
 Usage: site_check.py SITE_DIR CHROMIUM  (exit status 1 on any broken link or image)"""
 import html.parser
 import json
@@ -20,6 +21,10 @@ window.addEventListener("load", () => {
   document.body.setAttribute("data-broken", JSON.stringify(broken));
 });
 </script>"""
+
+
+# Images a page must show (and Chromium must decode): the ledger as a figure on the index.
+REQUIRED_IMAGES = {"index.html": ["ledger/ledger.png"]}
 
 
 class Links(html.parser.HTMLParser):
@@ -75,6 +80,11 @@ def main():
             parser = Links()
             with open(page, encoding="utf-8") as f:
                 parser.feed(f.read())
+            rel = os.path.relpath(page, site)
+            images_here = [url for tag, url in parser.targets if tag == "img"]
+            for required in REQUIRED_IMAGES.get(rel, []):
+                if required not in images_here:
+                    problems.append(f"{rel}: no image {required}")
             for tag, url in parser.targets:
                 target = local_file(page, url)
                 if target is None:
@@ -85,6 +95,9 @@ def main():
             count, broken = images_in_chromium(chromium, page, profile)
             images += count or 0
             problems += [f"{os.path.relpath(page, site)}: {p}" for p in broken]
+    for page in REQUIRED_IMAGES:
+        if not os.path.exists(os.path.join(site, page)):
+            problems.append(f"{page}: missing (it must show {', '.join(REQUIRED_IMAGES[page])})")
     for p in problems:
         print("FAIL", p)
     print(f"  {len(pages)} pages, {links} local links, {images} images loaded in Chromium, {len(problems)} problems")

@@ -3,6 +3,7 @@
 // claim never gets a verdict; the page shows at most three values of a claim.
 #include "core/errors.hpp"
 #include "study/claims.hpp"
+#include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -83,24 +84,13 @@ TEST(Claims, VerdictLineCarriesTheNumbers) {
   EXPECT_TRUE(v.complete);
 }
 
-// The values after " = " in a numbers line: what the page rule (at most three) counts.
-int shown_values(const std::string& numbers) {
-  int count = 0;
-  for (size_t at = numbers.find(" = "); at != std::string::npos; at = numbers.find(" = ", at + 3)) {
-    const size_t end = numbers.find_first_of(";(", at + 3);
-    const std::string values = numbers.substr(at + 3, end == std::string::npos ? std::string::npos : end - at - 3);
-    count += 1 + int(std::count(values.begin(), values.end(), ','));
-  }
-  return count;
-}
-
 TEST(Claims, AtMostThreeValuesShownTheRestInTheCsv) {
   const std::vector<double> times = {1, 2, 3, 4, 5};
   // Five values: the smallest and the largest are shown; every value is in the CSV.
   const Verdict v = judge({{"test", "at_least"}, {"value", 0.9}}, {0.95, 0.5, 1.0, 0.7, 0.99}, times);
   EXPECT_FALSE(v.complete);
   EXPECT_EQ(v.numbers, "smallest: r at 2.000000 = 0.500000; largest: r at 3.000000 = 1.000000");
-  EXPECT_EQ(shown_values(v.numbers), 2);
+  EXPECT_EQ(test::shown_values(v.numbers), 2);
   EXPECT_EQ(std::count(v.csv.begin(), v.csv.end(), '\n'), 6) << v.csv;  // header + five operands
   EXPECT_NE(v.csv.find("values,r,crack_length,4,0.7,,"), std::string::npos) << v.csv;
   // A trend that breaks: the first step against it.
@@ -110,12 +100,12 @@ TEST(Claims, AtMostThreeValuesShownTheRestInTheCsv) {
   // Ratios to the paper (1, 2, 3 of the section in judge()): smallest and largest.
   const Verdict ratios = judge({{"test", "within_factor"}, {"factor", 10}, {"paper", "data.paper"}}, {0.5, 8.0, 3.0});
   EXPECT_EQ(ratios.numbers, "r / paper at 1.000000, 2.000000, 3.000000 = 0.5, 4, 1");
-  EXPECT_LE(shown_values(ratios.numbers), 3);
+  EXPECT_LE(test::shown_values(ratios.numbers), 3);
   // Every summary keeps to three values, whatever the test.
   json pairs = {{"test", "less_than"}, {"than", {{"run", "s"}, {"quantity", "crack_length"}, {"times", times}}}};
   const Verdict lt = judge(pairs, {1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 3.0, 1.5, 4.0, 5.0}, times);
   EXPECT_EQ(lt.numbers, "closest pair: r at 3.000000 = 1.000000; s at 3.000000 = 1.500000 (5 of 5 pairs pass)");
-  EXPECT_EQ(shown_values(judge({{"test", "relative_spread_at_most"}, {"value", 0.2}}, {1.0, 1.1, 0.9, 1.0, 1.05}, times).numbers), 3);
+  EXPECT_EQ(test::shown_values(judge({{"test", "relative_spread_at_most"}, {"value", 0.2}}, {1.0, 1.1, 0.9, 1.0, 1.05}, times).numbers), 3);
 }
 
 TEST(Claims, LessThanWithAFactorAMarginAndASizeIsStrict) {
@@ -143,6 +133,13 @@ TEST(Claims, AnExploratoryClaimNeverGetsAVerdict) {
     EXPECT_FALSE(v.numbers.empty());  // its numbers are still shown
   }
   EXPECT_STREQ(outcome_name(Outcome::Exploratory), "exploratory");
+  // Nor does its numbers line judge it: no count of passing pairs, no step against a trend.
+  const std::vector<double> times = {1, 2, 3, 4};
+  json pairs = {{"test", "less_than"}, {"fixed", "after_runs"}, {"than", {{"run", "s"}, {"quantity", "crack_length"}, {"times", times}}}};
+  const Verdict lt = judge(pairs, {1.0, 1.0, 1.0, 1.0, 2.0, 0.5, 2.0, 2.0}, times);
+  EXPECT_EQ(lt.numbers.find("pass"), std::string::npos) << lt.numbers;
+  const Verdict trend = judge({{"test", "increasing"}, {"fixed", "after_runs"}}, {1.0, 3.0, 2.0, 4.0}, times);
+  EXPECT_EQ(trend.numbers, "first: r at 1.000000 = 1.000000; last: r at 4.000000 = 4.000000");
 }
 
 TEST(Claims, WhenTheTestWasFixedIsRequiredAndChecked) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <stdexcept>
 
 namespace brittle::test {
@@ -104,6 +105,17 @@ std::map<std::string, std::string> directory_contents(const std::string& dir) {
   std::map<std::string, std::string> out;
   for (const auto& name : list_files(dir)) out[name] = read_file(dir + "/" + name);
   return out;
+}
+
+int shown_values(const std::string& numbers) {
+  const std::string cell = std::regex_replace(numbers, std::regex(R"(\[[^\]]*\]\([^)]*\))"), "");
+  int count = 0;
+  for (size_t at = cell.find(" = "); at != std::string::npos; at = cell.find(" = ", at + 3)) {
+    const size_t end = cell.find_first_of(";(", at + 3);
+    const std::string values = cell.substr(at + 3, end == std::string::npos ? std::string::npos : end - at - 3);
+    count += 1 + int(std::count(values.begin(), values.end(), ','));
+  }
+  return count;
 }
 
 }  // namespace brittle::test
