@@ -3,8 +3,9 @@
 
 Tables of ns per bond update for every configuration, the thread speed-up, whole runs,
 cost per step against grid size (gnuplot pngcairo plot with its CSV beside it), the LAMMPS
-ratio, the targets, the machine; bench/notes.md (the profile: where the time goes) is
-included as written. Standard library only.
+ratio, the targets, the machine: the current numbers only. How the kernel works, where the time
+goes and the dated measurement history are in bench/notes.md, which the page names but does not
+copy. Standard library only.
 """
 import argparse
 import csv
@@ -584,10 +585,9 @@ def main():
     md += mpi_lines(mpi)
     md += ["", "## Against LAMMPS PERI (the peer)", ""]
     md += peer_lines(peer)
-    notes = os.path.join(REPO, "bench", "notes.md")
-    if os.path.exists(notes):
-        with open(notes) as f:
-            md += ["", f.read().rstrip()]
+    md += ["", "## More", "",
+           "How the fast kernel works, where the time goes, its design decisions with their measurements, and the "
+           "dated history of the measurements behind these tables are in `bench/notes.md`."]
     with open(args.out, "w") as f:
         f.write("\n".join(md) + "\n")
     print(f"wrote {args.out}")
