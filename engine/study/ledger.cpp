@@ -27,7 +27,20 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
 // configurations on the statement's own grid, or "CONFIGURATION GRID" in the others.
 std::string column_of(const LedgerEvaluation& e, const LedgerRow& row) {
   const std::string& grid = row.first().grid;
-  const bool same = e.grid == grid || e.grid.empty() || e.grid == kGridNotRecorded || grid == kGridNotRecorded;
+  // The statement's own grid, or some of its grids (a float run of one of three horizons).
+  auto grids = [](const std::string& list) {
+    std::vector<std::string> out;
+    for (size_t at = 0; at <= list.size();) {
+      const size_t end = std::min(list.find(", ", at), list.size());
+      out.push_back(list.substr(at, end - at));
+      at = end + 2;
+    }
+    return out;
+  };
+  bool among = true;
+  const auto row_grids = grids(grid);
+  for (const auto& g : grids(e.grid)) among = among && std::find(row_grids.begin(), row_grids.end(), g) != row_grids.end();
+  const bool same = among || e.grid.empty() || e.grid == kGridNotRecorded || grid == kGridNotRecorded;
   return same ? e.configuration : e.configuration + " " + e.grid;
 }
 
@@ -134,6 +147,10 @@ std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const st
     else ++uncaused;
   }
   std::ostringstream md;
+  if (ledger.rows.empty()) {
+    md << "## The ledger: which of the paper's statements hold here\n\nNo claim of the paper is judged in these reports yet.\n\n";
+    return md.str();
+  }
   md << "## The ledger: which of the paper's statements hold here\n\n"
      << "**" << ledger.rows.size() << " statements of the paper: " << reproduced << " reproduced, " << measured
      << " differ with a measured cause, " << unexplained << " differ unexplained";

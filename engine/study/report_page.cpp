@@ -53,7 +53,7 @@ std::optional<double> operand_value(const Study& study, const RunSet& runs, cons
 }
 
 OperandText operand_text(const Operand& op, std::optional<double> v) {
-  if (!op.figure.empty()) return {op.figure, "D = " + display_number(op.at), v ? display_number(*v) : "n/a"};
+  if (!op.figure.empty()) return {op.figure + "(D)", display_number(op.at), v ? display_number(*v) : "n/a"};
   const QuantityInfo& q = *find_quantity(op.quantity);
   return {"`" + op.run + "` " + q.label, op.time ? micro(*op.time) : "", display(q, v)};
 }

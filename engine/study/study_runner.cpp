@@ -119,12 +119,14 @@ void write_report_index(const std::string& reports_dir) {
                      "no cause and no 'unexplained' entry for a difference, so " + (fs::path(reports_dir) / "README.md").string() +
                          " was not rewritten:" + list);
   }
-  const std::string figure_dir = (fs::path(reports_dir) / "ledger").string();
-  fs::create_directories(figure_dir);
-  std::string csv;
-  const GridPanel panel = ledger_figure(ledger, paper.causes, "ledger.csv", csv);
-  write_file_atomically((fs::path(figure_dir) / "ledger.csv").string(), csv);
-  draw_grid(figure_dir, "ledger.png", panel);
+  if (!ledger.rows.empty()) {  // the figure of an empty ledger would be an empty grid
+    const std::string figure_dir = (fs::path(reports_dir) / "ledger").string();
+    fs::create_directories(figure_dir);
+    std::string csv;
+    const GridPanel panel = ledger_figure(ledger, paper.causes, "ledger.csv", csv);
+    write_file_atomically((fs::path(figure_dir) / "ledger.csv").string(), csv);
+    draw_grid(figure_dir, "ledger.png", panel);
+  }
   write_file_atomically((fs::path(reports_dir) / "README.md").string(),
                         report_index_markdown(results, ledger_markdown(ledger, paper.causes, "ledger/ledger.png")));
 }

@@ -48,6 +48,16 @@ std::map<std::string, std::pair<std::string, std::string>> coarse_verdicts(const
     const auto reads = runs_of(claim);
     if (std::includes(keep.begin(), keep.end(), reads.begin(), reads.end())) claims.push_back(claim);
   }
+  // Only this section, and only the claims about the kept runs: a kept claim whose statement's own
+  // claim was left out stands for itself here.
+  std::set<std::string> kept;
+  for (const auto& c : claims) kept.insert(c.at("id").get<std::string>());
+  for (auto& c : claims)
+    if (c.contains("statement_id") && !kept.count(c.at("statement_id").get<std::string>())) {
+      c.erase("statement_id");
+      c.erase("configuration");
+    }
+  paper = {{name, paper.at(name)}};
   paper[name]["claims"] = claims;
   study["runs"] = runs;
   study.erase("tables");   // tables and figures need the runs left out; verdicts do not need them
@@ -83,9 +93,9 @@ TEST(CoarseVerdicts, Fig4a) {
   // From make quick's fig4 report (see the top of this file): one branching into two lasting
   // branches, mirrored to the bit (score 1).
   EXPECT_EQ(v.at("4a-branches").first, "agrees");
-  EXPECT_EQ(v.at("4a-branches").second, "fig4a lasting branches = 2; expected 2");
+  EXPECT_EQ(v.at("4a-branches").second, "`fig4a` lasting branches = 2");
   EXPECT_EQ(v.at("4a-symmetric").first, "agrees");
-  EXPECT_EQ(v.at("4a-symmetric").second, "fig4a mirror symmetry = 1; expected >= 0.9");
+  EXPECT_EQ(v.at("4a-symmetric").second, "`fig4a` mirror symmetry = 1");
 }
 
 }  // namespace

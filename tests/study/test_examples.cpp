@@ -33,11 +33,18 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path reports(dir.file("reports"));
   const std::string page = read(reports / (name + ".md"));
-  // Answer first (the developers' guide): the verdicts and what the runs show lead, the runs and
-  // provenance close the page.
-  std::vector<std::string> sections{"## Verdicts", "## What the paper reports", "## Our figures", "## Our numbers",
-                                    "## Runs", "## Provenance"};
-  if (test::read_json(study).contains("discussion")) sections.insert(sections.begin() + 1, "## What the runs show");
+  // Answer first (the developers' guide): the verdicts, the key figure and the headline table
+  // lead; the paper's words, the figures, the other tables, the runs and provenance close the page.
+  const json study_json = test::read_json(study);
+  const size_t tables = study_json.contains("tables") ? study_json["tables"].size() : 0;
+  const size_t paragraphs = study_json.contains("discussion") ? study_json["discussion"].size() : 0;
+  std::vector<std::string> sections{study_json.contains("paper") ? "| claim | the paper says | verdict | measured | test |"
+                                                                 : "No claim of the paper is judged on this page."};
+  if (tables > 0) sections.push_back("## Findings");
+  if (paragraphs > 1) sections.push_back("## What the runs show");
+  for (const char* s : {"## What the paper reports", "## Our figures"}) sections.push_back(s);
+  if (tables > 1) sections.push_back("## Our numbers");
+  for (const char* s : {"## Runs", "## Provenance"}) sections.push_back(s);
   std::size_t previous = 0;
   for (const std::string& section : sections) {
     const std::size_t at = page.find(section);
@@ -63,7 +70,9 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   // The section is the study's own "paper.section" (conventions: code_conventions), else its name.
   const std::string section = study_file.contains("paper") ? study_file["paper"]["section"].get<std::string>() : name;
   const std::size_t claims = paper.contains(section) ? paper.at(section).at("claims").size() : 0;
-  EXPECT_EQ(results["verdicts"].size(), claims);
+  std::size_t own = 0;  // the others are claims of other sections on this study's runs (claims_from)
+  for (const auto& v : results["verdicts"]) own += v.at("id").get<std::string>().find('@') == std::string::npos;
+  EXPECT_EQ(own, claims);
   EXPECT_NE(read(reports / "README.md").find("(" + name + ".md)"), std::string::npos);
 }
 

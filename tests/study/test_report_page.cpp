@@ -1,0 +1,225 @@
+// The committed report pages keep the page rules: the verdicts and the key figure on the first
+// screen (30 lines), no paragraph over 150 words, at most three values in a verdict's numbers
+// cell; an exploratory claim has no verdict on any page; reports/README.md is the ledger that the
+// committed results give, with a cause or an "unexplained" entry for every difference.
+#include "core/json_input.hpp"
+#include "study/causes.hpp"
+#include "study/ledger.hpp"
+#include "study/report_page.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace brittle {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::string kSource = BRITTLE_SOURCE_DIR;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<json> committed_results() {
+  std::vector<json> out;
+  for (const auto& entry : fs::directory_iterator(kSource + "/reports")) {
+    const fs::path file = entry.path() / "results.json";
+    if (entry.is_directory() && fs::exists(file)) out.push_back(test::read_json(file.string()));
+  }
+  return out;
+}
+
+// Pages the study runner wrote in the present format (the others are listed in
+// test::kPagesAwaitingRegeneration until their studies run again).
+std::vector<json> current_results() {
+  std::vector<json> out;
+  for (const auto& r : committed_results()) {
+    if (r.value("format", 1) >= kResultsFormat) {
+      out.push_back(r);
+    } else {
+      EXPECT_TRUE(test::kPagesAwaitingRegeneration.count(r.value("name", "")))
+          << "reports/" << r.value("name", "") << " is out of date and not listed as awaiting regeneration";
+    }
+  }
+  return out;
+}
+
+// Paragraphs of a Markdown page: runs of lines that are not headings, table rows, images, code
+// or blank; a list item is a paragraph of its own.
+std::vector<std::string> paragraphs(const std::string& page) {
+  std::vector<std::string> out;
+  std::string current;
+  bool code = false;
+  auto flush = [&] {
+    if (!current.empty()) out.push_back(current);
+    current.clear();
+  };
+  for (const auto& line : lines_of(page)) {
+    if (line.rfind("```", 0) == 0) code = !code;
+    const bool prose = !code && !line.empty() && line[0] != '#' && line[0] != '|' && line.rfind("![", 0) != 0 &&
+                       line.rfind("```", 0) != 0;
+    if (!prose || line.rfind("- ", 0) == 0) flush();
+    if (prose) current += line + " ";
+  }
+  flush();
+  return out;
+}
+
+int word_count(const std::string& text) {
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string w; in >> w;) ++n;
+  return n;
+}
+
+std::vector<std::string> cells_of(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (size_t k = 1; k < row.size(); ++k) {
+    if (row[k] == '\\' && k + 1 < row.size() && row[k + 1] == '|') {
+      cell += '|';
+      ++k;
+    } else if (row[k] == '|') {
+      out.push_back(cell);
+      cell.clear();
+    } else {
+      cell += row[k];
+    }
+  }
+  return out;
+}
+
+TEST(ReportPages, ParagraphsCountWordsOfProseOnly) {
+  // The helpers themselves: a table, a heading and an image are not paragraphs; list items are.
+  const auto p = paragraphs("# T\n\none two\nthree\n\n| a | b |\n![x](y.png)\n- four five\n- six\n");
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(word_count(p[0]), 3);
+  EXPECT_EQ(test::shown_values("`r` x at 5 µs, 10 µs = 1, 2; `s` y = 3 ([all values](s/claims/c.csv))"), 3);
+  EXPECT_EQ(test::shown_values("smallest: `r` x at 5 µs = 1e-15; largest: `r` x at 40 µs = 2e-13"), 2);
+}
+
+TEST(ReportPages, APivotTableHasARowPerLabelAndAColumnPerHeading) {
+  // Two tiny runs (the test scene, 41 x 16, 10 steps): no crack, so 0 lasting branches and a
+  // mirror-symmetry score of 1 (nothing damaged is asymmetric).
+  test::TempDir dir;
+  test::write_json(dir, "scene.json", test::small_scene());
+  const json study = {{"name", "tiny"}, {"title", "a tiny study"},
+                      {"runs", {{{"name", "a"}, {"scene", "scene.json"}}, {{"name", "b"}, {"scene", "scene.json"}}}},
+                      {"tables", {{{"kind", "pivot"}, {"columns", {"left", "right"}}, {"quantities", {"lasting_branches", "mirror_symmetry"}},
+                                   {"rows", {{{"label", "one"}, {"runs", {"a", ""}}}, {{"label", "two"}, {"runs", {"b", "a"}}}}}}}}};
+  const auto r = test::run_brittle("study " + test::write_json(dir, "study.json", study) + " --out " + dir.file("runs") +
+                                   " --reports " + dir.file("reports") + " --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string page = test::read_file(dir.file("reports/tiny.md"));
+  EXPECT_NE(page.find("*Each cell: lasting branches / mirror symmetry.*"), std::string::npos) << page;
+  EXPECT_NE(page.find("| | left | right |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| one | 0 / 1 | not run |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| two | 0 / 1 | 0 / 1 |"), std::string::npos) << page;
+  // A row with a run for every heading or none: a wrong length is refused before anything runs.
+  json bad = study;
+  bad["tables"][0]["rows"][0]["runs"] = {"a"};
+  const auto refused = test::run_brittle("study " + test::write_json(dir, "bad.json", bad) + " --out " + dir.file("runs2") +
+                                         " --reports " + dir.file("reports2"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("has 1 runs for 2 columns"), std::string::npos) << refused.output;
+}
+
+TEST(ReportPages, TheFirstScreenHoldsTheVerdictsAndTheKeyFigure) {
+  for (const auto& r : current_results()) {
+    const std::string name = r.at("name");
+    const auto lines = lines_of(test::read_file(kSource + "/reports/" + r.value("page", "")));
+    size_t last_verdict = 0, first_image = 0;
+    for (size_t k = 0; k < lines.size(); ++k) {
+      for (const auto& v : r.at("verdicts")) {
+        const std::string key = v.at("id");
+        const std::string label = v.value("claim", key) + (key.find('@') == std::string::npos ? "" : " (" + v.value("configuration", "") + ")");
+        if (lines[k].rfind("| " + label + " |", 0) == 0) last_verdict = std::max(last_verdict, k + 1);
+      }
+      if (!first_image && lines[k].rfind("![", 0) == 0) first_image = k + 1;
+    }
+    if (!r.at("verdicts").empty()) {
+      EXPECT_GT(last_verdict, 0u) << name << ": no verdict row found";
+      EXPECT_LE(last_verdict, 30u) << name << ": the last verdict is on line " << last_verdict;
+    }
+    if (!r.at("figures").empty()) {
+      EXPECT_GT(first_image, 0u) << name;
+      EXPECT_LE(first_image, 30u) << name << ": the key figure is on line " << first_image;
+    }
+  }
+}
+
+TEST(ReportPages, NoParagraphOverOneHundredFiftyWords) {
+  std::set<std::string> pages = {"README.md", "performance.md"};
+  for (const auto& r : current_results()) pages.insert(r.value("page", ""));
+  for (const auto& page : pages)
+    for (const auto& p : paragraphs(test::read_file(kSource + "/reports/" + page)))
+      EXPECT_LE(word_count(p), 150) << "reports/" << page << ": " << p.substr(0, 120) << "...";
+}
+
+TEST(ReportPages, ANumbersCellHoldsAtMostThreeValues) {
+  for (const auto& r : current_results()) {
+    for (const auto& line : lines_of(test::read_file(kSource + "/reports/" + r.value("page", "")))) {
+      if (line.rfind("| claim | the paper says | verdict | measured | test |", 0) == 0 || line.rfind("|---", 0) == 0) continue;
+      for (const auto& v : r.at("verdicts")) {
+        if (line.rfind("| " + v.value("claim", "") + " ", 0) != 0) continue;
+        const auto cells = cells_of(line);
+        if (cells.size() != 5) continue;  // not the verdict table
+        EXPECT_LE(test::shown_values(cells[3]), 3) << r.at("name") << ": " << cells[3];
+        if (v.contains("csv")) {
+          EXPECT_TRUE(fs::exists(kSource + "/reports/" + v.value("csv", ""))) << v.value("csv", "");
+        }
+      }
+    }
+  }
+}
+
+TEST(ReportPages, AnExploratoryClaimNeverHasAVerdict) {
+  const auto claims = parse_paper_claims(read_json_input(kSource + "/reference/paper.json", "paper"), "reference/paper.json");
+  std::set<std::string> exploratory;
+  for (const auto& c : claims)
+    if (c.exploratory()) exploratory.insert(c.id);
+  EXPECT_FALSE(exploratory.empty());
+  int checked = 0;
+  for (const auto& r : current_results())
+    for (const auto& v : r.at("verdicts")) {
+      const bool after = exploratory.count(v.value("claim", ""));
+      EXPECT_EQ(v.value("fixed", ""), after ? "after_runs" : "before_runs") << v.at("id");
+      if (after) {
+        EXPECT_EQ(v.value("verdict", ""), "exploratory") << v.at("id") << " on " << r.at("page");
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 0) << "no exploratory claim on a current page";
+}
+
+TEST(ReportPages, TheIndexIsTheLedgerOfTheCommittedResults) {
+  const auto results = committed_results();
+  const auto claims = parse_paper_claims(read_json_input(kSource + "/reference/paper.json", "paper"), "reference/paper.json");
+  const Causes causes = load_causes(kSource + "/reference/causes.json", claims);
+  const Ledger ledger = build_ledger(ledger_evaluations(results, claims), causes);
+  std::string missing;
+  for (const auto& m : ledger.missing_causes) missing += "\n  " + m;
+  EXPECT_TRUE(ledger.missing_causes.empty()) << "differences without a cause or an unexplained entry:" << missing;
+  // Regenerable without any run: the index is a function of the results, the paper and the causes.
+  const std::string readme = test::read_file(kSource + "/reports/README.md");
+  EXPECT_EQ(readme, report_index_markdown(results, ledger_markdown(ledger, causes, "ledger/ledger.png")));
+  const auto lines = lines_of(readme);
+  ASSERT_GT(lines.size(), 10u);
+  size_t counts = 0;
+  for (size_t k = 0; k < lines.size() && k < 10; ++k)
+    if (lines[k].find(" statements of the paper: ") != std::string::npos) counts = k + 1;
+  EXPECT_GT(counts, 0u) << "the counts are not in the index's first lines";
+  EXPECT_TRUE(fs::exists(kSource + "/reports/ledger/ledger.png"));
+}
+
+}  // namespace
+}  // namespace brittle
