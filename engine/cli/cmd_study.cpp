@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 #include "scene/scene.hpp"
 #include "study/study_file.hpp"
+#include "study/study_listing.hpp"
 #include "study/study_runner.hpp"
 
 #include <iostream>
@@ -13,6 +14,7 @@ void register_study(CLI::App& app) {
     std::string study;
     std::vector<std::string> sets;
     StudyOptions options;
+    bool list = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -26,10 +28,16 @@ void register_study(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", args->options.quiet, "no progress lines from the runs");
   cmd->add_flag("--force", args->options.force, "rerun every run, even the up-to-date ones");
+  cmd->add_flag("--list", args->list,
+                "print the study's runs (name, scene, label, overrides, reference, scene SHA-256); run nothing, write nothing");
   cmd->callback([args]() {
     Overrides overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Study study = load_study(args->study, overrides);  // validates everything before anything is written
+    if (args->list) {
+      std::cout << study_listing(study);
+      return;
+    }
     run_study(study, args->options, std::cout);
   });
 }
