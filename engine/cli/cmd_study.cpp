@@ -15,6 +15,7 @@ void register_study(CLI::App& app) {
     std::vector<std::string> sets;
     StudyOptions options;
     bool list = false;
+    std::vector<std::string> only;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -28,12 +29,17 @@ void register_study(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", args->options.quiet, "no progress lines from the runs");
   cmd->add_flag("--force", args->options.force, "rerun every run, even the up-to-date ones");
+  cmd->add_option("--only", args->only,
+                  "run only this run, or the runs of this group (repeatable), skipping the up-to-date ones; no figures, "
+                  "verdicts or page: a run of the whole study draws them, skipping the runs done");
   cmd->add_flag("--list", args->list,
-                "print the study's runs (name, scene, label, overrides, reference, scene SHA-256); run nothing, write nothing");
+                "print the study's runs (sweeps expanded: name, scene, label, overrides, reference, scene SHA-256) and its "
+                "groups; run nothing, write nothing");
   cmd->callback([args]() {
     Overrides overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Study study = load_study(args->study, overrides);  // validates everything before anything is written
+    if (!args->only.empty()) args->options.only = study.runs_named(args->only, "--only");
     if (args->list) {
       std::cout << study_listing(study);
       return;

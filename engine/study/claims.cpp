@@ -14,7 +14,7 @@ namespace {
 using json = nlohmann::json;
 
 // One operand object expands to one operand per (run, time) or per function argument.
-std::vector<Operand> expand(const json& object, const std::string& path, const std::string& where) {
+std::vector<Operand> expand(const json& object, const std::string& path, const std::string& where, const RunGroups& groups) {
   const JsonFields f(object, path, {"run", "runs", "quantity", "time", "times", "figure", "at", "at_values"}, where);
   std::vector<Operand> out;
   if (f.has("figure")) {
@@ -26,7 +26,12 @@ std::vector<Operand> expand(const json& object, const std::string& path, const s
   }
   if (f.has("run") == f.has("runs")) f.fail("run", "give exactly one of 'run' and 'runs'");
   if (f.has("time") && f.has("times")) f.fail("time", "give at most one of 'time' and 'times'");
-  const std::vector<std::string> runs = f.has("run") ? std::vector<std::string>{f.text("run")} : f.texts_or("runs");
+  std::vector<std::string> runs;
+  for (const auto& name : f.has("run") ? std::vector<std::string>{f.text("run")} : f.texts_or("runs")) {
+    const auto g = f.has("runs") ? groups.find(name) : groups.end();
+    if (g == groups.end()) runs.push_back(name);
+    else runs.insert(runs.end(), g->second.begin(), g->second.end());
+  }
   if (runs.empty()) f.fail("runs", "expected a non-empty list of run names");
   const std::string quantity = f.text("quantity");
   if (!find_quantity(quantity)) f.fail("quantity", "unknown quantity '" + quantity + "'; " + did_you_mean(quantity, quantity_names()));
@@ -40,13 +45,13 @@ std::vector<Operand> expand(const json& object, const std::string& path, const s
   return out;
 }
 
-std::vector<Operand> operands(const JsonFields& f, const std::string& key, const std::string& where) {
+std::vector<Operand> operands(const JsonFields& f, const std::string& key, const std::string& where, const RunGroups& groups) {
   const json& v = f.at(key);
-  if (v.is_object()) return expand(v, f.path(key), where);
+  if (v.is_object()) return expand(v, f.path(key), where, groups);
   if (!v.is_array()) f.fail(key, "expected an operand object or a list of them");
   std::vector<Operand> out;
   for (size_t i = 0; i < v.size(); ++i) {
-    auto more = expand(v[i], element_path(f.path(key), i), where);
+    auto more = expand(v[i], element_path(f.path(key), i), where, groups);
     out.insert(out.end(), more.begin(), more.end());
   }
   return out;
@@ -81,7 +86,8 @@ std::vector<double> paper_numbers(const json& section, const std::string& dotted
   return out;
 }
 
-std::vector<Claim> parse_claims(const json& section, const std::string& section_path, const std::string& where) {
+std::vector<Claim> parse_claims(const json& section, const std::string& section_path, const std::string& where,
+                                const RunGroups& groups) {
   std::vector<Claim> out;
   if (!section.contains("claims")) return out;
   const json& list = section.at("claims");
@@ -101,7 +107,7 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     c.statement = f.text("statement");
     c.interpretation = f.text_or("interpretation", "");
     c.source = f.text_or("source", "");
-    c.values = operands(f, "values", where);
+    c.values = operands(f, "values", where, groups);
     using T = ClaimTest;
     c.test = f.choice("test", claim_tests(), "test");
     if (c.test == T::Equals || c.test == T::AtLeast || c.test == T::AtMost || c.test == T::RelativeSpreadAtMost)
@@ -113,7 +119,7 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
       c.range[1] = r[1];
     }
     if (c.test == T::LessThan) {
-      c.than = operands(f, "than", where);
+      c.than = operands(f, "than", where, groups);
       if (c.than.size() != c.values.size())
         f.fail("than", "has " + std::to_string(c.than.size()) + " values for " + std::to_string(c.values.size()) + " in 'values'");
     }

@@ -14,13 +14,14 @@
 // into the section such as "data.divergence.symmetric"), relative_spread_at_most
 // ((max - min) / |mean| <= "value"). Values are SI, as the quantities measure them.
 // Operands: {"run" | "runs", "quantity", "time" | "times"} expand to one value per run and
-// time; {"figure": NAME, "at": x | "at_values": [...]} evaluate a function figure.
+// time (a group's name in "runs" stands for its runs); {"figure": NAME, "at": x | "at_values": [...]} evaluate a function figure.
 #include "study/name_table.hpp"
 #include "study/run_outputs.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,8 +53,12 @@ struct Claim {
   std::string path;  // e.g. "fig4.claims[2]"
 };
 
+// A study's named lists of runs (its "groups"): an operand's "runs" may name one.
+using RunGroups = std::map<std::string, std::vector<std::string>>;
+
 // Parses section["claims"]; `where` names the file for messages. Throws InputError.
-std::vector<Claim> parse_claims(const nlohmann::json& section, const std::string& section_path, const std::string& where);
+std::vector<Claim> parse_claims(const nlohmann::json& section, const std::string& section_path, const std::string& where,
+                                const RunGroups& groups = {});
 
 // A number from the section by dotted path ("data.times"); throws InputError naming `key`.
 std::vector<double> paper_numbers(const nlohmann::json& section, const std::string& dotted, const std::string& key);

@@ -7,10 +7,12 @@
 #include "scene/schema.hpp"
 #include "study/json_fields.hpp"
 #include "study/quantities.hpp"
+#include "study/sweep.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace brittle {
 namespace {
@@ -28,8 +30,24 @@ void check_name(const std::string& name, const std::string& key, const std::stri
     throw InputError(key, "'" + name + "' may use only letters, digits, '_', '-' and '.' (it names files) in " + where);
 }
 
-std::string scene_error_context(const StudyRun& r, size_t index) {
-  return "runs[" + std::to_string(index) + "] (\"" + r.name + "\", scene " + r.scene_file + ")";
+// A scene value as a match names it: what `--set KEY=VALUE` would make of the value's text.
+json as_scene_value(const json& v) {
+  if (!v.is_string()) return v;
+  json parsed = json::parse(v.get<std::string>(), nullptr, false);
+  return parsed.is_discarded() ? v : parsed;
+}
+
+const json* lookup(const json& doc, const std::string& dotted) {
+  const json* node = &doc;
+  size_t start = 0;
+  for (;;) {
+    const size_t dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &node->at(part);
+    if (dot == std::string::npos) return node;
+    start = dot + 1;
+  }
 }
 
 const std::vector<std::string> kMapFields = {"damage", "energy_density"};
@@ -52,7 +70,9 @@ class Loader {
         throw InputError("--set " + key, "unknown scene key; " + did_you_mean(key, keys));
       }
     const json doc = read_json_input(s_.file, "study");
-    const JsonFields top(doc, "", {"name", "title", "description", "order", "discussion", "paper", "runs", "tables", "figures"},
+    const JsonFields top(doc, "",
+                         {"name", "title", "description", "order", "discussion", "paper", "set", "names", "runs", "groups", "tables",
+                          "figures"},
                          where_);
     s_.name = top.text("name");
     check_name(s_.name, "name", where_);
@@ -60,7 +80,8 @@ class Loader {
     s_.description = top.text_or("description", "");
     s_.order = top.integer_or("order", 0);
     s_.discussion = top.texts_or("discussion");
-    load_runs(top);
+    load_runs(doc);
+    load_groups(top);
     load_figures(top);
     load_tables(top);
     load_paper(top);
@@ -76,6 +97,29 @@ class Loader {
     for (const auto& r : s_.runs) names.push_back(r.name);
     throw InputError(key, "unknown run '" + name + "'" + (names.empty() ? " (this study has no runs)" : "; " + did_you_mean(name, names)) +
                               " in " + where_);
+  }
+
+  // A list of run names in which a group's name stands for its runs.
+  std::vector<std::string> run_list(const JsonFields& f, const std::string& key) const {
+    std::vector<std::string> out;
+    const std::vector<std::string> names = f.texts_or(key);
+    for (size_t k = 0; k < names.size(); ++k) {
+      const auto g = s_.groups.find(names[k]);
+      if (g != s_.groups.end()) {
+        out.insert(out.end(), g->second.begin(), g->second.end());
+        continue;
+      }
+      if (!s_.run(names[k])) {
+        std::vector<std::string> known;
+        for (const auto& r : s_.runs) known.push_back(r.name);
+        for (const auto& [group, runs] : s_.groups) known.push_back(group);
+        throw InputError(element_path(f.path(key), k), "unknown run or group '" + names[k] + "'" +
+                                                           (known.empty() ? " (this study has no runs)" : "; " + did_you_mean(names[k], known)) +
+                                                           " in " + where_);
+      }
+      out.push_back(names[k]);
+    }
+    return out;
   }
 
   static std::string times_list(const std::vector<double>& times) {
@@ -123,41 +167,84 @@ class Loader {
     }
   }
 
-  void load_runs(const JsonFields& top) {
-    const json& runs = top.array_or_empty("runs");
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const std::string path = element_path("runs", i);
-      const JsonFields f(runs[i], path, {"name", "scene", "set", "label", "reference"}, where_);
+  void load_runs(const json& doc) {
+    const std::vector<RunEntry> entries = expand_runs(doc, where_);
+    for (const RunEntry& e : entries) {
       StudyRun r;
-      r.name = f.text("name");
-      check_name(r.name, f.path("name"), where_);
-      for (size_t k = 0; k < s_.runs.size(); ++k)
-        if (s_.runs[k].name == r.name)
-          f.fail("name", "duplicate run name '" + r.name + "' (also runs[" + std::to_string(k) +
-                             "].name); run names name the output files and must be unique");
-      r.label = f.text_or("label", r.name);
-      r.reference = f.text_or("reference", "");
-      r.scene_file = relative(f.text("scene"));
+      r.name = e.name;
+      check_name(r.name, e.path + ".name", where_);
+      r.label = e.label;
+      r.reference = e.reference;
+      r.scene_file = relative(e.scene);
       if (!fs::is_regular_file(r.scene_file))
-        f.fail("scene", "scene file '" + r.scene_file + "' does not exist (scene paths are relative to the study file)");
-      r.sets = f.texts_or("set");
+        throw InputError(e.path + ".scene", "scene file '" + r.scene_file +
+                                                "' does not exist (scene paths are relative to the study file) in " + where_);
+      r.sets = e.sets;
       Overrides overrides{{"name", r.name}};
-      for (size_t k = 0; k < r.sets.size(); ++k) {
-        const std::string key = element_path(f.path("set"), k);
-        auto kv = parse_override(r.sets[k]);
-        if (kv.first == "name") throw InputError(key, "the run's name is its study name; do not set it, in " + where_);
-        overrides.push_back(kv);
-      }
+      for (const auto& set : r.sets) overrides.push_back(parse_override(set));
       overrides.insert(overrides.end(), s_.overrides.begin(), s_.overrides.end());
       try {
         r.scene = load_scene_file(r.scene_file, overrides);
-      } catch (const InputError& e) {
-        throw InputError(scene_error_context(r, i), e.what());
+      } catch (const InputError& x) {
+        throw InputError(e.path + " (\"" + r.name + "\", scene " + r.scene_file + ")", x.what());
       }
       r.scene_sha256 = scene_sha256(r.scene);
       s_.runs.push_back(std::move(r));
     }
-    for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], element_path("runs", i) + ".reference");
+    for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], entries[i].path + ".reference");
+  }
+
+  // "groups": {"NAME": [RUN | {SCENE_KEY: VALUE | [VALUES], ...}, ...]}: named lists of runs that
+  // tables, figures and claims name instead of listing runs; an object stands for every run whose
+  // resolved scene has those values, in the order of the runs.
+  void load_groups(const JsonFields& top) {
+    if (!top.has("groups")) return;
+    const json& groups = top.at("groups");
+    if (!groups.is_object()) top.fail("groups", "expected an object from group name to its list of runs");
+    for (auto it = groups.begin(); it != groups.end(); ++it) {
+      const std::string path = "groups." + it.key();
+      check_name(it.key(), path, where_);
+      if (s_.run(it.key())) throw InputError(path, "a run has this name; a group needs a name of its own, in " + where_);
+      if (!it->is_array() || it->empty()) throw InputError(path, "expected a non-empty list of runs and selections, in " + where_);
+      std::vector<std::string> runs;
+      for (size_t k = 0; k < it->size(); ++k) {
+        const std::string item_path = element_path(path, k);
+        const json& item = (*it)[k];
+        std::vector<std::string> more;
+        if (item.is_string()) more.push_back(run_named(item.get<std::string>(), item_path).name);
+        else if (item.is_object()) more = selection(item, item_path);
+        else throw InputError(item_path, "expected a run name or an object of scene keys and values, in " + where_);
+        for (const auto& name : more) {
+          if (std::find(runs.begin(), runs.end(), name) != runs.end())
+            throw InputError(item_path, "run '" + name + "' is already in the group, in " + where_);
+          runs.push_back(name);
+        }
+      }
+      s_.groups[it.key()] = runs;
+    }
+  }
+
+  // The runs whose resolved scenes take, for each key, one of the values listed.
+  std::vector<std::string> selection(const json& item, const std::string& path) const {
+    if (item.empty()) throw InputError(path, "expected scene keys and the values to select, such as {\"grid.nx\": 404}, in " + where_);
+    for (auto it = item.begin(); it != item.end(); ++it)
+      if (!find_key(it.key())) {
+        std::vector<std::string> keys;
+        for (const auto& k : scene_schema()) keys.push_back(k.path);
+        throw InputError(path + "." + it.key(), "unknown scene key; " + did_you_mean(it.key(), keys) + " in " + where_);
+      }
+    std::vector<std::string> out;
+    for (const auto& r : s_.runs) {
+      bool all = true;
+      for (auto it = item.begin(); it != item.end() && all; ++it) {
+        const json* have = lookup(r.scene.resolved, it.key());
+        const json wanted = it->is_array() ? *it : json::array({*it});
+        all = have && std::any_of(wanted.begin(), wanted.end(), [&](const json& w) { return as_scene_value(w) == *have; });
+      }
+      if (all) out.push_back(r.name);
+    }
+    if (out.empty()) throw InputError(path, "selects no run (no run's resolved scene has these values), in " + where_);
+    return out;
   }
 
   // A reference is another run of this study, in float128 or double-double and wider than the
@@ -246,7 +333,7 @@ class Loader {
         if (p.has("run")) p.fail("run", "give either 'run' or 'pick' (with 'among' and 'by'), not both");
         spec.pick = p.text("pick");
         if (spec.pick != "min" && spec.pick != "max") p.fail("pick", "allowed: min or max (of 'by' among the runs of 'among')");
-        spec.among = p.texts_or("among");
+        spec.among = run_list(p, "among");
         if (spec.among.empty()) p.fail("among", "expected a non-empty list of run names");
         spec.by = p.text("by");
         spec.by_time = p.number_if("by_time");
@@ -270,7 +357,7 @@ class Loader {
   }
 
   void load_curve_runs(const JsonFields& f, StudyFigure& fig) {
-    fig.runs = f.texts_or("runs");
+    fig.runs = run_list(f, "runs");
     if (fig.runs.empty()) f.fail("runs", "expected a non-empty list of run names");
     if (fig.kind == FigureKind::Curves) {
       fig.series = f.choice("series", series_kinds(), "series");
@@ -301,7 +388,7 @@ class Loader {
   }
 
   void load_scatter(const JsonFields& f, StudyFigure& fig) {
-    fig.runs = f.texts_or("runs");
+    fig.runs = run_list(f, "runs");
     if (fig.runs.empty()) f.fail("runs", "expected a non-empty list of run names");
     fig.x = axis_quantity(f, "x");
     fig.y = axis_quantity(f, "y");
@@ -343,7 +430,7 @@ class Loader {
       if (t.kind == TableKind::VersusPaper) {
         load_versus_paper(f, t);
       } else if (t.kind == TableKind::Runs) {
-        t.runs = f.texts_or("runs");
+        t.runs = run_list(f, "runs");
         if (t.runs.empty())
           for (const auto& r : s_.runs) t.runs.push_back(r.name);
         const json& qs = f.array("quantities");
@@ -385,7 +472,7 @@ class Loader {
   void load_versus_paper(const JsonFields& f, StudyTable& t) {
     t.quantity = f.text("quantity");
     t.times = f.numbers("times");
-    t.runs = f.texts_or("runs");
+    t.runs = run_list(f, "runs");
     if (t.runs.empty())
       for (const auto& r : s_.runs) t.runs.push_back(r.name);
     for (size_t k = 0; k < t.runs.size(); ++k)
@@ -422,7 +509,7 @@ class Loader {
       p.fail("section", "'" + s_.paper_file + "' has no section '" + s_.paper_section + "'");
     s_.paper = doc.at(s_.paper_section);
     const std::string paper_where = s_.paper_file;
-    s_.claims = parse_claims(s_.paper, s_.paper_section, paper_where);
+    s_.claims = parse_claims(s_.paper, s_.paper_section, paper_where, s_.groups);
     // Claims name this study's runs and figures: check them here, before anything runs.
     for (const auto& c : s_.claims)
       for (const auto* list : {&c.values, &c.than})
@@ -466,6 +553,26 @@ const StudyRun* Study::run(const std::string& n) const {
   for (const auto& r : runs)
     if (r.name == n) return &r;
   return nullptr;
+}
+
+std::vector<std::string> Study::runs_named(const std::vector<std::string>& names, const std::string& key) const {
+  std::set<std::string> wanted;
+  for (const auto& n : names) {
+    const auto g = groups.find(n);
+    if (g != groups.end()) wanted.insert(g->second.begin(), g->second.end());
+    else if (run(n)) wanted.insert(n);
+    else {
+      std::vector<std::string> known;
+      for (const auto& r : runs) known.push_back(r.name);
+      for (const auto& [group, members] : groups) known.push_back(group);
+      throw InputError(key, "unknown run or group '" + n + "'" + (known.empty() ? " (this study has no runs)" : "; " + did_you_mean(n, known)) +
+                                " in " + file);
+    }
+  }
+  std::vector<std::string> out;
+  for (const auto& r : runs)
+    if (wanted.count(r.name)) out.push_back(r.name);
+  return out;
 }
 
 const NameTable<TableKind>& table_kinds() {

@@ -1,13 +1,16 @@
 #pragma once
 // A study: the runs behind one table or figure of the paper, what to measure on them and what
-// to draw (studies/*.json). Loading validates everything before anything runs: unknown keys
-// (with the nearest key suggested), duplicate run names, missing scenes, bad overrides, figures
-// or claims naming runs, snapshots or quantities that do not exist. All are InputErrors.
+// to draw (studies/*.json). Loading expands the sweeps (study/sweep.hpp) and then validates
+// everything before anything runs: unknown keys (with the nearest key suggested), duplicate run
+// names, missing scenes, bad overrides, figures or claims naming runs, snapshots or quantities
+// that do not exist. All are InputErrors.
 //
 //   {"name": "fig4", "title": "...", "description": "...", "order": 2, "discussion": ["...", "..."],
 //    "paper": {"file": "../reference/paper.json", "section": "fig4"},
+//    "set": ["grid.nx=203"], "names": {...},
 //    "runs": [{"name": "fig4a", "scene": "scenes/fig4a.json", "set": ["grid.frame=biased"],
-//              "label": "symmetric frame, 12 MPa"}],
+//              "label": "symmetric frame, 12 MPa"}, {"name": "...", "matrix": {...}, ...}],
+//    "groups": {"biased": [{"grid.frame": "biased"}, "fig4a"]},
 //    "tables": [{"kind": "runs", "quantities": ["lasting_branches", {"quantity": "divergence", "time": 5e-6}]},
 //               {"kind": "at_times", "times": [...], "columns": [{"label": "...", "run": "...",
 //                "quantity": "divergence"} | {"label": "...", "paper": "data.divergence.symmetric"}]}],
@@ -34,7 +37,7 @@ namespace brittle {
 struct StudyRun {
   std::string name, label;
   std::string scene_file;         // path as opened (study directory / scene)
-  std::vector<std::string> sets;  // the run's own KEY=VALUE overrides, as written
+  std::vector<std::string> sets;  // its KEY=VALUE overrides from the study file, one per key, in the order they apply
   LoadedScene scene;              // with name = run name, the run's sets, then the study-level sets
   std::string scene_sha256;       // of the resolved scene, as `brittle run` records it
   std::string reference;          // a float128 run of this study on the same grid, order and frame (or "")
@@ -116,12 +119,16 @@ struct Study {
   nlohmann::json paper;                   // that section of the paper file
   std::vector<Claim> claims;
   std::vector<StudyRun> runs;
+  RunGroups groups;                       // name -> runs, in the order of the runs or as listed
   std::vector<StudyTable> tables;
   std::vector<StudyFigure> figures;
   Overrides overrides;                    // study-level --set, applied to every run
 
   const StudyRun* run(const std::string& name) const;
   const StudyFigure* figure(const std::string& name) const;
+  // The runs that names of runs or groups stand for, each once, in the study's order; an
+  // InputError under `key` for a name that is neither.
+  std::vector<std::string> runs_named(const std::vector<std::string>& names, const std::string& key) const;
 };
 
 Study load_study(const std::string& path, const Overrides& overrides);

@@ -19,6 +19,10 @@ std::string study_listing(const Study& s) {
     if (!r.reference.empty()) out << "  reference " << r.reference << "\n";
     out << "  scene_sha256 " << r.scene_sha256 << "\n";
   }
+  for (const auto& [name, runs] : s.groups) {
+    out << "\ngroup " << name << ": " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << "\n";
+    for (const auto& run : runs) out << "  " << run << "\n";
+  }
   return out.str();
 }
 

@@ -14,6 +14,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
@@ -88,20 +89,26 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
   const std::string page_dir = (fs::path(options.reports_dir) / study.name).string();
   StudyOutcome outcome;
   std::string decisions(study.runs.size(), '0');  // '1': run k runs
+  std::vector<bool> selected(study.runs.size(), options.only.empty());
+  for (size_t k = 0; k < study.runs.size(); ++k)
+    for (const auto& name : options.only) selected[k] = selected[k] || study.runs[k].name == name;
+  const size_t count = size_t(std::count(selected.begin(), selected.end(), true));
   on_root(ranks, [&] {
     ensure_writable_directory(options.reports_dir, "--reports");
     if (!study.runs.empty()) {
       ensure_writable_directory(runs_dir, "--out");
       remove_stale_partials(runs_dir);
     }
-    out << "study " << study.name << ": " << study.runs.size() << " run" << (study.runs.size() == 1 ? "" : "s") << " in "
-        << runs_dir << ", engine " << std::string(build::engine_id).substr(0, 12) << "\n";
+    out << "study " << study.name << ": " << count << " run" << (count == 1 ? "" : "s")
+        << (options.only.empty() ? "" : " of " + std::to_string(study.runs.size()) + " (--only)") << " in " << runs_dir
+        << ", engine " << std::string(build::engine_id).substr(0, 12) << "\n";
+    size_t shown = 0;
     for (size_t k = 0; k < study.runs.size(); ++k) {
+      if (!selected[k]) continue;
       const StudyRun& run = study.runs[k];
       const RunDecision d = decide_run(run, runs_dir, build::engine_id, options.force);
       decisions[k] = d.run ? '1' : '0';
-      out << "[" << k + 1 << "/" << study.runs.size() << "] " << run.name << ": " << (d.run ? "run, " : "skip, ") << d.reason
-          << "\n";
+      out << "[" << ++shown << "/" << count << "] " << run.name << ": " << (d.run ? "run, " : "skip, ") << d.reason << "\n";
     }
     out.flush();
   });
@@ -125,7 +132,15 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
       log << line.str() + "\n" << std::flush;
     }
   });
-  for (char d : decisions) (d == '1' ? outcome.ran : outcome.skipped) += 1;
+  for (size_t k = 0; k < study.runs.size(); ++k)
+    if (selected[k]) (decisions[k] == '1' ? outcome.ran : outcome.skipped) += 1;
+  if (!options.only.empty()) {
+    on_root(ranks, [&] {
+      out << "study " << study.name << ": " << outcome.ran << " ran, " << outcome.skipped << " skipped of the " << count
+          << " selected; no page (--only): `brittle study " << study.file << "` draws it, skipping the runs done\n";
+    });
+    return outcome;
+  }
   on_root(ranks, [&] { write_study_pages(study, options, runs_dir, page_dir, out, outcome); });
   return outcome;
 }

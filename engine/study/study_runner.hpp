@@ -7,6 +7,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace brittle {
 
@@ -16,6 +17,9 @@ struct StudyOptions {
   int threads = 0;     // per run; 0: OpenMP's default
   bool quiet = false;  // no progress lines from the runs
   bool force = false;  // rerun even the up-to-date runs
+  // Only these runs (names; empty: every run), and then no figures, verdicts or page: those are
+  // the whole study's, drawn by a run of the whole study (which skips the runs done here).
+  std::vector<std::string> only;
 };
 
 struct StudyOutcome {

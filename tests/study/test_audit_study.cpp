@@ -91,7 +91,7 @@ TEST(AuditStudyFile, PickedPanelNeedsKnownRunsAndQuantity) {
   f.study["figures"] = {{{"name", "m"}, {"kind", "maps"},
                          {"panels", {{{"pick", "max"}, {"among", {"d", "x"}}, {"by", "whole_field"}, {"by_time", 2.5e-7},
                                       {"time", 2.5e-7}}}}}};
-  EXPECT_NE(f.error().find("unknown run 'x'"), std::string::npos) << f.error();
+  EXPECT_NE(f.error().find("unknown run or group 'x'"), std::string::npos) << f.error();
   f.study["figures"][0]["panels"][0]["among"] = {"d", "q"};
   EXPECT_EQ(f.error(), "");
   f.study["figures"][0]["panels"][0]["pick"] = "median";

@@ -58,6 +58,25 @@ std::string run_lists(const Study& s) {
   return out.str();
 }
 
+// "" if the two texts are equal, else the first line where they part, with its neighbours.
+std::string first_difference(const std::string& got, const std::string& want) {
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const auto a = lines(got), b = lines(want);
+  size_t k = 0;
+  while (k < a.size() && k < b.size() && a[k] == b[k]) ++k;
+  if (k == a.size() && k == b.size()) return got == want ? "" : "a final newline differs";
+  std::ostringstream out;
+  out << "line " << k + 1 << ":\n";
+  for (size_t j = k < 3 ? 0 : k - 3; j < k + 3; ++j)
+    out << "  now:       " << (j < a.size() ? a[j] : "(end)") << "\n  committed: " << (j < b.size() ? b[j] : "(end)") << "\n";
+  return out.str();
+}
+
 class StudyListing : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StudyListing, ExpandsToTheCommittedRuns) {
@@ -67,7 +86,8 @@ TEST_P(StudyListing, ExpandsToTheCommittedRuns) {
   const std::string listing = study_listing(study) + run_lists(study);
   const std::string committed = source + "/tests/study/expanded-runs/" + name + ".txt";
   if (std::getenv("BRITTLE_WRITE_EXPANDED_RUNS")) std::ofstream(committed, std::ios::binary) << listing;
-  EXPECT_EQ(listing, test::read_file(committed)) << "studies/" << name << ".json no longer expands to " << committed;
+  EXPECT_EQ(first_difference(listing, test::read_file(committed)), "")
+      << "studies/" << name << ".json no longer expands to " << committed;
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyListing,
