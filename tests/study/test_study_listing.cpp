@@ -3,7 +3,8 @@
 // written out in full: whatever form a study file takes now (sweeps, a study-level set, groups),
 // it must give the same runs in the same order (names, scenes, labels, overrides, references)
 // with the same resolved scenes (scene_sha256: what `brittle study` compares to skip a run that
-// is up to date), and its tables, figures and claims must name the same runs in the same order.
+// is up to date), and its tables, figures and claims must name the same runs in the same order
+// (a group they name stands for its runs).
 // A change meant to change a study's runs rewrites the listings (and the diff shows what moved):
 //   BRITTLE_WRITE_EXPANDED_RUNS=1 build/tests/brittle_tests --gtest_filter='*StudyListing*'
 #include "study/study_file.hpp"
@@ -83,7 +84,9 @@ TEST_P(StudyListing, ExpandsToTheCommittedRuns) {
   const std::string name = GetParam();
   const std::string source(BRITTLE_SOURCE_DIR);
   const Study study = load_study(source + "/studies/" + name + ".json", {});
-  const std::string listing = study_listing(study) + run_lists(study);
+  // The groups (listed last) are new with sweeps; what they stand for is in the run lists.
+  std::string listing = study_listing(study);
+  listing = listing.substr(0, listing.find("\ngroup ")) + run_lists(study);
   const std::string committed = source + "/tests/study/expanded-runs/" + name + ".txt";
   if (std::getenv("BRITTLE_WRITE_EXPANDED_RUNS")) std::ofstream(committed, std::ios::binary) << listing;
   EXPECT_EQ(first_difference(listing, test::read_file(committed)), "")
