@@ -196,7 +196,7 @@ class Loader {
 
   // "groups": {"NAME": [RUN | {SCENE_KEY: VALUE | [VALUES], ...}, ...]}: named lists of runs that
   // tables, figures and claims name instead of listing runs; an object stands for every run whose
-  // resolved scene has those values, in the order of the runs.
+  // resolved scene (as the study file writes it) has those values, in the order of the runs.
   void load_groups(const JsonFields& top) {
     if (!top.has("groups")) return;
     const json& groups = top.at("groups");
@@ -224,7 +224,21 @@ class Loader {
     }
   }
 
-  // The runs whose resolved scenes take, for each key, one of the values listed.
+  // Run k's resolved scene as the study file writes it: without the study-level --set, so that a
+  // group stands for the same runs whatever the command line overrides (make quick's grid).
+  const json& scene_as_written(size_t k) const {
+    if (s_.overrides.empty()) return s_.runs[k].scene.resolved;
+    if (as_written_.empty())
+      for (const auto& r : s_.runs) {
+        Overrides overrides{{"name", r.name}};
+        for (const auto& set : r.sets) overrides.push_back(parse_override(set));
+        as_written_.push_back(load_scene_file(r.scene_file, overrides).resolved);
+      }
+    return as_written_[k];
+  }
+
+  // The runs whose resolved scenes (as the study file writes them) take, for each key, one of the
+  // values listed.
   std::vector<std::string> selection(const json& item, const std::string& path) const {
     if (item.empty()) throw InputError(path, "expected scene keys and the values to select, such as {\"grid.nx\": 404}, in " + where_);
     for (auto it = item.begin(); it != item.end(); ++it)
@@ -234,10 +248,11 @@ class Loader {
         throw InputError(path + "." + it.key(), "unknown scene key; " + did_you_mean(it.key(), keys) + " in " + where_);
       }
     std::vector<std::string> out;
-    for (const auto& r : s_.runs) {
+    for (size_t k = 0; k < s_.runs.size(); ++k) {
+      const StudyRun& r = s_.runs[k];
       bool all = true;
       for (auto it = item.begin(); it != item.end() && all; ++it) {
-        const json* have = lookup(r.scene.resolved, it.key());
+        const json* have = lookup(scene_as_written(k), it.key());
         const json wanted = it->is_array() ? *it : json::array({*it});
         all = have && std::any_of(wanted.begin(), wanted.end(), [&](const json& w) { return as_scene_value(w) == *have; });
       }
@@ -545,6 +560,7 @@ class Loader {
 
   Study s_;
   std::string where_;
+  mutable std::vector<json> as_written_;  // see scene_as_written
 };
 
 }  // namespace

@@ -240,6 +240,15 @@ TEST(SweepGroups, ASelectionIsEveryRunWithThoseValuesInTheOrderOfTheRuns) {
             (std::vector<std::string>{"m-float-symmetric", "m-float-biased", "m-ldouble-biased", "extra"}));
 }
 
+TEST(SweepGroups, ASelectionReadsTheScenesAsTheStudyFileWritesThem) {
+  // A study-level --set (make quick's grid) changes every run, not which runs a group names.
+  GroupFixture f;
+  const Study s = load_study(f.write(), {{"grid.nx", "43"}, {"grid.frame", "symmetric"}});
+  EXPECT_EQ(s.runs[0].scene.scene.grid.nx, 43);
+  EXPECT_EQ(s.groups.at("biased"), (std::vector<std::string>{"m-float-biased", "m-ldouble-biased", "extra"}));
+  EXPECT_EQ(s.groups.at("floats"), (std::vector<std::string>{"m-float-symmetric", "m-float-biased", "m-ldouble-symmetric"}));
+}
+
 TEST(SweepGroups, ClaimsNameGroups) {
   GroupFixture f;
   test::write_json(f.dir, "paper.json",
