@@ -89,14 +89,21 @@ TEST_P(StudyListing, ExpandsToTheCommittedRuns) {
   listing = listing.substr(0, listing.find("\ngroup ")) + run_lists(study);
   const std::string committed = source + "/tests/study/expanded-runs/" + name + ".txt";
   if (std::getenv("BRITTLE_WRITE_EXPANDED_RUNS")) std::ofstream(committed, std::ios::binary) << listing;
+  ASSERT_TRUE(fs::exists(committed)) << committed << " is missing: a new study writes it with BRITTLE_WRITE_EXPANDED_RUNS=1";
   EXPECT_EQ(first_difference(listing, test::read_file(committed)), "")
       << "studies/" << name << ".json no longer expands to " << committed;
 }
 
-INSTANTIATE_TEST_SUITE_P(Studies, StudyListing,
-                         ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                           "conventions", "convergence"),
-                         [](const auto& info) { return info.param; });
+// Every study file in studies/, so a new study gets its listing test without being listed here.
+std::vector<std::string> study_names() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies, StudyListing, ::testing::ValuesIn(study_names()), [](const auto& info) { return info.param; });
 
 TEST(StudyListings, ListPrintsTheListingAndWritesNothing) {
   test::TempDir dir;
@@ -109,15 +116,13 @@ TEST(StudyListings, ListPrintsTheListingAndWritesNothing) {
   EXPECT_TRUE(test::list_files(dir.path()).empty());
 }
 
-TEST(StudyListings, EveryStudyHasOne) {
-  std::vector<std::string> studies, listings;
-  for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
-    if (e.path().extension() == ".json") studies.push_back(e.path().stem().string());
+TEST(StudyListings, EveryListingHasItsStudy) {
+  // A listing left behind by a study that was removed or renamed.
+  std::vector<std::string> listings;
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/tests/study/expanded-runs"))
     listings.push_back(e.path().stem().string());
-  std::sort(studies.begin(), studies.end());
   std::sort(listings.begin(), listings.end());
-  EXPECT_EQ(studies, listings);
+  EXPECT_EQ(listings, study_names());
 }
 
 }  // namespace
