@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 
 namespace brittle {
 namespace {
@@ -281,18 +283,41 @@ TEST(SweepGroups, BadGroupsNameTheKey) {
       << f.error();
 }
 
-TEST(SweepGroups, CommandLineRefusesABadSweepWithExitTwoAndWritesNothing) {
-  GroupFixture f;
-  f.study["runs"][0]["matrix"]["numerics.scaler"] = {"float"};
-  const std::string study = f.write();
-  for (const std::string extra : {"", " --list"}) {
-    const auto r = test::run_brittle("study " + study + extra + " --out " + f.dir.file("runs") + " --reports " + f.dir.file("reports"));
-    EXPECT_EQ(r.status, kExitInputError) << r.output;
-    EXPECT_NE(r.output.find("runs[0].matrix.numerics.scaler: unknown scene key; did you mean 'numerics.scalar'?"), std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find(study), std::string::npos) << r.output;
-    EXPECT_FALSE(std::filesystem::exists(f.dir.file("runs")));
-    EXPECT_FALSE(std::filesystem::exists(f.dir.file("reports")));
+TEST(SweepGroups, CommandLineRefusesEachBadSweepWithExitTwoAndWritesNothing) {
+  struct Bad {
+    const char* what;
+    std::function<void(json&)> change;
+    std::string message;  // after "KEY: "
+  };
+  const std::vector<Bad> cases = {
+      {"unknown key in a matrix", [](json& s) { s["runs"][0]["matrix"]["numerics.scaler"] = {"float"}; },
+       "runs[0].matrix.numerics.scaler: unknown scene key; did you mean 'numerics.scalar'?"},
+      {"template naming a key not swept", [](json& s) { s["runs"][0]["label"] = "{numerics.order}"; },
+       "runs[0].label: '{numerics.order}' names {numerics.order}, which is not swept here"},
+      {"two cells with one name", [](json& s) { s["names"]["numerics.scalar"]["float"] = "ldouble"; },
+       "runs[0].name: two cells are named 'm-ldouble-symmetric'"},
+      {"a where naming no value", [](json& s) { s["runs"][0]["where"] = {{{"match", {{"grid.frame", "skew"}}}, {"reference", ""}}}; },
+       "runs[0].where[0].match.grid.frame: 'skew' is not one of its values (symmetric, biased)"},
+      {"a where whose cells are all left out",
+       [](json& s) {
+         s["runs"][0]["where"] = {{{"match", {{"grid.frame", "biased"}}}, {"reference", ""}}};
+         s["runs"][0]["except"] = {{{"grid.frame", "biased"}}};
+       },
+       "runs[0].where[0]: matches no run of this sweep"},
+  };
+  for (const auto& c : cases) {
+    GroupFixture f;
+    c.change(f.study);
+    const std::string study = f.write();
+    for (const std::string extra : {"", " --list"}) {
+      const auto r = test::run_brittle("study " + study + extra + " --out " + f.dir.file("runs") + " --reports " + f.dir.file("reports"));
+      EXPECT_EQ(r.status, kExitInputError) << c.what << ": " << r.output;
+      EXPECT_NE(r.output.find(c.message), std::string::npos) << c.what << ": " << r.output;
+      EXPECT_NE(r.output.find("in " + study), std::string::npos) << c.what << ": " << r.output;
+      EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.what << ": one line: " << r.output;
+      EXPECT_FALSE(std::filesystem::exists(f.dir.file("runs"))) << c.what;
+      EXPECT_FALSE(std::filesystem::exists(f.dir.file("reports"))) << c.what;
+    }
   }
 }
 
