@@ -17,23 +17,14 @@ struct Fixture {
   test::TempDir dir;
   json study;
   Fixture() {
-    json scene = test::small_scene();
-    scene["outputs"]["snapshots"] = {2.5e-7};
-    test::write_json(dir, "scene.json", scene);
+    test::write_study_scene(dir);
     study = {{"name", "tiny"},
              {"title", "a tiny audit"},
              {"runs", {{{"name", "d"}, {"scene", "scene.json"}, {"reference", "q"}},
                        {{"name", "q"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float128"}}}}},
              {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "reference_error"}, {"time", 2.5e-7}}}}}}}};
   }
-  std::string error() {
-    try {
-      load_study(test::write_json(dir, "study.json", study), {});
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  std::string error() { return test::study_error(test::write_json(dir, "study.json", study)); }
 };
 
 TEST(AuditStudyFile, ReferenceLoads) {

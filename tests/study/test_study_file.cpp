@@ -22,9 +22,7 @@ struct Fixture {
   TempDir dir;
   json study;
   Fixture() {
-    json scene = test::small_scene();
-    scene["outputs"]["snapshots"] = {2.5e-7};
-    test::write_json(dir, "scene.json", scene);
+    test::write_study_scene(dir);
     study = {{"name", "tiny"},
              {"title", "a tiny study"},
              {"runs", {{{"name", "a"}, {"scene", "scene.json"}}, {{"name", "b"}, {"scene", "scene.json"}, {"set", {"loading.traction=13e6"}}}}},
@@ -33,14 +31,7 @@ struct Fixture {
   }
   std::string write() { return test::write_json(dir, "study.json", study); }
   // The InputError's full message, or "" if the study loads.
-  std::string error() {
-    try {
-      load_study(write(), {});
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  std::string error() { return test::study_error(write()); }
 };
 
 TEST(StudyFile, ValidStudyLoadsWithItsRunsResolved) {

@@ -34,6 +34,12 @@ std::string expansion_error(const json& study) {
   return "";
 }
 
+// Expanding `study` fails with a message holding `text`.
+void expect_error(const json& study, const std::string& text) {
+  const std::string e = expansion_error(study);
+  EXPECT_NE(e.find(text), std::string::npos) << e;
+}
+
 json scalar_by_frame() {
   return {{"runs",
            {{{"name", "m-{numerics.scalar}-{grid.frame}"},
@@ -117,91 +123,68 @@ TEST(Sweep, KeysOfOnesOwnSweepObjectsWithANameALabelAndOverrides) {
 TEST(Sweep, UnknownMatrixKeySuggestsTheSceneKey) {
   json study = scalar_by_frame();
   study["runs"][0]["matrix"]["numerics.scaler"] = {"float"};
-  const std::string e = expansion_error(study);
-  EXPECT_NE(e.find("runs[0].matrix.numerics.scaler: unknown scene key; did you mean 'numerics.scalar'?"), std::string::npos) << e;
-  EXPECT_NE(e.find("in study.json"), std::string::npos) << e;
+  expect_error(study, "runs[0].matrix.numerics.scaler: unknown scene key; did you mean 'numerics.scalar'?");
+  expect_error(study, "in study.json");
 }
 
 TEST(Sweep, TemplateNamingAKeyThatIsNotSwept) {
   json study = scalar_by_frame();
   study["runs"][0]["label"] = "{numerics.order}";
-  const std::string e = expansion_error(study);
-  EXPECT_NE(e.find("runs[0].label: '{numerics.order}' names {numerics.order}, which is not swept here (swept: numerics.scalar, "
-                   "grid.frame)"),
-            std::string::npos)
-      << e;
+  expect_error(study, "runs[0].label: '{numerics.order}' names {numerics.order}, which is not swept here (swept: "
+                      "numerics.scalar, grid.frame)");
   study = scalar_by_frame();
   study["runs"][0]["name"] = "m-{numerics.scalar}";  // grid.frame is swept but not in the name
-  EXPECT_NE(expansion_error(study).find("runs[0].matrix.grid.frame: swept but not in the name"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].matrix.grid.frame: swept but not in the name");
   study["runs"][0]["name"] = "m-{numerics.scalar-{grid.frame}";
-  EXPECT_NE(expansion_error(study).find("runs[0].name: expected {KEY}"), std::string::npos) << expansion_error(study);
+  expect_error(study, "runs[0].name: expected {KEY}");
 }
 
 TEST(Sweep, TwoCellsWithOneName) {
   json study = scalar_by_frame();
   study["names"]["numerics.scalar"]["float"] = "ldouble";
-  const std::string e = expansion_error(study);
-  EXPECT_NE(e.find("runs[0].name: two cells are named 'm-ldouble-symmetric' (numerics.scalar=float, grid.frame=symmetric; "
-                   "numerics.scalar=long double, grid.frame=symmetric)"),
-            std::string::npos)
-      << e;
+  expect_error(study, "runs[0].name: two cells are named 'm-ldouble-symmetric' (numerics.scalar=float, grid.frame=symmetric; "
+                      "numerics.scalar=long double, grid.frame=symmetric)");
   study = scalar_by_frame();
   study["runs"].push_back({{"name", "m-float-biased"}, {"scene", "s.json"}});
-  EXPECT_NE(expansion_error(study).find("runs[1].name: duplicate run name 'm-float-biased' (also runs[0].name, the cell "
-                                        "numerics.scalar=float, grid.frame=biased)"),
-            std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[1].name: duplicate run name 'm-float-biased' (also runs[0].name, the cell "
+                      "numerics.scalar=float, grid.frame=biased)");
 }
 
 TEST(Sweep, WhereAndExceptNameValuesTheSweepTakes) {
   json study = scalar_by_frame();
   study["runs"][0]["where"] = {{{"match", {{"grid.frame", "biassed"}}}, {"set", {"time.end=1e-05"}}}};
-  EXPECT_NE(expansion_error(study).find("runs[0].where[0].match.grid.frame: 'biassed' is not one of its values (symmetric, biased)"),
-            std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].where[0].match.grid.frame: 'biassed' is not one of its values (symmetric, biased)");
   study["runs"][0]["where"] = {{{"match", {{"numerics.order", "search"}}}, {"set", {"time.end=1e-05"}}}};
-  EXPECT_NE(expansion_error(study).find("runs[0].where[0].match.numerics.order: not swept here"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].where[0].match.numerics.order: not swept here");
   // A where rule whose every cell is left out matches nothing.
   study["runs"][0]["where"] = {{{"match", {{"grid.frame", "biased"}}}, {"set", {"time.end=1e-05"}}}};
   study["runs"][0]["except"] = {{{"grid.frame", "biased"}}};
-  EXPECT_NE(expansion_error(study).find("runs[0].where[0]: matches no run of this sweep"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].where[0]: matches no run of this sweep");
   study["runs"][0].erase("where");
   study["runs"][0]["except"] = {{{"numerics.scalar", "double"}}};
-  EXPECT_NE(expansion_error(study).find("runs[0].except[0].numerics.scalar: 'double' is not one of its values (float, long double)"),
-            std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].except[0].numerics.scalar: 'double' is not one of its values (float, long double)");
 }
 
 TEST(Sweep, OtherMistakes) {
   json study = scalar_by_frame();
   study["runs"][0]["set"] = {"numerics.scalar=double"};
-  EXPECT_NE(expansion_error(study).find("runs[0].set[0]: sets numerics.scalar, which this sweep sweeps"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].set[0]: sets numerics.scalar, which this sweep sweeps");
   study = scalar_by_frame();
   study["names"]["numerics.scalar"]["double-double"] = "dd";
-  EXPECT_NE(expansion_error(study).find("names.numerics.scalar: no sweep gives numerics.scalar the value 'double-double'"),
-            std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "names.numerics.scalar: no sweep gives numerics.scalar the value 'double-double'");
   study = scalar_by_frame();
   study["runs"][0]["matrix"]["grid.frame"] = {"symmetric", "symmetric"};
-  EXPECT_NE(expansion_error(study).find("runs[0].matrix.grid.frame[1]: 'symmetric' is listed twice"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].matrix.grid.frame[1]: 'symmetric' is listed twice");
   study = scalar_by_frame();
   study["runs"][0]["set"] = {"name=x"};
-  EXPECT_NE(expansion_error(study).find("runs[0].set[0]: the run's name is its study name"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].set[0]: the run's name is its study name");
   study = {{"runs", {{{"name", "a"}, {"scene", "s.json"}, {"except", json::array()}}}}};
-  EXPECT_NE(expansion_error(study).find("runs[0].except: only a run with a 'matrix' takes this key"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "runs[0].except: only a run with a 'matrix' takes this key");
   // A sweep of more runs than any study needs is refused before it is expanded.
   json big = json::array();
   for (int k = 0; k < 101; ++k) big.push_back(k);
   study = {{"runs", {{{"name", "{grid.nx}-{grid.ny}"}, {"scene", "s.json"}, {"matrix", {{"grid.nx", big}, {"grid.ny", big}}}}}}};
-  EXPECT_NE(expansion_error(study).find("gives 10201 cells; a sweep may give at most 10000 runs"), std::string::npos)
-      << expansion_error(study);
+  expect_error(study, "gives 10201 cells; a sweep may give at most 10000 runs");
 }
 
 // Groups: named lists of runs, by name or by the values of their resolved scenes.
@@ -209,9 +192,7 @@ struct GroupFixture {
   test::TempDir dir;
   json study;
   GroupFixture() {
-    json scene = test::small_scene();
-    scene["outputs"]["snapshots"] = {2.5e-7};
-    test::write_json(dir, "scene.json", scene);
+    test::write_study_scene(dir);
     study = scalar_by_frame();
     study["name"] = "tiny";
     study["title"] = "a tiny sweep";
@@ -221,14 +202,7 @@ struct GroupFixture {
     study["tables"] = {{{"kind", "runs"}, {"runs", {"biased", "m-float-symmetric"}}, {"quantities", {"lasting_branches"}}}};
   }
   std::string write() { return test::write_json(dir, "study.json", study); }
-  std::string error() {
-    try {
-      load_study(write(), {});
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  std::string error() { return test::study_error(write()); }
 };
 
 TEST(SweepGroups, ASelectionIsEveryRunWithThoseValuesInTheOrderOfTheRuns) {

@@ -1,5 +1,8 @@
 #include "support/test_support.hpp"
 
+#include "core/errors.hpp"
+#include "study/study_file.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -55,6 +58,21 @@ std::string write_json(const TempDir& dir, const std::string& name, const nlohma
   const std::string path = dir.file(name);
   std::ofstream(path) << value.dump(2);
   return path;
+}
+
+void write_study_scene(const TempDir& dir) {
+  nlohmann::json scene = small_scene();
+  scene["outputs"]["snapshots"] = {2.5e-7};
+  write_json(dir, "scene.json", scene);
+}
+
+std::string study_error(const std::string& path) {
+  try {
+    load_study(path, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 int spawn_brittle(const std::vector<std::string>& args, const std::string& log) {

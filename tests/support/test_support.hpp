@@ -35,6 +35,11 @@ CommandResult run_brittle(const std::string& args);
 
 std::string write_json(const TempDir& dir, const std::string& name, const nlohmann::json& value);
 
+// DIR/scene.json: the small scene with a snapshot at 0.25 us, which the study-file tests run.
+void write_study_scene(const TempDir& dir);
+// The message of the InputError that loading the study file at `path` throws, or "" if it loads.
+std::string study_error(const std::string& path);
+
 // A `brittle` child process (arguments as separate strings, no shell), stdout/stderr to `log`.
 int spawn_brittle(const std::vector<std::string>& args, const std::string& log);
 // Waits for the child; returns its exit status, or 128 + signal if a signal ended it.
