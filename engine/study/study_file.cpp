@@ -232,7 +232,11 @@ class Loader {
       for (const auto& r : s_.runs) {
         Overrides overrides{{"name", r.name}};
         for (const auto& set : r.sets) overrides.push_back(parse_override(set));
-        as_written_.push_back(load_scene_file(r.scene_file, overrides).resolved);
+        try {
+          as_written_.push_back(load_scene_file(r.scene_file, overrides).resolved);
+        } catch (const InputError& x) {  // valid only with the command line's --set
+          throw InputError("groups", "run '" + r.name + "' as the study file writes it (without --set): " + x.what() + ", in " + where_);
+        }
       }
     return as_written_[k];
   }

@@ -225,6 +225,19 @@ TEST(SweepGroups, ASelectionReadsTheScenesAsTheStudyFileWritesThem) {
   EXPECT_EQ(s.groups.at("floats"), (std::vector<std::string>{"m-float-symmetric", "m-float-biased", "m-ldouble-symmetric"}));
 }
 
+TEST(SweepGroups, ASelectionOfRunsValidOnlyWithTheCommandLinesSetIsRefused) {
+  GroupFixture f;
+  f.study["runs"][1]["set"] = {"grid.ny=17"};  // odd: refused, unless --set grid.ny=16 mends it
+  try {
+    load_study(f.write(), {{"grid.ny", "16"}});
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("groups: run 'extra' as the study file writes it (without --set): grid.ny: must be even"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SweepGroups, ClaimsNameGroups) {
   GroupFixture f;
   test::write_json(f.dir, "paper.json",
