@@ -8,6 +8,7 @@
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
+#   make puzzle      Table 1 in double: each candidate mechanism of the paper's magnitudes alone, both frames (not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
@@ -26,7 +27,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence puzzle quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -71,6 +72,11 @@ sensitivity: build
 # The authors' code's conventions (issue 19): 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
+
+# The double-precision puzzle: Table 1's scene with one candidate mechanism at a time, 42 runs on
+# 404 x 162, 22 of them on the reference kernel, so it is its own target.
+puzzle: build
+	$(BRITTLE) study studies/puzzle.json $(STUDY_FLAGS)
 
 # Fig. 7's delta-convergence past the paper (issue 21): up to 3203 x 1282, so it is its own target;
 # under mpirun when there is one, a run per rank (one thread each; as root mpirun needs --allow-run-as-root).

@@ -69,6 +69,15 @@ void register_check(CLI::App& app) {
     std::printf("  kernel          %s: %s\n", kernel_name(s.numerics.kernel),
                 kernel_reason(s).empty() ? "numerics.kernel (the fast kernel serves every convention in force)"
                                          : kernel_reason(s).c_str());
+    // The controlled runs of the double-precision puzzle: printed only when one is in force.
+    const nlohmann::json& numerics = loaded.resolved.at("numerics");
+    const std::string integrator = numerics.at("integrator"), part = numerics.at("single_precision_part");
+    if (integrator != "velocity_verlet" || part != "none" || !numerics.at("single_precision_constants").empty() ||
+        s.grid.coordinate_decimals > 0 || s.precrack.test == PrecrackTest::Segment)
+      std::printf("  controlled      integrator %s, single-precision part %s, single-precision constants %s, "
+                  "coordinate decimals %d (0: exact), pre-crack test %s\n",
+                  integrator.c_str(), part.c_str(), numerics.at("single_precision_constants").dump().c_str(),
+                  s.grid.coordinate_decimals, loaded.resolved.at("precrack").at("test").get<std::string>().c_str());
     if (s.perturbation.kind != PerturbationKind::None)
       std::printf("  perturbation    %s, epsilon = %g, upper half only (mirror-asymmetric)\n",
                   perturbation_kind_name(s.perturbation.kind), s.perturbation.epsilon);

@@ -4,6 +4,7 @@
 // races, a fixed order: LAMMPS PERI's "I-J appears twice").
 #include "discretization/grid.hpp"
 #include "discretization/precrack.hpp"
+#include "discretization/precrack_segment.hpp"
 #include "discretization/stencil.hpp"
 #include "discretization/vertex_grid.hpp"
 
@@ -32,11 +33,24 @@ inline const std::vector<Offset>& node_order(const GridShape& shape, FamilyOrder
   return order == FamilyOrder::Mirrored && shape.below_crack_line(n) ? mirrored : search;
 }
 
-// `precrack`: leave out the bonds that cross the pre-crack (precrack.hpp).
+// The pre-crack segment in the grid's frame: from the left edge to the centre along the crack line.
+template <class S> Segment precrack_segment(const Grid<S>& grid) {
+  const GridShape& g = grid.shape;
+  if (grid.frame == Frame::Symmetric) return {-g.half_length(), 0.0, 0.0, 0.0};
+  return {0.0, g.half_width(), g.half_length(), g.half_width()};
+}
+
+// `precrack`: leave out the bonds that cross the pre-crack (precrack.hpp), found by `test`.
 template <class S>
-Family<S> make_family(const Grid<S>& grid, double horizon_factor, FamilyOrder order, bool precrack) {
+Family<S> make_family(const Grid<S>& grid, double horizon_factor, FamilyOrder order, bool precrack,
+                      PrecrackTest test = PrecrackTest::Lattice) {
   Family<S> f;
   const GridShape& g = grid.shape;
+  const Segment crack = precrack_segment(grid);
+  auto crosses = [&](int n, int m, int i, int j, int i2, int j2) {
+    if (test == PrecrackTest::Lattice) return bond_crosses_precrack(g.nx, g.ny, i, j, i2, j2);
+    return segments_meet(to_double(grid.x[n]), to_double(grid.y[n]), to_double(grid.x[m]), to_double(grid.y[m]), crack);
+  };
   f.stencil = grid.vertex ? vertex_stencil(horizon_factor, g.dx, g.dy) : search_order_stencil(horizon_factor);
   const auto mirrored = mirrored_stencil(f.stencil);
   std::vector<std::uint8_t> search_slot(f.stencil.size()), mirrored_slot(f.stencil.size());
@@ -57,11 +71,11 @@ Family<S> make_family(const Grid<S>& grid, double horizon_factor, FamilyOrder or
       const Offset o = offsets[k];
       const int i2 = i + o.di, j2 = j + o.dj;
       if (i2 < 0 || i2 >= g.nx || j2 < 0 || j2 >= g.ny) continue;
-      if (precrack && bond_crosses_precrack(g.nx, g.ny, i, j, i2, j2)) {
+      const int m = g.index(i2, j2);
+      if (precrack && crosses(n, m, i, j, i2, j2)) {
         ++f.precrack_bonds[n];
         continue;
       }
-      const int m = g.index(i2, j2);
       f.partner.push_back(m);
       f.slot.push_back(slots[k]);
       const S xx = grid.x[m] - grid.x[n];
@@ -74,6 +88,31 @@ Family<S> make_family(const Grid<S>& grid, double horizon_factor, FamilyOrder or
     f.first[n + 1] = std::int64_t(f.partner.size());
   }
   return f;
+}
+
+// conventions.horizon = per_node: node n keeps only the partners strictly inside its own horizon
+// delta[n] (the authors' |xi| < delta_i, tested at each end, so a bond can be in one family only).
+// The stencil was built for the largest delta, so this only removes entries; on the paper's grids
+// it removes none (their per-node deltas all lie between the 48th and the 49th stencil distance).
+template <class S> void restrict_to_node_horizons(Family<S>& f, const std::vector<double>& delta) {
+  Family<S> out = f;
+  out.partner.clear(), out.slot.clear(), out.xi_x.clear(), out.xi_y.clear(), out.xi_length.clear();
+  const std::int64_t n_nodes = std::int64_t(f.initial_bonds.size());
+  for (std::int64_t n = 0; n < n_nodes; ++n) {
+    out.initial_bonds[n] = 0;
+    for (std::int64_t e = f.first[n]; e < f.first[n + 1]; ++e) {
+      const double x = to_double(f.xi_x[e]), y = to_double(f.xi_y[e]);
+      if (!(x * x + y * y < delta[n] * delta[n])) continue;
+      out.partner.push_back(f.partner[e]);
+      out.slot.push_back(f.slot[e]);
+      out.xi_x.push_back(f.xi_x[e]);
+      out.xi_y.push_back(f.xi_y[e]);
+      out.xi_length.push_back(f.xi_length[e]);
+      ++out.initial_bonds[n];
+    }
+    out.first[n + 1] = std::int64_t(out.partner.size());
+  }
+  f = std::move(out);
 }
 
 }  // namespace brittle

@@ -7,6 +7,10 @@
 
 namespace brittle {
 
+// How a bond is found to cross the pre-crack: this lattice test (every frame, every scalar, the
+// same bonds), or the authors' segment test on the run's coordinates (precrack_segment.hpp).
+enum class PrecrackTest { Lattice, Segment };
+
 // Nodes (i, j) and (i2, j2) of an nx-by-ny grid (ny even: no node on y = 0).
 inline bool bond_crosses_precrack(int nx, int ny, int i, int j, int i2, int j2) {
   // Twice the symmetric-frame coordinates in units of dx: odd integers for y (ny even).

@@ -5,6 +5,8 @@
 #include "discretization/family.hpp"
 #include "kernel/bond_conventions.hpp"
 #include "core/parallel.hpp"
+#include "core/single_precision.hpp"
+#include "core/summation.hpp"
 #include "kernel/force_kernel.hpp"
 #include "kernel/bond_stretch.hpp"
 #include "model/fracture_effects.hpp"
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace brittle {
 
@@ -153,7 +156,14 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const S length = sqrt(rx * rx + ry * ry);
     if (law_.stretch == StretchForm::Stable)
       return stable_numerator(family_.xi_x[e], family_.xi_y[e], ex, ey) / stable_denominator(family_.xi_length[e], length);
-    return difference_stretch(length, family_.xi_length[e]);
+    const S s = difference_stretch(length, family_.xi_length[e]);
+    return conventions_.single_part == SinglePrecisionPart::Stretch ? stored_as_float(s) : s;
+  }
+
+  // numerics.single_precision_part = force_sums: the running sum is a float variable (plain sums
+  // only; the scene refuses the compensated accumulator with it).
+  static void store_sum_as_float(Acc& sum) {
+    if constexpr (std::is_same_v<Acc, PlainSum<S>>) sum.sum = stored_as_float(sum.sum);
   }
 
   template <class Effect>
@@ -168,6 +178,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const bool in_loop = std::is_same_v<Effect, DamageDependentCritical> && conventions_.update == DamageUpdate::InLoop;
     const bool max_damage = conventions_.pair == DamagePair::MaxDamage;
     const bool stable = law_.stretch == StretchForm::Stable;
+    const bool float_stretch = conventions_.single_part == SinglePrecisionPart::Stretch;
+    const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums;
+    const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Acc fx, fy;
@@ -185,7 +198,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         // The stable form's numerator and denominator; it needs s itself only for energies.
         const S num = stable ? stable_numerator(family_.xi_x[e], family_.xi_y[e], ex, ey) : S(0);
         const S den = stable ? stable_denominator(family_.xi_length[e], length) : S(0);
-        const S s = stable ? S(0) : difference_stretch(length, family_.xi_length[e]);
+        S s = stable ? S(0) : difference_stretch(length, family_.xi_length[e]);
+        if (float_stretch) s = stored_as_float(s);
         if constexpr (fracture) {
           S critical = s0;
           if constexpr (std::is_same_v<Effect, DamageDependentCritical>) {
@@ -194,6 +208,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
             // max_damage: s_crit(max(D_i, D_j)), the larger s_crit, as s_crit(D) does not decrease.
             if (max_damage) critical = node_critical_[n] < node_critical_[m] ? node_critical_[m] : node_critical_[n];
           }
+          // Per-node horizons: this end's own s0_i times the factor of eq. 11 (node_critical_ holds
+          // s0 times it), as the authors' code multiplies its node's critical strain.
+          if (s0_scale) critical = critical * s0_scale[n];
           if ((stable ? num > critical * den : s > critical) && breakable(n, m)) {
             // Irreversible. This end's half of the bond energy c s^2 |xi| / 2 V_i V_j.
             const S s_broken = stable ? num / den : s;
@@ -208,6 +225,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         const S coefficient = stable ? stable_force_coefficient(c_volume_e, num, den, length) : c_volume_e * s / length;
         fx.add(coefficient * rx);
         fy.add(coefficient * ry);
+        if (float_sums) store_sum_as_float(fx), store_sum_as_float(fy);
       }
       ax[n] = fx.value() / density;
       ay[n] = (fy.value() + by[n]) / density;

@@ -15,6 +15,7 @@ enum class MicromodulusForm { Eq8, Authors };          // 3: 9E or 13.5E / (pi d
 enum class EdgeRows { Breakable, Unbreakable };        // 4: bonds with an end on a loaded row never fail
 enum class DamagePair { MinCritical, MaxDamage };      // 5: eq. 11 of which end's damage
 enum class DamageUpdate { Lagged, InLoop };            // 6: damage refreshed as the node loop reaches it
+enum class HorizonRule { Uniform, PerNode };           // delta = m max(dx, dy), or m h_i of each node's element edges
 
 struct Conventions {
   ConventionPreset preset = ConventionPreset::Paper;
@@ -24,6 +25,9 @@ struct Conventions {
   EdgeRows edge_rows = EdgeRows::Breakable;
   DamagePair damage_pair = DamagePair::MinCritical;
   DamageUpdate damage_update = DamageUpdate::Lagged;
+  // Not in the preset (it is read from the code after the preset was judged): the per-node horizon
+  // of discretization/element_spacing.hpp, with the node's own c, s0 and family.
+  HorizonRule horizon = HorizonRule::Uniform;
   // (7, pre-cut bonds count as damage, is precrack.counts_as_damage.)
 
   // Why the fast kernel cannot serve these conventions ("" if it can): its stencil keeps one
@@ -36,6 +40,7 @@ struct Conventions {
     if (edge_rows == EdgeRows::Unbreakable) add("conventions.edge_rows = unbreakable (per-node break flag)");
     if (damage_pair == DamagePair::MaxDamage) add("conventions.damage_pair = max_damage");
     if (damage_update == DamageUpdate::InLoop) add("conventions.damage_update = in_loop (sequential, per-end bond state)");
+    if (horizon == HorizonRule::PerNode) add("conventions.horizon = per_node (per-node c, s0 and family)");
     return why;
   }
   bool is_paper() const { return reference_kernel_reason().empty() && micromodulus == MicromodulusForm::Eq8; }

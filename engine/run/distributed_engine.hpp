@@ -79,17 +79,21 @@ template <class S, class Acc> void Engine<S, Acc>::exchange_halo() {
 template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   const std::int64_t nx = grid_.shape.nx, first = rows_[comm_->rank()] * nx, end = rows_[comm_->rank() + 1] * nx;
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
+  const bool velocity_verlet = scene_.numerics.integrator == Integrator::VelocityVerlet;
   double seconds = 0;  // this rank's work, without the waits in the halo exchange
   std::vector<S> uy_before;
   timed(seconds, [&] {
     if (load_changes) uy_before = state_.uy;
-    kick_drift(state_, half_dt_, dt_, threads_, first, end);
+    if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, first, end);
+    else position_verlet_kick_drift(state_, step_, dt_, threads_, first, end);
+    if (scene_.numerics.single_precision_part == SinglePrecisionPart::Displacements)
+      store_displacements_as_float(state_, first, end);
     if (load_changes) advance_load(uy_before, first, end);
   });
   timed(communication_.halo_seconds, [&] { exchange_halo(); });
   timed(seconds, [&] {
     evaluate_accelerations();
-    kick(state_, half_dt_, threads_, first, end);
+    if (velocity_verlet) kick(state_, half_dt_, threads_, first, end);
   });
   ++step_;
   rebalance_ranks(seconds);

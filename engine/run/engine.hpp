@@ -4,6 +4,7 @@
 // combination in run/instantiate.cpp and nowhere else.
 #include "discretization/family.hpp"
 #include "discretization/grid.hpp"
+#include "integrator/position_verlet.hpp"
 #include "integrator/velocity_verlet.hpp"
 #include "kernel/force_kernel.hpp"
 #include "parallel/communicator.hpp"

@@ -2,6 +2,7 @@
 // Definitions of Engine<S, Acc>; included only by run/instantiate.cpp.
 #include "core/errors.hpp"
 #include "discretization/edge_traction.hpp"
+#include "discretization/stored_coordinates.hpp"
 #include "run/perturbation.hpp"
 #include "kernel/reference_kernel.hpp"
 #include "model/conventions.hpp"
@@ -18,13 +19,16 @@ template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx
   LawConstants<S> law;
   // dy as make_grid computes it (a vertex grid's; otherwise dx, so the default bits are today's)
   const S dy = scene.grid.vertex ? S(scene.grid.width) / S(scene.grid.ny - 1) : dx;
-  const S delta = S(scene.grid.horizon_factor) * (dx < dy ? dy : dx);
+  // numerics.single_precision_constants: a constant listed is rounded to float where it is made.
+  const SingleConstants& single = scene.numerics.single_constants;
+  auto made = [](bool in_float, const S& x) { return in_float ? stored_as_float(x) : x; };
+  const S delta = made(single.delta, S(scene.grid.horizon_factor) * (dx < dy ? dy : dx));
   const S youngs = S(scene.material.youngs_modulus);
   const MicromodulusForm form = scene.conventions.micromodulus;
   law.volume = dx * dy;
-  law.c_volume = micromodulus_of<S>(form, youngs, delta) * law.volume;
+  law.c_volume = made(single.micromodulus, micromodulus_of<S>(form, youngs, delta)) * law.volume;
   law.density = S(scene.material.density);
-  law.s0 = critical_stretch_of<S>(form, S(scene.material.fracture_energy), youngs, delta);
+  law.s0 = made(single.critical_stretch, critical_stretch_of<S>(form, S(scene.material.fracture_energy), youngs, delta));
   law.damage_dependent = {law.s0, S(scene.fracture.alpha), S(scene.fracture.beta), S(scene.fracture.gamma)};
   law.model = scene.fracture.model;
   law.stretch = scene.numerics.stretch;
@@ -41,12 +45,15 @@ template <class S, class Acc>
 Engine<S, Acc>::Engine(const Scene& scene, int threads)
     : scene_(scene), grid_(make_grid<S>(scene.grid)), law_(law_constants<S>(scene, grid_.dx)), threads_(threads) {
   perturb_coordinates(scene_, grid_);  // before the kernel takes its bond vectors from the grid
+  store_coordinates(grid_, scene.grid.coordinate_decimals,
+                    scene.numerics.single_precision_part == SinglePrecisionPart::Coordinates);
   kernel_ = make_kernel<S, Acc>(scene_, grid_, law_, threads_);
   const std::int64_t n_nodes = grid_.shape.nodes();
   state_.resize(n_nodes);
   perturb_velocity(scene_, grid_.shape, state_.vx, state_.vy);
   set_body_force(S(scene.loading.traction));
   dt_ = S(scene.numerics.time_step);
+  if (scene.numerics.single_constants.time_step) dt_ = stored_as_float(dt_);
   half_dt_ = dt_ / S(2);
   if (scene.loading.mode == LoadingMode::Preloaded) {
     // At rest in the static equilibrium under the preload (sudden runs never come here).
@@ -71,7 +78,8 @@ Engine<S, Acc>::Engine(const Scene& scene, int threads)
 }
 
 template <class S, class Acc> void Engine<S, Acc>::set_body_force(const S& traction) {
-  body_force_y_ = edge_traction_body_force(grid_.shape, traction, loaded_row_thickness(grid_));
+  const S sigma = scene_.numerics.single_constants.traction ? stored_as_float(traction) : traction;
+  body_force_y_ = edge_traction_body_force(grid_.shape, sigma, loaded_row_thickness(grid_));
   perturb_traction(scene_, grid_.shape, body_force_y_);
   applied_traction_ = traction;
 }
@@ -108,10 +116,13 @@ template <class S, class Acc> void Engine<S, Acc>::step() {
   const std::int64_t nodes = grid_.shape.nodes();
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
   const std::vector<S> uy_before = load_changes ? state_.uy : std::vector<S>();
-  kick_drift(state_, half_dt_, dt_, threads_);
+  const bool velocity_verlet = scene_.numerics.integrator == Integrator::VelocityVerlet;
+  if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_);
+  else position_verlet_kick_drift(state_, step_, dt_, threads_);
+  if (scene_.numerics.single_precision_part == SinglePrecisionPart::Displacements) store_displacements_as_float(state_);
   if (load_changes) advance_load(uy_before, 0, nodes);
   evaluate_accelerations();
-  kick(state_, half_dt_, threads_);
+  if (velocity_verlet) kick(state_, half_dt_, threads_);
   ++step_;
 }
 

@@ -1,4 +1,5 @@
 // The one place where the engine is instantiated: every scalar type times every accumulator.
+#include "discretization/element_spacing.hpp"
 #include "kernel/fast_kernel.hpp"
 #include "run/engine_impl.hpp"
 
@@ -11,14 +12,24 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
   // would silently use the unperturbed uniform spacing.
   if (scene.numerics.kernel == KernelKind::Fast && scene.perturbation.kind == PerturbationKind::Coordinates)
     throw std::logic_error("the fast kernel cannot run perturbed coordinates");
-  if (scene.numerics.kernel == KernelKind::Fast && !scene.conventions.reference_kernel_reason().empty())
-    throw std::logic_error("the fast kernel cannot serve " + scene.conventions.reference_kernel_reason());
+  if (scene.numerics.kernel == KernelKind::Fast && !reference_only_keys(scene).empty())
+    throw std::logic_error("the fast kernel cannot serve " + reference_only_keys(scene));
   if (scene.numerics.kernel == KernelKind::Fast && ScalarTraits<S>::kind == ScalarKind::DoubleDouble)
     throw std::logic_error("the fast kernel cannot run double-double");  // scene.cpp says why
   if (scene.numerics.kernel == KernelKind::Fast)
     return std::make_unique<FastKernel<S, Acc>>(kernel_setup(scene, threads), grid, law);
-  Family<S> family = make_family<S>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled);
-  BondConventions<S> conventions = make_bond_conventions(scene.conventions, grid, family, scene.grid.horizon_factor);
+  Family<S> family =
+      make_family<S>(grid, scene.grid.horizon_factor, scene.numerics.order, scene.precrack.enabled, scene.precrack.test);
+  // conventions.horizon = per_node: each node's own spacing h_i from its element edges.
+  const std::vector<double> spacing =
+      scene.conventions.horizon == HorizonRule::PerNode ? element_spacing(grid) : std::vector<double>();
+  if (!spacing.empty()) {
+    std::vector<double> delta(spacing.size());
+    for (size_t n = 0; n < delta.size(); ++n) delta[n] = scene.grid.horizon_factor * spacing[n];
+    restrict_to_node_horizons(family, delta);
+  }
+  BondConventions<S> conventions = make_bond_conventions(scene.conventions, grid, family, scene.grid.horizon_factor, spacing);
+  conventions.single_part = scene.numerics.single_precision_part;
   return std::make_unique<ReferenceKernel<S, Acc>>(std::move(family), law, threads, std::move(conventions));
 }
 

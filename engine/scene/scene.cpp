@@ -126,7 +126,7 @@ void check_value(const KeySpec& k, const json& v) {
       for (size_t i = 0; i < v.size(); ++i)
         if (!v[i].is_string() ||
             std::find(k.choices.begin(), k.choices.end(), v[i].get<std::string>()) == k.choices.end())
-          throw InputError(k.path + "[" + std::to_string(i) + "]", "expected one of the allowed fields, got " +
+          throw InputError(k.path + "[" + std::to_string(i) + "]", "expected one of the allowed values, got " +
                                                                        describe(v[i]) + "; allowed: " + k.allowed);
       break;
     case ValueKind::Point:
@@ -171,11 +171,33 @@ void check_on_plate(const std::string& key, const Point& p, const Scene& s) {
   }
 }
 
+// The controlled single-precision tests are tests of a double run, and each part has one meaning:
+// a float sum of plain additions, a float copy of the difference-form stretch.
+void check_single_precision(const Scene& s) {
+  const auto& n = s.numerics;
+  if (n.scalar != ScalarKind::Double) {
+    if (n.single_precision_part != SinglePrecisionPart::None)
+      throw InputError("numerics.single_precision_part", "applies to a double run (numerics.scalar = double); allowed here: none");
+    if (n.single_constants.any())
+      throw InputError("numerics.single_precision_constants", "applies to a double run (numerics.scalar = double); allowed here: []");
+  }
+  if (n.single_precision_part == SinglePrecisionPart::ForceSums && n.accumulator != AccumulatorKind::Plain)
+    throw InputError("numerics.single_precision_part", "force_sums stores a plain sum in float; with numerics.accumulator = "
+                                                       "kahan allowed here: none|coordinates|displacements|stretch");
+  if (n.single_precision_part == SinglePrecisionPart::Stretch && n.stretch != StretchForm::Difference)
+    throw InputError("numerics.single_precision_part", "stretch stores the difference form's s in float; with "
+                                                       "numerics.stretch = stable allowed here: none|coordinates|displacements|force_sums");
+  if (n.integrator == Integrator::PositionVerlet && s.loading.mode == LoadingMode::Preloaded)
+    throw InputError("numerics.integrator", "the preloaded start's load work is kept for velocity Verlet's kicks; with "
+                                            "loading.mode = preloaded allowed here: velocity_verlet");
+}
+
 // Conventions the fast kernel's stencil cannot serve run on the reference kernel (same bits
 // wherever both run); an explicit request for the fast one is refused rather than ignored.
 void resolve_conventions(Scene& s, const json& doc) {
   s.grid.vertex = s.conventions.node_placement == NodePlacement::Vertex;
-  const std::string why = s.conventions.reference_kernel_reason();
+  check_single_precision(s);
+  const std::string why = reference_only_keys(s);
   if (why.empty()) return;
   const json* kernel = lookup(doc, "numerics.kernel");
   if (kernel && kernel->is_string() && kernel->get<std::string>() == "fast")
@@ -358,11 +380,25 @@ const char* perturbation_kind_name(PerturbationKind k) {
   return "?";
 }
 
+std::string reference_only_keys(const Scene& s) {
+  std::string why = s.conventions.reference_kernel_reason();
+  auto add = [&](const std::string& key) { why += (why.empty() ? "" : ", ") + key; };
+  if (s.grid.coordinate_decimals > 0) add("grid.coordinate_decimals > 0 (nodes off the uniform grid)");
+  if (s.precrack.test == PrecrackTest::Segment) add("precrack.test = segment (decided on each bond's coordinates)");
+  switch (s.numerics.single_precision_part) {
+    case SinglePrecisionPart::Coordinates: add("numerics.single_precision_part = coordinates (nodes off the uniform grid)"); break;
+    case SinglePrecisionPart::ForceSums: add("numerics.single_precision_part = force_sums (float sums in the bond loop)"); break;
+    case SinglePrecisionPart::Stretch: add("numerics.single_precision_part = stretch (float stretches in the bond loop)"); break;
+    default: break;
+  }
+  return why;
+}
+
 std::string kernel_reason(const Scene& s) {
   if (s.perturbation.kind == PerturbationKind::Coordinates)
     return "perturbation.kind = coordinates moves nodes off the uniform grid the fast kernel assumes";
-  const std::string conventions = s.conventions.reference_kernel_reason();
-  if (!conventions.empty()) return "the fast kernel's stencil cannot serve " + conventions;
+  const std::string reference_only = reference_only_keys(s);
+  if (!reference_only.empty()) return "the fast kernel's stencil cannot serve " + reference_only;
   if (s.numerics.scalar == ScalarKind::DoubleDouble)
     return "double-double subtraction is not antisymmetric, which the fast kernel's one evaluation per bond needs";
   return "";

@@ -2,9 +2,12 @@
 // A scene: what to simulate, in SI units, after parsing and validation. Every value here has
 // passed the schema (scene/schema.cpp); nothing downstream re-checks user input.
 #include "core/scalar.hpp"
+#include "core/single_precision.hpp"
 #include "core/summation.hpp"
 #include "discretization/grid.hpp"
+#include "discretization/precrack.hpp"
 #include "discretization/stencil.hpp"
+#include "integrator/position_verlet.hpp"
 #include "model/conventions.hpp"
 #include "model/fracture_effects.hpp"  // FractureModel
 #include "model/stretch_form.hpp"
@@ -34,11 +37,13 @@ struct Scene {
 
   struct Grid : GridSpec {       // nx, ny, length (m, along x; dx = length / nx), frame
     double horizon_factor = 0;   // m: delta = m * dx
+    int coordinate_decimals = 0; // > 0: coordinates printed with this many decimals and read back
   } grid;
 
   struct Precrack {
     bool enabled = true;
     bool counts_as_damage = false;  // count the never-created pre-crack bonds in D's denominator
+    PrecrackTest test = PrecrackTest::Lattice;
   } precrack;
 
   struct Loading {
@@ -66,6 +71,10 @@ struct Scene {
     StretchForm stretch = StretchForm::Difference;
     double time_step = 0;                   // s
     bool allow_unstable_time_step = false;  // explicit override of the stability check
+    // Controlled tests of single precision inside a double run (core/single_precision.hpp).
+    SinglePrecisionPart single_precision_part = SinglePrecisionPart::None;
+    SingleConstants single_constants;
+    Integrator integrator = Integrator::VelocityVerlet;
   } numerics;
 
   // A mirror-asymmetric perturbation of relative size epsilon (run/perturbation.hpp).
@@ -126,5 +135,9 @@ const char* perturbation_kind_name(PerturbationKind k);
 // Why the scene runs on its kernel, if not by its own choice ("" otherwise): perturbed
 // coordinates need the reference kernel, which cross-validation has chosen.
 std::string kernel_reason(const Scene& s);
+// The keys in force that only the reference kernel serves, named for a message ("" if none):
+// the conventions' and the controlled numerics tests' (node coordinates off the uniform grid,
+// per-node horizons, the segment pre-crack test, single-precision sums or stretches).
+std::string reference_only_keys(const Scene& s);
 
 }  // namespace brittle

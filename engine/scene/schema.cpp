@@ -133,12 +133,22 @@ std::vector<KeySpec> build_schema() {
                      [](Scene& s, const std::string& v) { s.grid.frame = v == "biased" ? Frame::Biased : Frame::Symmetric; }));
   t.push_back(number("grid.horizon_factor", 4.01, 1.0, true, 8.0, true, "m: horizon delta = m dx",
                      [](Scene& s, double v) { s.grid.horizon_factor = v; }));
+  t.push_back(integer("grid.coordinate_decimals", 0, 0, 17,
+                      "coordinates as a node file stores them: printed with this many decimals (m, in the run's "
+                      "frame; the authors' deck: 8) and read back; 0: exact (reference kernel)",
+                      [](Scene& s, int v) { s.grid.coordinate_decimals = v; }));
 
   t.push_back(boolean("precrack.enabled", true, "cut every bond crossing y = 0 at x <= 0 (left edge to plate centre)",
                       [](Scene& s, bool v) { s.precrack.enabled = v; }));
   t.push_back(boolean("precrack.counts_as_damage", false,
                       "count the never-created pre-crack bonds as broken in the damage index",
                       [](Scene& s, bool v) { s.precrack.counts_as_damage = v; }));
+  t.push_back(choice("precrack.test", "lattice", {"lattice", "segment"},
+                     "lattice: exact integer test on the grid indices; segment: the authors' segment-intersection "
+                     "test on the run's coordinates, cross products rounded to float (reference kernel)",
+                     [](Scene& s, const std::string& v) {
+                       s.precrack.test = v == "segment" ? PrecrackTest::Segment : PrecrackTest::Lattice;
+                     }));
 
   t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
                      "traction sigma on the top and bottom rows, Pa (body force +-sigma/dx): from t = 0 on (sudden), or reached at the end of the pulse (preloaded)",
@@ -224,6 +234,13 @@ std::vector<KeySpec> build_schema() {
                      [](Scene& s, const std::string& v) {
                        s.conventions.damage_update = v == "in_loop" ? DamageUpdate::InLoop : DamageUpdate::Lagged;
                      }));
+  t.push_back(choice("conventions.horizon", "uniform", {"uniform", "per_node"},
+                     "uniform: delta = m max(dx, dy) everywhere; per_node: the authors' delta_i = m h_i, h_i the "
+                     "longest of the element edges node i measures (corners: one edge), with the node's own c, s0, "
+                     "family and partner radius h_j / 2; not part of the preset (reference kernel)",
+                     [](Scene& s, const std::string& v) {
+                       s.conventions.horizon = v == "per_node" ? HorizonRule::PerNode : HorizonRule::Uniform;
+                     }));
 
   t.push_back(choice("numerics.scalar", "double", {"float", "double", "long double", "float128", "double-double"},
                      "arithmetic of the whole run (double-double: QD's dd_real, about 106 bits)",
@@ -252,6 +269,48 @@ std::vector<KeySpec> build_schema() {
   t.push_back(boolean("numerics.allow_unstable_time_step", false,
                       "accept a time step above the Silling-Askari stability bound",
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
+  t.push_back(choice("numerics.integrator", "velocity_verlet", {"velocity_verlet", "position_verlet"},
+                     "velocity_verlet (the paper's and the authors' code's); position_verlet: Stormer-Verlet with a "
+                     "forward-Euler first step, the alternative the authors' code has commented out",
+                     [](Scene& s, const std::string& v) {
+                       s.numerics.integrator = v == "position_verlet" ? Integrator::PositionVerlet : Integrator::VelocityVerlet;
+                     }));
+  t.push_back(choice("numerics.single_precision_part", "none",
+                     {"none", "coordinates", "displacements", "force_sums", "stretch"},
+                     "a double run with one part stored in float, as a Fortran `real` variable in double code: "
+                     "the reference coordinates, u after every drift, each node's running force sum, or each "
+                     "bond's stretch (numerics.scalar = double; reference kernel except displacements)",
+                     [](Scene& s, const std::string& v) {
+                       using P = SinglePrecisionPart;
+                       s.numerics.single_precision_part = v == "coordinates"     ? P::Coordinates
+                                                          : v == "displacements" ? P::Displacements
+                                                          : v == "force_sums"    ? P::ForceSums
+                                                          : v == "stretch"       ? P::Stretch
+                                                                                 : P::None;
+                     }));
+  {
+    KeySpec k;
+    k.path = "numerics.single_precision_constants";
+    k.kind = ValueKind::ChoiceList;
+    k.default_value = json::array();
+    k.choices = {"delta", "micromodulus", "critical_stretch", "time_step", "traction"};
+    k.allowed = "a list of " + join_choices(k.choices);
+    k.doc = "constants written as single-precision literals in a double run: each one listed is rounded to float "
+            "where it is made (c and s0 from the rounded delta), then used in double (numerics.scalar = double)";
+    k.apply = [](Scene& s, const json& v) {
+      SingleConstants& c = s.numerics.single_constants;
+      c = SingleConstants{};
+      for (const auto& item : v) {
+        const auto name = item.get<std::string>();
+        (name == "delta"          ? c.delta
+         : name == "micromodulus" ? c.micromodulus
+         : name == "time_step"    ? c.time_step
+         : name == "traction"     ? c.traction
+                                  : c.critical_stretch) = true;
+      }
+    };
+    t.push_back(k);
+  }
 
   // Controlled perturbations (issue 20), run/perturbation.hpp.
   t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity"},

@@ -9,17 +9,6 @@ namespace {
 
 using namespace brittle;
 
-std::string error_key(const Overrides& set) {
-  try {
-    test::load(test::small_scene(), set);
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
-    return e.key() + " | " + e.what();
-  }
-  ADD_FAILURE() << "loaded but should have been refused";
-  return "";
-}
-
 TEST(ConventionKeys, DefaultsAreThePaperReadingOnTheFastKernel) {
   const LoadedScene l = test::load(test::small_scene());
   const Conventions& c = l.scene.conventions;
@@ -63,12 +52,12 @@ TEST(ConventionKeys, TheMicromodulusAloneStaysOnTheFastKernel) {
 }
 
 TEST(ConventionKeys, BadValuesAndImpossibleKernelsAreRefusedWithTheKey) {
-  const std::string bad = error_key({{"conventions.damage_update", "eventually"}});
+  const std::string bad = test::refusal({{"conventions.damage_update", "eventually"}});
   EXPECT_EQ(bad.rfind("conventions.damage_update |", 0), 0u) << bad;
   EXPECT_NE(bad.find("lagged|in_loop"), std::string::npos) << bad;
-  const std::string preset = error_key({{"conventions.preset", "fortran"}});
+  const std::string preset = test::refusal({{"conventions.preset", "fortran"}});
   EXPECT_NE(preset.find("paper|authors_code"), std::string::npos) << preset;
-  const std::string fast = error_key({{"conventions.partial_volume", "linear"}, {"numerics.kernel", "fast"}});
+  const std::string fast = test::refusal({{"conventions.partial_volume", "linear"}, {"numerics.kernel", "fast"}});
   EXPECT_EQ(fast.rfind("numerics.kernel |", 0), 0u) << fast;
   EXPECT_NE(fast.find("allowed here: reference"), std::string::npos) << fast;
 }

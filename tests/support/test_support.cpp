@@ -1,5 +1,9 @@
 #include "support/test_support.hpp"
 
+#include "core/errors.hpp"
+
+#include <gtest/gtest.h>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -26,6 +30,17 @@ nlohmann::json small_scene(int nx, int ny, const std::string& name) {
 }
 
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides) { return load_scene_json(scene, overrides); }
+
+std::string refusal(const Overrides& set) {
+  try {
+    load(small_scene(), set);
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    return e.key() + " | " + e.what();
+  }
+  ADD_FAILURE() << "loaded but should have been refused";
+  return "";
+}
 
 TempDir::TempDir() {
   std::random_device rd;

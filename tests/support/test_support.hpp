@@ -13,6 +13,9 @@ namespace brittle::test {
 // The benchmark's material and loading (BENCHMARK.md) on a small grid; override what a test needs.
 nlohmann::json small_scene(int nx = 41, int ny = 16, const std::string& name = "small");
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides = {});
+// small_scene() with `set` must be refused: "KEY | message" of the InputError (a test failure if it
+// loads, or if the message has more than one line).
+std::string refusal(const Overrides& set);
 
 // A fresh empty directory under the system temp dir, removed when the object dies.
 class TempDir {
