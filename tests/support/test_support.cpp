@@ -3,6 +3,8 @@
 #include "core/errors.hpp"
 #include "study/study_file.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -29,6 +31,17 @@ nlohmann::json small_scene(int nx, int ny, const std::string& name) {
 }
 
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides) { return load_scene_json(scene, overrides); }
+
+std::string refusal(const Overrides& set) {
+  try {
+    load(small_scene(), set);
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    return e.key() + " | " + e.what();
+  }
+  ADD_FAILURE() << "loaded but should have been refused";
+  return "";
+}
 
 TempDir::TempDir() {
   std::random_device rd;
