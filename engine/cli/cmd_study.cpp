@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 #include "scene/scene.hpp"
 #include "study/study_file.hpp"
+#include "study/study_listing.hpp"
 #include "study/study_runner.hpp"
 
 #include <iostream>
@@ -13,6 +14,8 @@ void register_study(CLI::App& app) {
     std::string study;
     std::vector<std::string> sets;
     StudyOptions options;
+    bool list = false;
+    std::vector<std::string> only;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -26,10 +29,21 @@ void register_study(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", args->options.quiet, "no progress lines from the runs");
   cmd->add_flag("--force", args->options.force, "rerun every run, even the up-to-date ones");
+  cmd->add_option("--only", args->only,
+                  "run only this run, or the runs of this group (repeatable), skipping the up-to-date ones; no figures, "
+                  "verdicts or page: a run of the whole study draws them, skipping the runs done");
+  cmd->add_flag("--list", args->list,
+                "print the study's runs (sweeps expanded: name, scene, label, overrides, reference, scene SHA-256) and its "
+                "groups; run nothing, write nothing");
   cmd->callback([args]() {
     Overrides overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Study study = load_study(args->study, overrides);  // validates everything before anything is written
+    if (!args->only.empty()) args->options.only = study.runs_named(args->only, "--only");
+    if (args->list) {
+      std::cout << study_listing(study);
+      return;
+    }
     run_study(study, args->options, std::cout);
   });
 }

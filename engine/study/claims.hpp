@@ -24,7 +24,8 @@
 // into the section such as "data.divergence.symmetric"), relative_spread_at_most
 // ((max - min) / |mean| <= "value"). Values are SI, as the quantities measure them.
 // Operands: {"run" | "runs", "quantity", "time" | "times"} expand to one value per run and
-// time; {"figure": NAME, "at": x | "at_values": [...]} evaluate a function figure.
+// time (a group's name in "runs" stands for its runs); {"figure": NAME, "at": x | "at_values":
+// [...]} evaluate a function figure.
 #include "study/name_table.hpp"
 #include "study/run_outputs.hpp"
 
@@ -81,8 +82,12 @@ struct Claim {
   std::string key() const;
 };
 
+// A study's named lists of runs (its "groups"): an operand's "runs" may name one.
+using RunGroups = std::map<std::string, std::vector<std::string>>;
+
 // Parses section["claims"]; `where` names the file for messages. Throws InputError.
-std::vector<Claim> parse_claims(const nlohmann::json& section, const std::string& section_path, const std::string& where);
+std::vector<Claim> parse_claims(const nlohmann::json& section, const std::string& section_path, const std::string& where,
+                                const RunGroups& groups = {});
 
 // Every claim of every section of a paper file (a section is an object with "claims"), with the
 // links between them checked: ids unique across the file, a statement_id names a claim of the

@@ -17,23 +17,14 @@ struct Fixture {
   test::TempDir dir;
   json study;
   Fixture() {
-    json scene = test::small_scene();
-    scene["outputs"]["snapshots"] = {2.5e-7};
-    test::write_json(dir, "scene.json", scene);
+    test::write_study_scene(dir);
     study = {{"name", "tiny"},
              {"title", "a tiny audit"},
              {"runs", {{{"name", "d"}, {"scene", "scene.json"}, {"reference", "q"}},
                        {{"name", "q"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float128"}}}}},
              {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "reference_error"}, {"time", 2.5e-7}}}}}}}};
   }
-  std::string error() {
-    try {
-      load_study(test::write_json(dir, "study.json", study), {});
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  std::string error() { return test::study_error(test::write_json(dir, "study.json", study)); }
 };
 
 TEST(AuditStudyFile, ReferenceLoads) {
@@ -91,7 +82,7 @@ TEST(AuditStudyFile, PickedPanelNeedsKnownRunsAndQuantity) {
   f.study["figures"] = {{{"name", "m"}, {"kind", "maps"},
                          {"panels", {{{"pick", "max"}, {"among", {"d", "x"}}, {"by", "whole_field"}, {"by_time", 2.5e-7},
                                       {"time", 2.5e-7}}}}}};
-  EXPECT_NE(f.error().find("unknown run 'x'"), std::string::npos) << f.error();
+  EXPECT_NE(f.error().find("unknown run or group 'x'"), std::string::npos) << f.error();
   f.study["figures"][0]["panels"][0]["among"] = {"d", "q"};
   EXPECT_EQ(f.error(), "");
   f.study["figures"][0]["panels"][0]["pick"] = "median";

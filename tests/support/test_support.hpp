@@ -20,6 +20,9 @@ inline const std::set<std::string> kPagesAwaitingRegeneration = {"audit", "conve
 // The paper's material and loading (docs/problem.md) on a small grid; override what a test needs.
 nlohmann::json small_scene(int nx = 41, int ny = 16, const std::string& name = "small");
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides = {});
+// small_scene() with `set` must be refused: "KEY | message" of the InputError (a test failure if it
+// loads, or if the message has more than one line).
+std::string refusal(const Overrides& set);
 
 // A fresh empty directory under the system temp dir, removed when the object dies.
 class TempDir {
@@ -41,6 +44,11 @@ struct CommandResult {
 CommandResult run_brittle(const std::string& args);
 
 std::string write_json(const TempDir& dir, const std::string& name, const nlohmann::json& value);
+
+// DIR/scene.json: the small scene with a snapshot at 0.25 us, which the study-file tests run.
+void write_study_scene(const TempDir& dir);
+// The message of the InputError that loading the study file at `path` throws, or "" if it loads.
+std::string study_error(const std::string& path);
 
 // A `brittle` child process (arguments as separate strings, no shell), stdout/stderr to `log`.
 int spawn_brittle(const std::vector<std::string>& args, const std::string& log);
