@@ -30,6 +30,7 @@ bool touches_the_tip(const GridShape& g, int i, int j, int i2, int j2) {
   return xq * yp - xp * yq == 0;
 }
 
+// Counted per family entry, so every bond twice (once from each end).
 struct Comparison {
   int cut_lattice = 0, differ = 0, differ_away_from_ends = 0, mirror_mismatch = 0;
 };
@@ -74,7 +75,7 @@ TEST(PrecrackSegment, SymmetricFrameIsMirroredAndWithExactCoordinatesTheLattice)
       EXPECT_EQ(c.mirror_mismatch, 0) << "vertex " << vertex << ", decimals " << decimals;
       EXPECT_EQ(c.differ_away_from_ends, 0) << "vertex " << vertex << ", decimals " << decimals;
       if (decimals == 0) EXPECT_EQ(c.differ, 0) << "vertex " << vertex;
-      std::printf("symmetric, vertex %d, decimals %d: %d of %d lattice cuts differ\n", int(vertex), decimals, c.differ,
+      std::printf("symmetric, vertex %d, decimals %d: %d of %d lattice-cut entries differ\n", int(vertex), decimals, c.differ,
                   c.cut_lattice);
     }
 }
@@ -90,7 +91,7 @@ TEST(PrecrackSegment, BiasedFrameDiffersOnlyAtBondsThroughTheTip) {
       const Comparison c = compare(paper_grid(Frame::Biased, vertex, decimals));
       EXPECT_EQ(c.differ_away_from_ends, 0) << "vertex " << vertex << ", decimals " << decimals;
       differ_total += c.differ;
-      std::printf("biased, vertex %d, decimals %d: %d of %d lattice cuts differ, %d bond ends decided unlike their mirror\n",
+      std::printf("biased, vertex %d, decimals %d: %d of %d lattice-cut entries differ, %d entries decided unlike their mirror\n",
                   int(vertex), decimals, c.differ, c.cut_lattice, c.mirror_mismatch);
     }
   EXPECT_GT(differ_total, 0) << "some tip bond is decided by rounding in the biased frame";

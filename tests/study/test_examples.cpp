@@ -69,7 +69,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
                          ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                           "conventions", "convergence"),
+                                           "conventions", "convergence", "puzzle"),
                          [](const auto& info) { return info.param; });
 
 TEST(StudyExamples, EveryStudyFileIsCovered) {
@@ -78,7 +78,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
   EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                                    "conventions", "convergence"}));
+                                                    "conventions", "convergence", "puzzle"}));
 }
 
 }  // namespace
