@@ -70,8 +70,10 @@ void register_check(CLI::App& app) {
                 kernel_reason(s).empty() ? "numerics.kernel (the fast kernel serves every convention in force)"
                                          : kernel_reason(s).c_str());
     if (s.perturbation.kind != PerturbationKind::None)
-      std::printf("  perturbation    %s, epsilon = %g, upper half only (mirror-asymmetric)\n",
-                  perturbation_kind_name(s.perturbation.kind), s.perturbation.epsilon);
+      std::printf("  perturbation    %s, epsilon = %g, %s\n", perturbation_kind_name(s.perturbation.kind),
+                  s.perturbation.epsilon,
+                  s.perturbation.kind == PerturbationKind::RandomGrid ? "every node, each independently (a random grid)"
+                                                                        : "upper half only (mirror-asymmetric)");
     std::printf("  memory          about %.1f MiB\n", double(d.memory_bytes) / (1024.0 * 1024.0));
   });
 }

@@ -9,7 +9,7 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
                                             int threads) {
   // The scene resolves perturbed coordinates to the reference kernel (scene.cpp); the fast one
   // would silently use the unperturbed uniform spacing.
-  if (scene.numerics.kernel == KernelKind::Fast && scene.perturbation.kind == PerturbationKind::Coordinates)
+  if (scene.numerics.kernel == KernelKind::Fast && scene.perturbation.moves_nodes())
     throw std::logic_error("the fast kernel cannot run perturbed coordinates");
   if (scene.numerics.kernel == KernelKind::Fast && !scene.conventions.reference_kernel_reason().empty())
     throw std::logic_error("the fast kernel cannot serve " + scene.conventions.reference_kernel_reason());

@@ -7,6 +7,13 @@
 //   velocity:    v_x = epsilon v_ref p, v_y = epsilon v_ref p' on every upper-half node at t = 0,
 //                v_ref = sigma / sqrt(rho E), the particle velocity behind a plane stress wave
 //                of amplitude sigma (sigma / (rho c), c = sqrt(E / rho)).
+// One kind touches both halves:
+//   random_grid: x += epsilon dx p, y += epsilon dx p' on every node, the lower half too: a
+//                node and its mirror image move independently, so the grid itself is not
+//                mirror-symmetric (Sec. 3.1's "non-uniform or random grid"). The bonds stay
+//                those of the lattice (the same partners, their |xi| taken from the moved
+//                nodes) and every node keeps its volume dx^2: a randomly distorted lattice, not a
+//                new discretisation with its own neighbour search.
 // The pattern p of entry k is a fixed integer hash of k (node index n, or column i on the top
 // row; component c gives k = 2n + c), mapped to [-1, 1] and divided by its largest magnitude
 // over the entries perturbed, so max |change| / scale = epsilon exactly (up to the rounding of
@@ -50,10 +57,15 @@ inline std::vector<double> perturbation_pattern(const std::vector<std::uint64_t>
   return p;
 }
 
-// Keys 2n and 2n + 1 (x and y components) of every upper-half node, in index order.
-inline std::vector<std::uint64_t> upper_half_component_keys(const GridShape& g) {
+// The first row a kind moves: the upper half's (ny / 2), or every row for random_grid.
+inline int first_perturbed_row(const GridShape& g, PerturbationKind kind) {
+  return kind == PerturbationKind::RandomGrid ? 0 : g.ny / 2;
+}
+
+// Keys 2n and 2n + 1 (x and y components) of every node from row `first_row` up, in index order.
+inline std::vector<std::uint64_t> component_keys(const GridShape& g, int first_row) {
   std::vector<std::uint64_t> keys;
-  for (int j = g.ny / 2; j < g.ny; ++j)
+  for (int j = first_row; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const std::uint64_t n = std::uint64_t(g.index(i, j));
       keys.push_back(2 * n);
@@ -68,11 +80,12 @@ inline double perturbation_velocity_scale(const Scene& scene) {
 }
 
 template <class S> void perturb_coordinates(const Scene& scene, Grid<S>& grid) {
-  if (scene.perturbation.kind != PerturbationKind::Coordinates) return;
+  if (!scene.perturbation.moves_nodes()) return;
   const GridShape& g = grid.shape;
-  const std::vector<double> p = perturbation_pattern(upper_half_component_keys(g));
+  const int first_row = first_perturbed_row(g, scene.perturbation.kind);
+  const std::vector<double> p = perturbation_pattern(component_keys(g, first_row));
   size_t k = 0;
-  for (int j = g.ny / 2; j < g.ny; ++j)
+  for (int j = first_row; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i, k += 2) {
       const int n = g.index(i, j);
       grid.x[n] += S(scene.perturbation.epsilon * p[k]) * grid.dx;
@@ -93,7 +106,7 @@ template <class S> void perturb_traction(const Scene& scene, const GridShape& g,
 
 template <class S> void perturb_velocity(const Scene& scene, const GridShape& g, std::vector<S>& vx, std::vector<S>& vy) {
   if (scene.perturbation.kind != PerturbationKind::Velocity) return;
-  const std::vector<double> p = perturbation_pattern(upper_half_component_keys(g));
+  const std::vector<double> p = perturbation_pattern(component_keys(g, g.ny / 2));
   const double size = scene.perturbation.epsilon * perturbation_velocity_scale(scene);
   size_t k = 0;
   for (int j = g.ny / 2; j < g.ny; ++j)

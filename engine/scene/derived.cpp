@@ -29,13 +29,17 @@ double stable_time_step(const Scene& scene) {
   const double c = micromodulus_of<double>(scene.conventions.micromodulus, scene.material.youngs_modulus, delta);
   // Linearised PMB bond stiffness c / |xi| per unit volume of the partner, summed over a
   // complete (interior) family: the stiffest node of the grid sets the bound.
+  // Nodes moved by a perturbation (each coordinate by at most epsilon dx) bring a bond's ends
+  // closer by at most 2 sqrt(2) epsilon dx: the bound takes every bond that much shorter, so it
+  // holds for the stiffest node of the moved grid too. Without a perturbation the shift is 0.
+  const double shift = scene.perturbation.moves_nodes() ? 2 * std::sqrt(2.0) * scene.perturbation.epsilon : 0.0;
   double stiffness = 0;
   if (!scene.grid.vertex) {
     for (const auto& o : search_order_stencil(scene.grid.horizon_factor))
-      stiffness += dx * dx * c / (dx * std::sqrt(double(o.di * o.di + o.dj * o.dj)));
+      stiffness += dx * dx * c / (dx * (std::sqrt(double(o.di * o.di + o.dj * o.dj)) - shift));
   } else {
     for (const auto& o : vertex_stencil(scene.grid.horizon_factor, dx, dy))
-      stiffness += dx * dy * c / std::hypot(o.di * dx, o.dj * dy);
+      stiffness += dx * dy * c / (std::hypot(o.di * dx, o.dj * dy) - shift * dx);
   }
   return std::sqrt(2.0 * scene.material.density / stiffness);
 }

@@ -247,7 +247,7 @@ void cross_validate(Scene& s, const json& doc) {
   // The fast kernel keeps |xi| per row and slot and x per column of a uniform grid, which
   // per-node coordinate changes break; the reference kernel stores every bond's xi. The two
   // give the same bits wherever both run, so the choice changes the speed, not the result.
-  if (s.perturbation.kind == PerturbationKind::Coordinates) s.numerics.kernel = KernelKind::Reference;
+  if (s.perturbation.moves_nodes()) s.numerics.kernel = KernelKind::Reference;
   // QD's double-double subtraction is not exactly antisymmetric (a - b adds a.lo, then subtracts
   // b.lo), so a bond's terms from its two ends differ in their low bits, and the fast kernel's
   // one evaluation per bond would not give the reference's bits.
@@ -354,13 +354,14 @@ const char* perturbation_kind_name(PerturbationKind k) {
     case PerturbationKind::Coordinates: return "coordinates";
     case PerturbationKind::Traction: return "traction";
     case PerturbationKind::Velocity: return "velocity";
+    case PerturbationKind::RandomGrid: return "random_grid";
   }
   return "?";
 }
 
 std::string kernel_reason(const Scene& s) {
-  if (s.perturbation.kind == PerturbationKind::Coordinates)
-    return "perturbation.kind = coordinates moves nodes off the uniform grid the fast kernel assumes";
+  if (s.perturbation.moves_nodes())
+    return std::string("perturbation.kind = ") + perturbation_kind_name(s.perturbation.kind) + " moves nodes off the uniform grid the fast kernel assumes";
   const std::string conventions = s.conventions.reference_kernel_reason();
   if (!conventions.empty()) return "the fast kernel's stencil cannot serve " + conventions;
   if (s.numerics.scalar == ScalarKind::DoubleDouble)

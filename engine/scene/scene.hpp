@@ -19,7 +19,7 @@ namespace brittle {
 
 enum class KernelKind { Reference, Fast };
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
-enum class PerturbationKind { None, Coordinates, Traction, Velocity };
+enum class PerturbationKind { None, Coordinates, Traction, Velocity, RandomGrid };
 enum class LoadingMode { Sudden, Preloaded };
 
 struct Scene {
@@ -72,6 +72,8 @@ struct Scene {
   struct Perturbation {
     PerturbationKind kind = PerturbationKind::None;
     double epsilon = 0;
+    // Coordinates and random_grid move nodes off the uniform grid.
+    bool moves_nodes() const { return kind == PerturbationKind::Coordinates || kind == PerturbationKind::RandomGrid; }
   } perturbation;
 
   struct Time {

@@ -254,17 +254,22 @@ std::vector<KeySpec> build_schema() {
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
 
   // Controlled perturbations (issue 20), run/perturbation.hpp.
-  t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity"},
+  t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity", "random_grid"},
                      "mirror-asymmetric perturbation of the upper half: none; coordinates (x, y += epsilon dx p; "
                      "runs on the reference kernel); traction (top row b_y *= 1 + epsilon p); velocity (v(0) = epsilon "
-                     "sigma / sqrt(rho E) p); p: a fixed hash of the node index, max |p| = 1",
+                     "sigma / sqrt(rho E) p); p: a fixed hash of the node index, max |p| = 1; random_grid: x, y += "
+                     "epsilon dx p on every node of both halves, each independently of its mirror (reference kernel)",
                      [](Scene& s, const std::string& v) {
-                       s.perturbation.kind = v == "coordinates" ? PerturbationKind::Coordinates
-                                             : v == "traction"  ? PerturbationKind::Traction
-                                             : v == "velocity"  ? PerturbationKind::Velocity
-                                                                : PerturbationKind::None;
+                       s.perturbation.kind = v == "coordinates"   ? PerturbationKind::Coordinates
+                                             : v == "traction"    ? PerturbationKind::Traction
+                                             : v == "velocity"    ? PerturbationKind::Velocity
+                                             : v == "random_grid" ? PerturbationKind::RandomGrid
+                                                                  : PerturbationKind::None;
                      }));
-  t.push_back(number("perturbation.epsilon", 1e-12, 1e-16, true, 1e-2, true,
+  // Up to a quarter: a node then stays within a quarter spacing of its lattice site, so no two
+  // nodes meet and every bond keeps at least 1 - 2 sqrt(2) / 4 = 0.29 of its length (the
+  // stability bound counts that, scene/derived.cpp).
+  t.push_back(number("perturbation.epsilon", 1e-12, 1e-16, true, 0.25, true,
                      "relative size of the perturbation: largest change over its scale (dx, sigma / dx or "
                      "sigma / sqrt(rho E)); unused with kind none",
                      [](Scene& s, double v) { s.perturbation.epsilon = v; }));

@@ -91,7 +91,7 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     const std::string path = element_path(section_path + ".claims", i);
     const JsonFields f(list[i], path,
                        {"id", "statement", "interpretation", "source", "values", "test", "value", "range", "than",
-                        "factor", "paper"},
+                        "factor", "paper", "fixed", "fixed_on", "statement_id", "configuration"},
                        where);
     Claim c;
     c.path = path;
@@ -101,6 +101,13 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     c.statement = f.text("statement");
     c.interpretation = f.text_or("interpretation", "");
     c.source = f.text_or("source", "");
+    // When the test was fixed, and which statement and configuration it judges (optional).
+    c.fixed = f.text_or("fixed", "");
+    if (!c.fixed.empty() && c.fixed != "before_runs" && c.fixed != "after_runs")
+      f.fail("fixed", "expected \"before_runs\" or \"after_runs\"");
+    c.fixed_on = f.text_or("fixed_on", "");
+    c.statement_id = f.text_or("statement_id", "");
+    c.configuration = f.text_or("configuration", "");
     c.values = operands(f, "values", where);
     using T = ClaimTest;
     c.test = f.choice("test", claim_tests(), "test");

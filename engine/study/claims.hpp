@@ -43,6 +43,10 @@ const NameTable<ClaimTest>& claim_tests();
 
 struct Claim {
   std::string id, statement, interpretation, source;
+  // Optional: "before_runs" (a test fixed before its runs were looked at) or "after_runs"
+  // (exploratory), the date, the id of the statement it tests and a short name of the
+  // configuration it is tested on.
+  std::string fixed, fixed_on, statement_id, configuration;
   std::vector<Operand> values, than;
   ClaimTest test = ClaimTest::Equals;
   double value = 0;

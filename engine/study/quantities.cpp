@@ -97,6 +97,31 @@ std::vector<QuantityInfo> build() {
       {Q::GrowthBeforeCrackR2, "growth_before_crack_r2", "R² before crack", "", 1, T::None, false, "coefficient of determination of that fit"},
       {Q::GrowthStraightR2, "growth_straight_r2", "R² straight", "", 1, T::None, false, "coefficient of determination of that fit"},
       {Q::GrowthAfterBranchingR2, "growth_after_branching_r2", "R² after branching", "", 1, T::None, false, "coefficient of determination of that fit"},
+      {Q::ProbeDisplacementA, "probe_dy_a", "|d_y(a)|", "m", 1, T::Required, false,
+       "|d_y| of the Table 1 probe node a (nearest outputs.mirror_pair.a), from the mirror-pair series"},
+      {Q::ProbeDisplacementB, "probe_dy_b", "|d_y(b)|", "m", 1, T::Required, false,
+       "|d_y| of the probe node b (the mirror image of a), from the mirror-pair series"},
+      {Q::MaxTipAbsY, "max_tip_abs_y", "max tip |y|", "mm", 1e3, T::Optional, true,
+       "largest |y| of a lasting branch tip (how far the crack left the crack line); at the end, or at a damage snapshot"},
+      {Q::BranchingEvents, "branching_events", "branchings + attempts", "", 1, T::Optional, true,
+       "branch points of lasting branches plus arrested attempts: successful and attempted branchings; at the end, or at "
+       "a damage snapshot"},
+      {Q::AsymmetryOnset, "asymmetry_onset", "paths asymmetric from", "µs", 1e6, T::None, false,
+       "earliest damage snapshot at which the mirror distance reaches two horizons (the crack has left its mirror "
+       "image); never = not at any snapshot",
+       "never"},
+      {Q::AsymmetryOnsetAfterBranch, "asymmetry_onset_after_branch", "asymmetric after branching", "µs", 1e6, T::None, false,
+       "asymmetry_onset minus first_branch_time: how soon after the first lasting branching the paths part "
+       "(negative: before it)"},
+      {Q::TimeStep, "time_step", "time step", "ns", 1e9, T::None, false, "the run's time step dt"},
+      {Q::StableTimeStep, "stable_time_step", "stable bound", "ns", 1e9, T::None, false,
+       "Silling-Askari stability bound of the run's grid (scene/derived.cpp)"},
+      {Q::CrackWaveChange, "crack_wave_change", "crack's wave at the right edge", "", 1, T::Required, false,
+       "max over the right-edge column of |u - u_twin| over max there of |u_twin|, u_twin the run's elastic twin (no "
+       "bond breaks): how much the crack's growth has changed the edge's displacement at that snapshot"},
+      {Q::CrackWaveArrival, "crack_wave_arrival", "crack's wave reaches the edge", "µs", 1e6, T::None, false,
+       "earliest snapshot at which crack_wave_change reaches 1 %: the crack's waves have reached the right edge",
+       "never"},
   };
 }
 
@@ -269,6 +294,13 @@ Value from_snapshot(const RunOutputs& run, const QuantityInfo& q, double time) {
     case Quantity::MirrorSymmetry: return st.mirror_symmetry;
     case Quantity::DamagedNodes: return double(st.damaged_nodes);
     case Quantity::SecondaryCracks: return double(secondary_crack_count(st, kSecondaryCrackAngle));
+    case Quantity::BranchingEvents: return double(st.branch_points.size() + st.attempts.size());
+    case Quantity::MaxTipAbsY: {
+      Value worst;
+      for (const auto& t : st.tips)
+        if (!worst || std::abs(t.y) > *worst) worst = std::abs(t.y);
+      return worst;
+    }
     default: break;
   }
   throw std::logic_error("quantity " + q.name + " has no snapshot form");
@@ -279,7 +311,9 @@ Value series_value(const RunOutputs& run, const char* section, const char* colum
   if (!s.contains(section)) return std::nullopt;
   const auto& sec = s.at(section);
   const json& times = std::string(section) == "crack" ? sec.at("series").at("times") : sec.at("times");
-  const json& values = std::string(section) == "crack" ? sec.at("series").at(column) : sec.at(column);
+  const json& holder = std::string(section) == "crack" ? sec.at("series") : sec;
+  if (!holder.contains(column)) return std::nullopt;  // a summary written before the column existed
+  const json& values = holder.at(column);
   const auto k = sample_at(times, time, run.time_step());
   if (!k) return std::nullopt;
   return number_or_null(values[*k]);
@@ -324,6 +358,42 @@ std::optional<std::pair<double, double>> growth_window(const RunOutputs& run, Qu
     return std::make_pair(*start, branch);
   }
   return std::make_pair(branch, run.summary().at("end_time").get<double>());
+}
+
+// Earliest damage snapshot at which the damaged set lies two horizons or more from its mirror image.
+Value asymmetry_onset(const RunOutputs& run) {
+  for (double t : run.snapshot_times()) {
+    const Value d = mirror_distance(run, t);
+    if (d && *d >= kAsymmetricPathHorizons * run.horizon()) return t;
+  }
+  return std::nullopt;
+}
+
+// max over the right-edge column (i = nx - 1) of |u - u_twin|, over max there of |u_twin|; the
+// displacement snapshot interleaves (u_x, u_y) per node.
+Value crack_wave_change(const RunOutputs& run, double time) {
+  const RunOutputs* twin = run.elastic_twin();
+  if (!twin || !run.snapshot_index(time) || !twin->snapshot_index(time)) return std::nullopt;
+  const GridShape g = run.grid();
+  const std::vector<double> u = run.field("displacement", time), w = twin->field("displacement", time);
+  if (u.size() != w.size() || u.size() != size_t(2) * size_t(g.nodes()))
+    throw RunFailure("run " + run.name() + " and its elastic twin " + twin->name() + " have displacement fields of different sizes");
+  double change = 0, scale = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    const size_t n = size_t(g.index(g.nx - 1, j));
+    change = std::max(change, std::hypot(u[2 * n] - w[2 * n], u[2 * n + 1] - w[2 * n + 1]));
+    scale = std::max(scale, std::hypot(w[2 * n], w[2 * n + 1]));
+  }
+  if (scale == 0) return change == 0 ? Value(0.0) : Value(std::numeric_limits<double>::infinity());
+  return change / scale;
+}
+
+Value crack_wave_arrival(const RunOutputs& run) {
+  for (double t : run.snapshot_times()) {
+    const Value c = crack_wave_change(run, t);
+    if (c && *c >= kCrackWaveLevel) return t;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -408,6 +478,17 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
     case Q::MirrorDamageFirstDifference:
       return s.contains("mirror_damage_first_difference") ? number_or_null(s.at("mirror_damage_first_difference")) : Value();
     case Q::PerturbationEpsilon: return perturbation_epsilon(run);
+    case Q::ProbeDisplacementA:
+    case Q::ProbeDisplacementB: {
+      const Value v = series_value(run, "mirror_pair", q->id == Q::ProbeDisplacementA ? "uy_a" : "uy_b", *time);
+      return v ? Value(std::abs(*v)) : v;
+    }
+    case Q::TimeStep: return run.time_step();
+    case Q::StableTimeStep:
+      return s.at("derived").contains("stable_time_step") ? number_or_null(s.at("derived").at("stable_time_step")) : Value();
+    case Q::CrackWaveChange: return crack_wave_change(run, *time);
+    case Q::CrackWaveArrival: return crack_wave_arrival(run);
+    case Q::AsymmetryOnset: return asymmetry_onset(run);
     case Q::WholeFieldPerEpsilon: {
       const Value w = series_value(run, "mirror_pair", "whole_field", *time), e = perturbation_epsilon(run);
       if (!w || !e) return std::nullopt;
@@ -473,6 +554,19 @@ Value measure(const RunOutputs& run, const std::string& name, std::optional<doub
       return q->id == Q::MaxTipX ? x : yhi - ylo;
     }
     case Q::CrackStartTime: return crack_start(run);
+    case Q::BranchingEvents: return double(c->at("branch_points").size() + c->at("attempts").size());
+    case Q::MaxTipAbsY: {
+      Value worst;
+      for (const auto& t : c->at("tips"))
+        if (!worst || std::abs(t[1].get<double>()) > *worst) worst = std::abs(t[1].get<double>());
+      return worst;
+    }
+    case Q::AsymmetryOnsetAfterBranch: {
+      const json* bp = first_branch(run);
+      const Value onset = asymmetry_onset(run);
+      if (!bp || !onset) return std::nullopt;
+      return *onset - bp->at("time").get<double>();
+    }
     case Q::EdgeArrivalTime: return edge_arrival(run);
     case Q::MeanTipSpeed: return mean_tip_speed(run);
     case Q::PeakTipSpeed: return peak_tip_speed(run);

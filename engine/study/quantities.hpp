@@ -23,7 +23,8 @@ enum class Quantity {
   FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,
   MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference, PerturbationEpsilon,
   WholeFieldPerEpsilon, GrowthBeforeCrack, GrowthStraight, GrowthAfterBranching, GrowthBeforeCrackR2, GrowthStraightR2,
-  GrowthAfterBranchingR2, ReferenceCrackDistance, Horizon
+  GrowthAfterBranchingR2, ReferenceCrackDistance, Horizon, ProbeDisplacementA, ProbeDisplacementB, MaxTipAbsY,
+  BranchingEvents, AsymmetryOnset, AsymmetryOnsetAfterBranch, TimeStep, StableTimeStep, CrackWaveChange, CrackWaveArrival
 };
 
 struct QuantityInfo {
@@ -45,6 +46,17 @@ std::vector<std::string> quantity_names();
 // Side branches leaving their parent at this angle or more count as secondary cracks: forks at a
 // running tip leave at a few tens of degrees, the paper's secondary cracks at nearly 90.
 constexpr double kSecondaryCrackAngle = 60.0;
+
+// The crack paths count as asymmetric once the damaged set and its mirror image are this many
+// horizons apart (mirror_distance): two horizons is a crack that has left its mirror image's
+// neighbourhood, where one node of tracker noise is a quarter of a horizon (m = 4).
+constexpr double kAsymmetricPathHorizons = 2.0;
+
+// The crack's waves count as arrived at the right edge once they change its displacement by
+// this fraction of the displacement there (crack_wave_change); the field of the elastic twin
+// differs from the run's ahead of the physical wave front only by the exponentially small
+// precursor a finite horizon lets through.
+constexpr double kCrackWaveLevel = 0.01;
 
 // The value on `run` (at `time` if given); nullopt if the run does not have it (no branch
 // point, no sample at that time, ...).

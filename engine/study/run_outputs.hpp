@@ -41,12 +41,17 @@ class RunOutputs {
   // runner sets it once every run's outputs are loaded.
   const RunOutputs* reference() const { return reference_; }
   void set_reference(const RunOutputs* reference) { reference_ = reference; }
+  // The same scene without fracture (the study's "elastic_twin" key), or null: what the run's
+  // fields would be had no bond broken, so that the difference is what the crack did.
+  const RunOutputs* elastic_twin() const { return elastic_twin_; }
+  void set_elastic_twin(const RunOutputs* twin) { elastic_twin_ = twin; }
 
  private:
   std::string name_, h5_, summary_path_;
   nlohmann::json summary_;
   mutable std::map<double, CrackState> cracks_;
   const RunOutputs* reference_ = nullptr;
+  const RunOutputs* elastic_twin_ = nullptr;
 };
 
 }  // namespace brittle

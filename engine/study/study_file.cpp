@@ -108,6 +108,23 @@ class Loader {
       throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
                                 display_number(r.scene.scene.time.end) + "] s, in " + where_);
     if (time && q->from_snapshot) check_snapshot(r, *time, key);
+    if (q->id == Quantity::AsymmetryOnset || q->id == Quantity::AsymmetryOnsetAfterBranch) {
+      if (r.scene.scene.outputs.snapshots.empty() || !r.scene.scene.wants_field(Field::Damage))
+        throw InputError(key, "quantity '" + quantity + "' reads the damage snapshots of run '" + run +
+                                  "', which has none (add snapshots and 'damage' to its outputs), in " + where_);
+    }
+    if (q->id == Quantity::CrackWaveChange || q->id == Quantity::CrackWaveArrival) {
+      if (r.elastic_twin.empty())
+        throw InputError(key, "quantity '" + quantity + "' needs run '" + run + "' to name an \"elastic_twin\" run, in " + where_);
+      const StudyRun& twin = run_named(r.elastic_twin, key);
+      for (const StudyRun* x : {&r, &twin}) {
+        if (time) check_snapshot(*x, *time, key);
+        if (!x->scene.scene.wants_field(Field::Displacement))
+          throw InputError(key, "run '" + x->name + "' does not write 'displacement' (add it to its outputs.fields), in " + where_);
+      }
+      if (!time)
+        for (double t : r.scene.scene.outputs.snapshots) check_snapshot(twin, t, key);
+    }
     if (q->id == Quantity::ReferenceError || q->id == Quantity::ReferenceCrackDistance) {
       if (r.reference.empty()) {
         if (is_reference_scalar(r.scene.scene.numerics.scalar)) return;  // a reference itself: shown as n/a
@@ -127,7 +144,7 @@ class Loader {
     const json& runs = top.array_or_empty("runs");
     for (size_t i = 0; i < runs.size(); ++i) {
       const std::string path = element_path("runs", i);
-      const JsonFields f(runs[i], path, {"name", "scene", "set", "label", "reference"}, where_);
+      const JsonFields f(runs[i], path, {"name", "scene", "set", "label", "reference", "elastic_twin"}, where_);
       StudyRun r;
       r.name = f.text("name");
       check_name(r.name, f.path("name"), where_);
@@ -137,6 +154,7 @@ class Loader {
                              "].name); run names name the output files and must be unique");
       r.label = f.text_or("label", r.name);
       r.reference = f.text_or("reference", "");
+      r.elastic_twin = f.text_or("elastic_twin", "");
       r.scene_file = relative(f.text("scene"));
       if (!fs::is_regular_file(r.scene_file))
         f.fail("scene", "scene file '" + r.scene_file + "' does not exist (scene paths are relative to the study file)");
@@ -157,7 +175,32 @@ class Loader {
       r.scene_sha256 = scene_sha256(r.scene);
       s_.runs.push_back(std::move(r));
     }
-    for (size_t i = 0; i < s_.runs.size(); ++i) check_reference(s_.runs[i], element_path("runs", i) + ".reference");
+    for (size_t i = 0; i < s_.runs.size(); ++i) {
+      check_reference(s_.runs[i], element_path("runs", i) + ".reference");
+      check_elastic_twin(s_.runs[i], element_path("runs", i) + ".elastic_twin");
+    }
+  }
+
+  // An elastic twin is another run of this study with the same scene except that no bond ever
+  // breaks (fracture.model = none): the difference of the two displacement fields is then what
+  // the crack's growth did, the waves it sends out included.
+  void check_elastic_twin(const StudyRun& r, const std::string& key) const {
+    if (r.elastic_twin.empty()) return;
+    if (r.elastic_twin == r.name) throw InputError(key, "run '" + r.name + "' cannot be its own elastic twin, in " + where_);
+    const StudyRun& twin = run_named(r.elastic_twin, key);
+    const Scene &a = r.scene.scene, &b = twin.scene.scene;
+    if (b.fracture.model != FractureModel::None)
+      throw InputError(key, "elastic twin '" + twin.name + "' must set fracture.model = none, in " + where_);
+    std::string differs;
+    if (a.grid.nx != b.grid.nx || a.grid.ny != b.grid.ny) differs = "grid";
+    else if (a.grid.frame != b.grid.frame) differs = "grid.frame";
+    else if (a.grid.horizon_factor != b.grid.horizon_factor) differs = "grid.horizon_factor";
+    else if (a.numerics.time_step != b.numerics.time_step) differs = "numerics.time_step";
+    else if (a.numerics.scalar != b.numerics.scalar) differs = "numerics.scalar";
+    else if (a.loading.traction != b.loading.traction) differs = "loading.traction";
+    if (!differs.empty())
+      throw InputError(key, "elastic twin '" + twin.name + "' differs from run '" + r.name + "' in " + differs +
+                                "; a twin must be the same scene with fracture.model = none, in " + where_);
   }
 
   // A reference is another run of this study, in float128 or double-double and wider than the

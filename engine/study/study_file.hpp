@@ -38,6 +38,7 @@ struct StudyRun {
   LoadedScene scene;              // with name = run name, the run's sets, then the study-level sets
   std::string scene_sha256;       // of the resolved scene, as `brittle run` records it
   std::string reference;          // a float128 run of this study on the same grid, order and frame (or "")
+  std::string elastic_twin;       // a run of this study with the same scene but fracture.model = none (or "")
 };
 
 struct QuantityColumn {

@@ -135,8 +135,10 @@ void write_study_pages(const Study& study, const StudyOptions& options, const st
   RunSet runs;
   for (const auto& run : study.runs) runs.emplace(run.name, RunOutputs(runs_dir, run.name));
   // References are measured against once both runs exist (the study file checked they name runs).
-  for (const auto& run : study.runs)
+  for (const auto& run : study.runs) {
     if (!run.reference.empty()) runs.at(run.name).set_reference(&runs.at(run.reference));
+    if (!run.elastic_twin.empty()) runs.at(run.name).set_elastic_twin(&runs.at(run.elastic_twin));
+  }
   StudyReport report;
   report.study = &study;
   report.runs = &runs;

@@ -1,8 +1,10 @@
-// Controlled perturbations: each kind changes only its input, only in the upper half, by the
-// requested relative size (measured against an unperturbed engine), and leaves the bond
+// Controlled perturbations: each kind changes only its input, only in the upper half (random_grid:
+// every node), by the requested relative size (measured against an unperturbed engine), and leaves the bond
 // families (pre-crack included) as they were.
 #include "run/perturbation.hpp"
 #include "run/engine.hpp"
+#include "discretization/stencil.hpp"
+#include "scene/derived.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -75,6 +77,61 @@ TEST(Perturbation, CoordinatesMoveTheUpperHalfByEpsilonDx) {
   // even at the largest allowed epsilon, where tip bonds pass 1 % of dx from y = 0.
   const Engine<double, PlainSum<double>> most(scene_with("coordinates", 1e-2).scene);
   EXPECT_EQ(most.bond_entries(), plain.bond_entries());
+}
+
+TEST(Perturbation, RandomGridMovesEveryNodeIndependentlyOfItsMirror) {
+  const Engine<double, PlainSum<double>> plain(scene_with("none").scene), moved(scene_with("random_grid").scene);
+  const GridShape& g = plain.grid().shape;
+  const double dx = plain.grid().dx;
+  auto every = [](int) { return true; };
+  const auto [x_change, x_rest] = relative_change(moved.grid().x, plain.grid().x, dx, every);
+  const auto [y_change, y_rest] = relative_change(moved.grid().y, plain.grid().y, dx, every);
+  // As CoordinatesMoveTheUpperHalfByEpsilonDx: one rounding of x + epsilon dx p per coordinate.
+  const double half_x = 0.5 * g.nx * dx;
+  const double tolerance = 0.5 * std::nextafter(half_x, 1.0) - 0.5 * half_x;
+  EXPECT_NEAR(std::max(x_change, y_change), kEpsilon, 2 * tolerance / dx);
+  // Both halves move, and a node's shift is not its mirror's mirrored shift: the grid itself
+  // is not mirror-symmetric (with exact arithmetic y(n) = -y(mirror n) would need p'(n) = -p'(m)).
+  int lower_moved = 0, asymmetric = 0;
+  for (int n = 0; n < g.nodes(); ++n) {
+    if (!g.below_crack_line(n)) continue;
+    lower_moved += moved.grid().y[n] != plain.grid().y[n];
+    asymmetric += moved.grid().y[n] != -moved.grid().y[g.mirror(n)] || moved.grid().x[n] != moved.grid().x[g.mirror(n)];
+  }
+  EXPECT_GT(lower_moved, int(g.nodes()) / 4) << "the lower half moves too";
+  EXPECT_GT(asymmetric, int(g.nodes()) / 4);
+  // The upper half's pattern is keyed as kind coordinates keys it (2n, 2n + 1), so the two kinds
+  // move an upper node in the same direction; only the normalisation over more keys may differ.
+  const Engine<double, PlainSum<double>> upper(scene_with("coordinates").scene);
+  const int n = g.index(g.nx / 2, g.ny - 2);
+  EXPECT_EQ(moved.grid().x[n] > plain.grid().x[n], upper.grid().x[n] > plain.grid().x[n]);
+  // At the largest epsilon (a quarter spacing) the lattice's bonds are kept.
+  const Engine<double, PlainSum<double>> most(scene_with("random_grid", 0.25).scene);
+  EXPECT_EQ(most.bond_entries(), plain.bond_entries());
+}
+
+TEST(Perturbation, TheStabilityBoundHoldsForTheStiffestMovedNode) {
+  // Brute force over the moved grid: every node's linearised stiffness sum_p V c / |xi'_p| over
+  // the lattice's offsets, |xi'| from the moved coordinates; the bound of scene/derived.cpp must
+  // lie at or below sqrt(2 rho / the largest sum).
+  const auto scene = scene_with("random_grid", 0.25);
+  const Engine<double, PlainSum<double>> moved(scene.scene);
+  const GridShape& g = moved.grid().shape;
+  const double dx = moved.grid().dx, delta = 4.01 * dx, c = 9 * 65e9 / (M_PI * delta * delta * delta);
+  double stiffest = 0, lattice = 0;
+  for (const auto& o : search_order_stencil(4.01)) lattice += dx * dx * c / (dx * std::hypot(o.di, o.dj));
+  for (int j = 4; j < g.ny - 4; ++j)
+    for (int i = 4; i < g.nx - 4; ++i) {
+      const int n = g.index(i, j);
+      double sum = 0;
+      for (const auto& o : search_order_stencil(4.01)) {
+        const int m = g.index(i + o.di, j + o.dj);
+        sum += dx * dx * c / std::hypot(moved.grid().x[m] - moved.grid().x[n], moved.grid().y[m] - moved.grid().y[n]);
+      }
+      stiffest = std::max(stiffest, sum);
+    }
+  EXPECT_GT(stiffest, lattice) << "moved nodes stiffen some node: the check is not the lattice's";
+  EXPECT_LE(stable_time_step(scene.scene), std::sqrt(2 * 2235.0 / stiffest));
 }
 
 TEST(Perturbation, TractionChangesTheTopRowByEpsilonOfItself) {

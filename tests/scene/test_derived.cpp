@@ -55,3 +55,39 @@ TEST(Derived, SpacingHorizonAndSteps) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace brittle;
+
+TEST(Derived, MovedNodesShortenEveryBondInTheBound) {
+  // A node moved by at most epsilon dx in x and y brings a bond's ends at most 2 sqrt(2) epsilon
+  // dx closer (|xi' - xi| <= sqrt((2 epsilon dx)^2 + (2 epsilon dx)^2)); the bound takes every
+  // one of the 48 offsets (m = 4.01) that much shorter: dt = sqrt(2 rho / (c dx sum 1/(|o| - s))).
+  auto bound = [](double epsilon) {
+    const double shift = 2 * std::sqrt(2.0) * epsilon;
+    double sum = 0;
+    for (int dj = -4; dj <= 4; ++dj)
+      for (int di = -4; di <= 4; ++di)
+        if ((di != 0 || dj != 0) && di * di + dj * dj <= 4.01 * 4.01) sum += 1 / (std::sqrt(double(di * di + dj * dj)) - shift);
+    const double dx = 0.1 / 404, delta = 4.01 * dx, c = 9 * 65e9 / (M_PI * delta * delta * delta);
+    return std::sqrt(2 * 2235.0 / (c * dx * sum));
+  };
+  const auto scene = [](const char* kind, const char* epsilon) {
+    return test::load(test::small_scene(404, 162), {{"perturbation.kind", kind}, {"perturbation.epsilon", epsilon}}).scene;
+  };
+  EXPECT_EQ(stable_time_step(scene("none", "0.25")), stable_time_step(test::load(test::small_scene(404, 162)).scene))
+      << "no perturbation, no shift: the bits of the unperturbed bound";
+  EXPECT_EQ(stable_time_step(scene("traction", "0.25")), stable_time_step(scene("none", "0.25"))) << "traction moves no node";
+  EXPECT_NEAR(stable_time_step(scene("random_grid", "0.25")) / bound(0.25), 1.0, 1e-14);
+  EXPECT_NEAR(stable_time_step(scene("coordinates", "0.1")) / bound(0.1), 1.0, 1e-14);
+  // Fig. 4's grid keeps the paper's 25 ns stable at a quarter spacing (the bound falls from
+  // 67.4 ns to about 49.6 ns); 803 x 322 would not (33.9 ns x 0.737 = 24.97 ns), and is refused.
+  EXPECT_LT(25e-9, bound(0.25));
+  EXPECT_GT(25e-9, stable_time_step(test::load(test::small_scene(803, 322), {{"perturbation.kind", "random_grid"},
+                                                                            {"perturbation.epsilon", "0.25"},
+                                                                            {"numerics.allow_unstable_time_step", "true"}})
+                                        .scene));
+}
+
+}  // namespace

@@ -191,11 +191,15 @@ namespace {
 
 TEST(Scene, PerturbationEpsilonOutsideItsRangeNamesTheKey) {
   const json s = {{"name", "x"}, {"time", {{"end", 1e-6}}}};
-  for (const char* bad : {"1e-17", "0.1", "0"}) {
+  // Up to a quarter of dx (schema.cpp says why); a sizeable fraction such as 0.1 is allowed.
+  for (const char* bad : {"1e-17", "0.26", "0"}) {
     const auto e = error_of(s, {{"perturbation.epsilon", bad}});
     EXPECT_EQ(e.key(), "perturbation.epsilon") << bad;
     EXPECT_NE(std::string(e.what()).find("1e-16"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("<= 0.25"), std::string::npos) << e.what();
   }
+  EXPECT_EQ(test::load(s, {{"perturbation.kind", "random_grid"}, {"perturbation.epsilon", "0.25"}}).scene.perturbation.kind,
+            PerturbationKind::RandomGrid);
   EXPECT_EQ(error_of(s, {{"perturbation.kind", "random"}}).key(), "perturbation.kind");
   EXPECT_EQ(test::load(s).scene.perturbation.kind, PerturbationKind::None) << "default: today's computation";
 }

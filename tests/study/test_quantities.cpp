@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace brittle {
@@ -236,6 +237,108 @@ TEST(Quantities, ReferenceCrackDistanceIsTheHausdorffDistanceOfTheDamagedNodes) 
   RunOutputs edge(dir.path(), "edge");
   edge.set_reference(&same);
   EXPECT_EQ(*measure(edge, "reference_crack_distance", 5e-6), 0.0);
+}
+
+}  // namespace
+}  // namespace brittle
+
+namespace brittle {
+namespace {
+
+// The probe's displacements, the tips' distance from the crack line, branchings plus attempts,
+// the time step and its bound, on the hand-written fixture above (values written into it here).
+TEST(Quantities, ProbeTipsEventsAndTimeStep) {
+  test::TempDir dir;
+  json s = summary();
+  s["mirror_pair"]["uy_a"] = {2e-6, 1.5e-5};
+  s["mirror_pair"]["uy_b"] = {-2e-6, -1.5e-5};  // the mirror image moves the other way
+  s["derived"]["stable_time_step"] = 6.7e-8;
+  RunOutputs run((test::write_json(dir, "p.summary.json", s), dir.path()), "p");
+  EXPECT_DOUBLE_EQ(*measure(run, "probe_dy_a", 5e-6), 2e-6);
+  EXPECT_DOUBLE_EQ(*measure(run, "probe_dy_b", 1e-5), 1.5e-5) << "the magnitude: |d_y(b)|";
+  EXPECT_FALSE(measure(run, "probe_dy_a", 7e-6)) << "no sample at 7 us";
+  // Tips (0.04, 0.012), (0.043, -0.01), (0.03, 0.005): the farthest from y = 0 is 12 mm.
+  EXPECT_DOUBLE_EQ(*measure(run, "max_tip_abs_y", std::nullopt), 0.012);
+  // Two branch points and one attempt.
+  EXPECT_DOUBLE_EQ(*measure(run, "branching_events", std::nullopt), 3);
+  EXPECT_DOUBLE_EQ(*measure(run, "time_step", std::nullopt), 2.5e-8);
+  EXPECT_DOUBLE_EQ(*measure(run, "stable_time_step", std::nullopt), 6.7e-8);
+  // The fixture without these columns: n/a, not an exception.
+  Fixture old;
+  EXPECT_FALSE(old.m("probe_dy_a", 5e-6));
+  EXPECT_FALSE(old.m("stable_time_step"));
+}
+
+// A run with damage and displacement snapshots (20 x 10 nodes, dx = 1 mm, delta = 1 mm; rows 0,
+// 1, 8 and 9 are the loaded-edge bands the tracker leaves out). `damage[k]` lists the damaged
+// (column, row) cells at snapshot k; `uy[k]` is u_y at every node of column 19 (the right edge).
+void snapshot_run(const std::string& dir, const std::string& name, const std::vector<double>& times,
+                  const std::vector<std::vector<std::pair<int, int>>>& damage, const std::vector<double>& right_edge_uy,
+                  double first_branch_time) {
+  const RunPaths paths = run_paths(dir, name);
+  const int nx = 20, ny = 10;
+  json s = {{"name", name}, {"scalar", "double"}, {"nx", nx}, {"ny", ny}, {"end_time", times.back()},
+            {"derived", {{"dx", 1e-3}, {"delta", 1e-3}}},
+            {"scene", {{"numerics", {{"time_step", 2.5e-8}}}, {"precrack", {{"counts_as_damage", false}}},
+                       {"outputs", {{"snapshots", times}, {"crack", {{"damage_threshold", 0.35}, {"min_branch_length", 0.004}}}}}}},
+            {"crack", {{"branch_points", {{{"x", 0.0}, {"y", 0.0}, {"time", first_branch_time}, {"angle", 20.0}}}},
+                       {"attempts", json::array()}, {"tips", json::array()}, {"lasting_branches", 0}}}};
+  std::ofstream(paths.summary) << s.dump();
+  H5File file(paths.h5, H5File::Mode::Create);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const std::string g = "/snapshots/" + std::to_string(k);
+    std::vector<double> d(nx * ny, 0.0), u(2 * nx * ny, 1e-6);  // u_x = u_y = 1 um everywhere ...
+    for (const auto& [i, j] : damage[k]) d[j * nx + i] = 1.0;
+    for (int j = 0; j < ny; ++j) u[2 * (j * nx + nx - 1) + 1] = right_edge_uy[k];  // ... but u_y on the right edge
+    file.write<double>(g + "/time", {times[k]}, {1});
+    file.write(g + "/damage", d, {hsize_t(ny), hsize_t(nx)});
+    file.write(g + "/displacement", u, {hsize_t(ny), hsize_t(nx), 2});
+  }
+  file.save(paths.h5);
+}
+
+TEST(Quantities, AsymmetryOnsetIsTheFirstSnapshotWithTheMirrorTwoHorizonsAway) {
+  test::TempDir dir;
+  // Rows j and 9 - j are mirror images. At 1 us a crack on rows 4 and 5 (columns 2..6): its own
+  // mirror image, distance 0. At 2 us row 5 runs one column further: the extra node (7, 5) is
+  // 1 mm (one horizon) from the mirror set. At 3 us a node at (4, 7) is 2 rows (2 mm) from
+  // everything mirrored (its image (4, 2) is 2 rows from row 4): two horizons, the onset.
+  std::vector<std::pair<int, int>> sym;
+  for (int i = 2; i <= 6; ++i) sym.insert(sym.end(), {{i, 4}, {i, 5}});
+  auto one_more = sym;
+  one_more.push_back({7, 5});
+  auto apart = one_more;
+  apart.push_back({4, 7});
+  snapshot_run(dir.path(), "r", {1e-6, 2e-6, 3e-6}, {sym, one_more, apart}, {0, 0, 0}, 2.5e-6);
+  const RunOutputs run(dir.path(), "r");
+  EXPECT_DOUBLE_EQ(*measure(run, "mirror_distance", 2e-6), 1e-3);
+  EXPECT_DOUBLE_EQ(*measure(run, "mirror_distance", 3e-6), 2e-3);
+  EXPECT_DOUBLE_EQ(*measure(run, "asymmetry_onset", std::nullopt), 3e-6);
+  EXPECT_NEAR(*measure(run, "asymmetry_onset_after_branch", std::nullopt), 0.5e-6, 1e-18) << "3 us - 2.5 us";
+  // Never two horizons apart: 'never', and no delay after branching.
+  snapshot_run(dir.path(), "s", {1e-6, 2e-6}, {sym, one_more}, {0, 0}, 1.5e-6);
+  const RunOutputs never(dir.path(), "s");
+  EXPECT_FALSE(measure(never, "asymmetry_onset", std::nullopt));
+  EXPECT_EQ(display(*find_quantity("asymmetry_onset"), std::nullopt), "never");
+  EXPECT_FALSE(measure(never, "asymmetry_onset_after_branch", std::nullopt));
+}
+
+TEST(Quantities, CrackWaveChangeIsTheRightEdgeDifferenceFromTheElasticTwin) {
+  test::TempDir dir;
+  // Twin: u = (1, 1) um everywhere. Run: the right edge's u_y is 1 um, then 1.005 um, then 1.5 um
+  // (a change of 0, 0.005 and 0.5 um against |u_twin| = sqrt(2) um there).
+  const std::vector<double> times{1e-6, 2e-6, 3e-6};
+  snapshot_run(dir.path(), "twin", times, {{}, {}, {}}, {1e-6, 1e-6, 1e-6}, 1e-6);
+  snapshot_run(dir.path(), "run", times, {{}, {}, {}}, {1e-6, 1.005e-6, 1.5e-6}, 1e-6);
+  RunOutputs run(dir.path(), "run");
+  const RunOutputs twin(dir.path(), "twin");
+  EXPECT_FALSE(measure(run, "crack_wave_change", 2e-6)) << "no twin: n/a";
+  run.set_elastic_twin(&twin);
+  EXPECT_EQ(*measure(run, "crack_wave_change", 1e-6), 0.0);
+  EXPECT_NEAR(*measure(run, "crack_wave_change", 2e-6), 0.005 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(*measure(run, "crack_wave_change", 3e-6), 0.5 / std::sqrt(2.0), 1e-12);
+  // 0.0035 at 2 us is below the 1 % level, 0.35 at 3 us above it.
+  EXPECT_DOUBLE_EQ(*measure(run, "crack_wave_arrival", std::nullopt), 3e-6);
 }
 
 }  // namespace

@@ -193,3 +193,61 @@ TEST(StudyFile, UnknownStudyLevelOverrideExitsTwo) {
 
 }  // namespace
 }  // namespace brittle
+
+namespace brittle {
+namespace {
+
+// The elastic twin: another run of the study, the same scene without fracture.
+struct TwinFixture : Fixture {
+  TwinFixture() {
+    study["runs"][1] = {{"name", "b"}, {"scene", "scene.json"}, {"set", {"fracture.model=none"}}};
+    study["runs"][0]["elastic_twin"] = "b";
+    study["tables"][0]["quantities"] = {{{"quantity", "crack_wave_change"}, {"time", 2.5e-7}}};
+    study["tables"][0]["runs"] = {"a"};  // the twin itself has no twin
+  }
+};
+
+TEST(StudyFile, ElasticTwinLoads) {
+  TwinFixture f;
+  EXPECT_EQ(f.error(), "");
+  EXPECT_EQ(load_study(f.write(), {}).runs[0].elastic_twin, "b");
+}
+
+TEST(StudyFile, ElasticTwinMustBreakNoBond) {
+  TwinFixture f;
+  f.study["runs"][1]["set"] = json::array();
+  const std::string e = f.error();
+  EXPECT_NE(e.find("runs[0].elastic_twin: elastic twin 'b' must set fracture.model = none"), std::string::npos) << e;
+}
+
+TEST(StudyFile, ElasticTwinMustBeTheSameScene) {
+  TwinFixture f;
+  f.study["runs"][1]["set"] = {"fracture.model=none", "loading.traction=13e6"};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("differs from run 'a' in loading.traction"), std::string::npos) << e;
+  f.study["runs"][1]["set"] = {"fracture.model=none", "grid.nx=43"};
+  EXPECT_NE(f.error().find("differs from run 'a' in grid"), std::string::npos);
+  f.study["runs"][0]["elastic_twin"] = "a";
+  EXPECT_NE(f.error().find("cannot be its own elastic twin"), std::string::npos);
+  f.study["runs"][0]["elastic_twin"] = "c";
+  EXPECT_NE(f.error().find("unknown run 'c'"), std::string::npos);
+}
+
+TEST(StudyFile, CrackWaveQuantitiesNeedATwin) {
+  TwinFixture f;
+  f.study["runs"][0].erase("elastic_twin");
+  const std::string e = f.error();
+  EXPECT_NE(e.find("quantity 'crack_wave_change' needs run 'a' to name an \"elastic_twin\" run"), std::string::npos) << e;
+}
+
+TEST(StudyFile, AsymmetryOnsetNeedsDamageSnapshots) {
+  Fixture f;
+  f.study["runs"][0]["set"] = {"outputs.snapshots=[]", "time.end=2.5e-7"};
+  f.study["figures"] = json::array();
+  f.study["tables"][0]["quantities"] = {"asymmetry_onset"};
+  const std::string e = f.error();
+  EXPECT_NE(e.find("quantity 'asymmetry_onset' reads the damage snapshots of run 'a', which has none"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace brittle
