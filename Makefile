@@ -8,6 +8,10 @@
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
+#   make statements  the paper's statements no figure page tests (probe, fixed-s0 speeds, the crack's waves; part of reproduce)
+#   make symmetry-sources  the in-loop damage update and a random grid as sources of asymmetry, 404 x 162 (not part of reproduce)
+#   make load-sweep  Sec. 4.1's loads below and above 12 MPa on Fig. 9's grid (not part of reproduce)
+#   make m-convergence  Sec. 3.2's m = 2 to 6 at a fixed horizon (not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
 # Studies are independent, so `make -j2 reproduce` runs two at a time; THREADS sets the OpenMP
@@ -21,12 +25,13 @@ BRITTLE := $(BUILD)/bin/brittle
 RUNS    ?= runs
 REPORTS ?= reports
 THREADS ?=
-STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload
+STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload statements
+OWN_TARGETS := symmetry-sources load-sweep m-convergence
 QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(OWN_TARGETS) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -58,6 +63,11 @@ $(STUDIES): build
 	$(BRITTLE) study studies/$@.json $(STUDY_FLAGS)
 
 reproduce: $(STUDIES)
+
+# The statements' studies too heavy for reproduce (cost measured in reports/ on their pages): the
+# in-loop update runs sequentially on the reference kernel, the load sweep is nine 803 x 322 runs.
+$(OWN_TARGETS): build
+	$(BRITTLE) study studies/$@.json $(STUDY_FLAGS)
 
 # The precision audit (issues 4 and 20): 76 runs, float128 and double-double among them (about 25 minutes
 # on 2 idle cores, a third of it the 404 x 162 double-double reference), so it is its own target.
