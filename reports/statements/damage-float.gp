@@ -1,0 +1,111 @@
+if (!exists('brittle_output')) brittle_output = 'damage-float.png'
+set encoding utf8
+set terminal pngcairo size 2979,868 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set linetype 8 lc rgb '#0072B2' lw 2 dt 2
+set linetype 9 lc rgb '#D55E00' lw 2 dt 2
+set linetype 10 lc rgb '#009E73' lw 2 dt 2
+set linetype 11 lc rgb '#CC79A7' lw 2 dt 2
+set linetype 12 lc rgb '#E69F00' lw 2 dt 2
+set linetype 13 lc rgb '#56B4E9' lw 2 dt 2
+set linetype 14 lc rgb '#000000' lw 2 dt 2
+set linetype cycle 14
+set multiplot layout 2,3
+set size ratio -1
+set xlabel 'x (mm)'
+set ylabel 'y (mm)'
+set tics out nomirror
+set colorbox vertical
+
+# fig7a-float: Fig. 7a, damage-dependent s0, 203 x 82, float, t = 46 µs
+set title 'fig7a-float: Fig. 7a, damage-dependent s0, 203 x 82, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.19704433:20.19704433]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig7a-float-damage-46us.png' binary filetype=png flipy dx=0.4926108374 dy=0.4926108374 origin=(-49.75369458,-19.95073892) with rgbimage notitle, NaN with points palette notitle
+
+# fig7b-float: Fig. 7b, damage-dependent s0, 404 x 162, float, t = 46 µs
+set title 'fig7b-float: Fig. 7b, damage-dependent s0, 404 x 162, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig7b-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig7c-float: Fig. 7c, damage-dependent s0, 803 x 322, float, t = 46 µs
+set title 'fig7c-float: Fig. 7c, damage-dependent s0, 803 x 322, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.0498132:20.0498132]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig7c-float-damage-46us.png' binary filetype=png flipy dx=0.1245330012 dy=0.1245330012 origin=(-49.9377335,-19.9875467) with rgbimage notitle, NaN with points palette notitle
+
+# fixed7a-float: Fig. 7a's grid, constant s0, float, t = 46 µs
+set title 'fixed7a-float: Fig. 7a''s grid, constant s0, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.19704433:20.19704433]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fixed7a-float-damage-46us.png' binary filetype=png flipy dx=0.4926108374 dy=0.4926108374 origin=(-49.75369458,-19.95073892) with rgbimage notitle, NaN with points palette notitle
+
+# fixed7b-float: Fig. 7b's grid, constant s0, float, t = 46 µs
+set title 'fixed7b-float: Fig. 7b''s grid, constant s0, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fixed7b-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fixed7c-float: Fig. 7c's grid, constant s0, float, t = 46 µs
+set title 'fixed7c-float: Fig. 7c''s grid, constant s0, float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.0498132:20.0498132]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fixed7c-float-damage-46us.png' binary filetype=png flipy dx=0.1245330012 dy=0.1245330012 origin=(-49.9377335,-19.9875467) with rgbimage notitle, NaN with points palette notitle
+unset multiplot

@@ -1,0 +1,39 @@
+if (!exists('brittle_output')) brittle_output = 'whole-field.png'
+set encoding utf8
+set terminal pngcairo size 760,500 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set linetype 8 lc rgb '#0072B2' lw 2 dt 2
+set linetype 9 lc rgb '#D55E00' lw 2 dt 2
+set linetype 10 lc rgb '#009E73' lw 2 dt 2
+set linetype 11 lc rgb '#CC79A7' lw 2 dt 2
+set linetype 12 lc rgb '#E69F00' lw 2 dt 2
+set linetype 13 lc rgb '#56B4E9' lw 2 dt 2
+set linetype 14 lc rgb '#000000' lw 2 dt 2
+set linetype cycle 14
+set multiplot layout 1,1
+set grid lc rgb '#dddddd'
+set key below maxrows 3
+set tics out nomirror
+
+set title 'Whole-field mirror divergence'
+set xlabel 'time (µs)'
+set ylabel 'whole-field mirror divergence'
+set logscale y
+set format y '1e%T'
+set yrange [*:*]
+plot 'whole-field.csv' using ($1*1000000):($2*1) skip 1 with lines title 'lagged-7b-mirrored: Fig. 7b, mirrored order, lagged damage (brittle''s default)', \
+     'whole-field.csv' using ($1*1000000):($3*1) skip 1 with lines title 'inloop-7b-mirrored: Fig. 7b, mirrored order, in-loop damage update', \
+     'whole-field.csv' using ($1*1000000):($4*1) skip 1 with lines title 'lagged-10-mirrored: Fig. 10, mirrored order, lagged damage', \
+     'whole-field.csv' using ($1*1000000):($5*1) skip 1 with lines title 'inloop-10-mirrored: Fig. 10, mirrored order, in-loop damage update', \
+     'whole-field.csv' using ($1*1000000):($6*1) skip 1 with lines title 'random-4a-0.1: Fig. 4a, mirrored order, random grid, epsilon = 0.1', \
+     'whole-field.csv' using ($1*1000000):($7*1) skip 1 with lines title 'random-4a-0.25: Fig. 4a, mirrored order, random grid, epsilon = 0.25', \
+     'whole-field.csv' using ($1*1000000):($8*1) skip 1 with lines title 'upper-4a-0.25: Fig. 4a, mirrored order, upper half moved, epsilon = 0.25'
+unset multiplot
