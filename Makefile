@@ -8,6 +8,7 @@
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
+#   make puzzle      Table 1 in double: each candidate mechanism of the paper's magnitudes alone, both frames (not part of reproduce)
 #   make statements  the paper's statements no figure page tests (probe, fixed-s0 speeds, the crack's waves; part of reproduce)
 #   make symmetry-sources  the in-loop damage update and a random grid as sources of asymmetry, 404 x 162 (not part of reproduce)
 #   make load-sweep  Sec. 4.1's loads below and above 12 MPa on Fig. 9's grid (not part of reproduce)
@@ -31,7 +32,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(OWN_TARGETS) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence puzzle quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(OWN_TARGETS) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -81,6 +82,11 @@ sensitivity: build
 # The authors' code's conventions (issue 19): 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
+
+# The double-precision puzzle: Table 1's scene with one candidate mechanism at a time, 42 runs on
+# 404 x 162, 22 of them on the reference kernel, so it is its own target.
+puzzle: build
+	$(BRITTLE) study studies/puzzle.json $(STUDY_FLAGS)
 
 # Fig. 7's delta-convergence past the paper (issue 21): up to 3203 x 1282, so it is its own target;
 # under mpirun when there is one, a run per rank (one thread each; as root mpirun needs --allow-run-as-root).

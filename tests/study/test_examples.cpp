@@ -70,8 +70,8 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
                          ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                           "conventions", "convergence", "statements", "symmetry-sources", "load-sweep",
-                                           "m-convergence"),
+                                           "conventions", "convergence", "puzzle", "statements", "symmetry-sources",
+                                           "load-sweep", "m-convergence"),
                          [](const auto& info) {
                            std::string name = info.param;  // test names take no '-'
                            std::replace(name.begin(), name.end(), '-', '_');
@@ -84,7 +84,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
   EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                                    "conventions", "convergence", "statements", "symmetry-sources",
+                                                    "conventions", "convergence", "puzzle", "statements", "symmetry-sources",
                                                     "load-sweep", "m-convergence"}));
 }
 

@@ -1,5 +1,10 @@
 #include "support/test_support.hpp"
 
+#include "core/errors.hpp"
+#include "study/study_file.hpp"
+
+#include <gtest/gtest.h>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -26,6 +31,17 @@ nlohmann::json small_scene(int nx, int ny, const std::string& name) {
 }
 
 LoadedScene load(const nlohmann::json& scene, const Overrides& overrides) { return load_scene_json(scene, overrides); }
+
+std::string refusal(const Overrides& set) {
+  try {
+    load(small_scene(), set);
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    return e.key() + " | " + e.what();
+  }
+  ADD_FAILURE() << "loaded but should have been refused";
+  return "";
+}
 
 TempDir::TempDir() {
   std::random_device rd;
@@ -55,6 +71,21 @@ std::string write_json(const TempDir& dir, const std::string& name, const nlohma
   const std::string path = dir.file(name);
   std::ofstream(path) << value.dump(2);
   return path;
+}
+
+void write_study_scene(const TempDir& dir) {
+  nlohmann::json scene = small_scene();
+  scene["outputs"]["snapshots"] = {2.5e-7};
+  write_json(dir, "scene.json", scene);
+}
+
+std::string study_error(const std::string& path) {
+  try {
+    load_study(path, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 int spawn_brittle(const std::vector<std::string>& args, const std::string& log) {
