@@ -31,6 +31,7 @@ namespace brittle {
 
 struct RunEntry {
   std::string name, label, scene, reference;  // scene as written: relative to the study file
+  std::string elastic_twin;                   // the run's elastic twin, or "" (a template in a sweep, as reference)
   std::vector<std::string> sets;              // KEY=VALUE, one per key, in the order they apply
   std::string path;                           // where the file writes it ("runs[3]"), for messages
 };

@@ -85,6 +85,18 @@ TEST(Sweep, OneValuePerKeyInItsFirstPlaceWithTheLastValue) {
   EXPECT_EQ(runs[4].sets, (std::vector<std::string>{"grid.nx=404", "time.end=4.6e-05", "numerics.order=search"}));
 }
 
+TEST(Sweep, ElasticTwinIsATemplateAsTheReferenceIs) {
+  json study = scalar_by_frame();
+  study["runs"][0]["elastic_twin"] = "twin-{numerics.scalar}-{grid.frame}";
+  study["runs"].push_back({{"name", "a"}, {"scene", "s.json"}, {"elastic_twin", "b"}});
+  const auto runs = expand_runs(study, "study.json");
+  EXPECT_EQ(runs[0].elastic_twin, "twin-float-symmetric");
+  EXPECT_EQ(runs[3].elastic_twin, "twin-ldouble-biased") << "the short form, as in names";
+  EXPECT_EQ(runs[4].elastic_twin, "b") << "a run written out names its twin as it stands";
+  study["runs"][0]["elastic_twin"] = "twin-{numerics.order}";
+  expect_error(study, "runs[0].elastic_twin: 'twin-{numerics.order}' names {numerics.order}, which is not swept here");
+}
+
 TEST(Sweep, ExceptLeavesCellsOutAndWhereChangesLabelsAndReferences) {
   json study = scalar_by_frame();
   study["runs"][0]["matrix"]["numerics.scalar"] = {"float", "long double", "float128"};
