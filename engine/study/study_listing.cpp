@@ -17,6 +17,7 @@ std::string study_listing(const Study& s) {
     out << "  label " << r.label << "\n";
     for (const auto& set : r.sets) out << "  set " << set << "\n";
     if (!r.reference.empty()) out << "  reference " << r.reference << "\n";
+    if (!r.elastic_twin.empty()) out << "  elastic twin " << r.elastic_twin << "\n";
     out << "  scene_sha256 " << r.scene_sha256 << "\n";
   }
   for (const auto& [name, runs] : s.groups) {

@@ -228,6 +228,7 @@ class Sweep {
     scene_ = f.text("scene");
     label_ = f.text_or("label", "");
     reference_ = f.text_or("reference", "");
+    elastic_twin_ = f.text_or("elastic_twin", "");
     sets_ = settings(f, "set");
     const json& matrix = f.at("matrix");
     if (!matrix.is_object() || matrix.empty())
@@ -248,6 +249,7 @@ class Sweep {
     check_template(label_, f.path("label"));
     check_template(scene_, f.path("scene"));
     check_template(reference_, f.path("reference"));
+    check_template(elastic_twin_, f.path("elastic_twin"));
     for (const auto& a : axes_)
       for (const auto& v : a.values)
         if (!a.scene_key) check_not_swept(v.sets);
@@ -361,6 +363,7 @@ class Sweep {
     r.label = label.empty() ? r.name : fill(label, [&](const std::string& key) { return value(key).label; });
     r.scene = fill(scene_, name_of);
     r.reference = fill(reference, name_of);
+    r.elastic_twin = fill(elastic_twin_, name_of);
     r.sets = sets.texts();
     r.path = path_;
     return r;
@@ -373,7 +376,7 @@ class Sweep {
   }
 
   std::string path_, where_;
-  std::string name_, scene_, label_, reference_;
+  std::string name_, scene_, label_, reference_, elastic_twin_;
   std::vector<Setting> sets_;
   std::vector<Axis> axes_;  // in the order the name names them
   std::vector<Match> except_;
@@ -391,6 +394,7 @@ RunEntry plain_run(const JsonFields& f, const std::vector<Setting>& study_set, c
   r.label = f.text_or("label", r.name);
   r.scene = f.text("scene");
   r.reference = f.text_or("reference", "");
+  r.elastic_twin = f.text_or("elastic_twin", "");
   r.sets = sets.texts();
   r.path = path;
   return r;
@@ -415,7 +419,8 @@ std::vector<RunEntry> expand_runs(const json& study, const std::string& where) {
     if (!list.is_array()) throw InputError("runs", "expected a list of runs, in " + where);
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string path = element_path("runs", i);
-      const JsonFields f(list[i], path, {"name", "scene", "set", "label", "reference", "matrix", "except", "where"}, where);
+      const JsonFields f(list[i], path, {"name", "scene", "set", "label", "reference", "elastic_twin", "matrix", "except", "where"},
+                         where);
       if (f.has("matrix"))
         Sweep(f, path, names, where).expand(study_set, runs);
       else

@@ -103,7 +103,11 @@ std::vector<std::string> study_names() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Studies, StudyListing, ::testing::ValuesIn(study_names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Studies, StudyListing, ::testing::ValuesIn(study_names()), [](const auto& info) {
+  std::string name = info.param;  // test names take no '-'
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+});
 
 TEST(StudyListings, ListPrintsTheListingAndWritesNothing) {
   test::TempDir dir;
