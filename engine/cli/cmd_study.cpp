@@ -29,9 +29,14 @@ void register_study(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", args->options.quiet, "no progress lines from the runs");
   cmd->add_flag("--force", args->options.force, "rerun every run, even the up-to-date ones");
-  cmd->add_option("--only", args->only,
+  cmd->add_flag("--render-only", args->options.render_only,
+                "run nothing: draw the page from the finished runs in OUT/STUDY/, whichever engine build wrote them "
+                "(each run's engine is in the page's provenance table); exit 2 if a run is missing or ran another scene")
+      ->excludes("--force");
+  auto* only = cmd->add_option("--only", args->only,
                   "run only this run, or the runs of this group (repeatable), skipping the up-to-date ones; no figures, "
                   "verdicts or page: a run of the whole study draws them, skipping the runs done");
+  only->excludes("--render-only");
   cmd->add_flag("--list", args->list,
                 "print the study's runs (sweeps expanded: name, scene, label, overrides, reference, scene SHA-256) and its "
                 "groups; run nothing, write nothing");

@@ -155,7 +155,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
     ensure_writable_directory(options.reports_dir, "--reports");
     if (!study.runs.empty()) {
       ensure_writable_directory(runs_dir, "--out");
-      remove_stale_partials(runs_dir);
+      if (!options.render_only) remove_stale_partials(runs_dir);
     }
     out << "study " << study.name << ": " << count << " run" << (count == 1 ? "" : "s")
         << (options.only.empty() ? "" : " of " + std::to_string(study.runs.size()) + " (--only)") << " in " << runs_dir
@@ -164,7 +164,9 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
     for (size_t k = 0; k < study.runs.size(); ++k) {
       if (!selected[k]) continue;
       const StudyRun& run = study.runs[k];
-      const RunDecision d = decide_run(run, runs_dir, build::engine_id, options.force);
+      const RunDecision d =
+          options.render_only ? decide_render(run, runs_dir) : decide_run(run, runs_dir, build::engine_id, options.force);
+      if (options.render_only && d.run) throw InputError("--render-only", "run " + run.name + ": " + d.reason);
       decisions[k] = d.run ? '1' : '0';
       out << "[" << ++shown << "/" << count << "] " << run.name << ": " << (d.run ? "run, " : "skip, ") << d.reason << "\n";
     }

@@ -17,6 +17,9 @@ struct StudyOptions {
   int threads = 0;     // per run; 0: OpenMP's default
   bool quiet = false;  // no progress lines from the runs
   bool force = false;  // rerun even the up-to-date runs
+  // Run nothing: draw the figures, verdicts and page from the finished runs, whichever engine
+  // build wrote them (study/up_to_date.hpp, decide_render); refused if a run is not finished.
+  bool render_only = false;
   // Only these runs (names; empty: every run), and then no figures, verdicts or page: those are
   // the whole study's, drawn by a run of the whole study (which skips the runs done here).
   std::vector<std::string> only;

@@ -1,6 +1,8 @@
 #include "study/up_to_date.hpp"
 
+#include "core/errors.hpp"
 #include "run/runner.hpp"
+#include "run/scene_hash.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -34,6 +36,34 @@ RunDecision decide_run(const StudyRun& run, const std::string& out_dir, const st
   for (const auto& p : {paths.h5, paths.xmf})
     if (!fs::exists(p)) return {true, "output " + p + " is missing"};
   return {false, "up to date (scene " + short_id(scene) + ", engine " + short_id(engine) + ")"};
+}
+
+RunDecision decide_render(const StudyRun& run, const std::string& out_dir) {
+  const RunPaths paths = run_paths(out_dir, run.name);
+  const auto missing = [&](const std::string& why) {
+    return RunDecision{true, why + "; --render-only draws finished runs only: run the study without it"};
+  };
+  for (const auto& p : {paths.summary, paths.h5, paths.xmf})
+    if (!fs::exists(p)) return missing("output " + p + " is missing");
+  nlohmann::json summary;
+  try {
+    std::ifstream in(paths.summary);
+    summary = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return missing("its summary is unreadable");
+  }
+  const std::string engine = summary.contains("provenance") ? summary["provenance"].value("engine_id", "") : "";
+  const std::string drawn = "drawn as it is (engine " + (engine.empty() ? std::string("not recorded") : short_id(engine)) + ")";
+  if (summary.value("scene_sha256", "") == run.scene_sha256) return {false, drawn};
+  if (!summary.contains("scene")) return missing("its summary records another scene and not the scene itself");
+  try {
+    nlohmann::json recorded = summary["scene"];
+    if (scene_sha256(load_scene_json(recorded, {})) == run.scene_sha256)
+      return {false, drawn + ", its recorded scene with this build's defaults for keys it predates"};
+  } catch (const InputError& e) {
+    return missing(std::string("its recorded scene does not load in this build (") + e.what() + ")");
+  }
+  return missing("scene changed (summary " + short_id(summary.value("scene_sha256", "")) + ", now " + short_id(run.scene_sha256) + ")");
 }
 
 }  // namespace brittle

@@ -16,4 +16,11 @@ struct RunDecision {
 
 RunDecision decide_run(const StudyRun& run, const std::string& out_dir, const std::string& engine_id, bool force);
 
+// For `brittle study --render-only`: whether the finished outputs of `run` can be drawn as they
+// are, whatever engine build wrote them (each page's provenance table names it). They can if
+// the summary's scene is this run's scene: the same scene_sha256, or, for a summary written
+// before a scene key was added, its recorded scene resolved by this build (the new keys at
+// their defaults) has this run's hash. Not `run` in the decision means: draw it as it is.
+RunDecision decide_render(const StudyRun& run, const std::string& out_dir);
+
 }  // namespace brittle
