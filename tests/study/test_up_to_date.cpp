@@ -2,6 +2,7 @@
 // build changed, and the ones an interruption left without a summary; the rest are skipped and
 // their outputs left untouched.
 #include "core/build_info.hpp"
+#include "core/errors.hpp"
 #include "study/study_runner.hpp"
 #include "study/up_to_date.hpp"
 #include "support/test_support.hpp"
@@ -128,6 +129,61 @@ TEST(UpToDate, DecisionReasons) {
   std::ofstream(dir + "/a.xmf") << "x";
   EXPECT_FALSE(decide_run(s.runs[0], dir, build::engine_id, false).run);
   EXPECT_TRUE(decide_run(s.runs[0], dir, build::engine_id, true).run);  // --force
+}
+
+// --render-only draws the runs another engine build made, as they are, and runs nothing.
+TEST(RenderOnly, DrawsRunsOfAnotherEngineBuildWithoutRunningThem) {
+  Fixture f;
+  f.run();
+  json s = json::parse(f.text(f.summary("c")));
+  s["provenance"]["engine_id"] = std::string(64, '0');
+  std::ofstream(f.summary("c")) << s.dump(2);
+  const std::string c = f.text(f.summary("c"));
+  f.options.render_only = true;
+  std::string log;
+  const auto again = f.run(&log);
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(again.skipped, 3);
+  EXPECT_NE(log.find("c: skip, drawn as it is (engine 000000000000)"), std::string::npos) << log;
+  EXPECT_EQ(f.text(f.summary("c")), c);  // not rerun
+  EXPECT_TRUE(fs::exists(f.dir.file("reports/skip.md")));
+}
+
+// A summary written before a scene key existed records its scene without that key and another
+// scene_sha256; its recorded scene, resolved by this build, is the run's scene.
+TEST(RenderOnly, AcceptsASummaryWrittenBeforeAKeyExisted) {
+  Fixture f;
+  f.run();
+  json s = json::parse(f.text(f.summary("a")));
+  ASSERT_TRUE(s["scene"]["numerics"].contains("scalar"));  // a key with a default (scene/schema.cpp)
+  s["scene"]["numerics"].erase("scalar");
+  s["scene_sha256"] = std::string(64, 'f');
+  std::ofstream(f.summary("a")) << s.dump(2);
+  const Study study = load_study(test::write_json(f.dir, "study.json", f.study), {});
+  const RunDecision d = decide_render(study.runs[0], f.dir.file("runs/skip"));
+  EXPECT_FALSE(d.run) << d.reason;
+  EXPECT_NE(d.reason.find("with this build's defaults"), std::string::npos) << d.reason;
+  // Not so when the recorded scene differs in a value: b's traction on run a.
+  s["scene"]["loading"]["traction"] = 13e6;
+  std::ofstream(f.summary("a")) << s.dump(2);
+  EXPECT_TRUE(decide_render(study.runs[0], f.dir.file("runs/skip")).run);
+}
+
+TEST(RenderOnly, RefusesAMissingRunAndWritesNoPage) {
+  Fixture f;
+  f.run();
+  fs::remove(f.summary("b"));
+  fs::remove(f.dir.file("reports/skip.md"));
+  f.options.render_only = true;
+  try {
+    f.run();
+    FAIL() << "a missing run was drawn";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--render-only"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run b: output"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(f.dir.file("reports/skip.md")));
+  EXPECT_FALSE(fs::exists(f.summary("b")));
 }
 
 }  // namespace
