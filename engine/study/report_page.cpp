@@ -356,6 +356,34 @@ void causes_section(std::ostringstream& md, const StudyReport& r) {
   md << "\n";
 }
 
+// More claims than this and the page opens with verdicts_by_statement() instead of a row per
+// claim: the verdicts and the key figure must fit the first screen (30 lines).
+constexpr size_t kVerdictRowsOnFirstScreen = 20;
+
+// A row per statement of the page (in the order of its first claim): its claims by verdict.
+void verdicts_by_statement(std::ostringstream& md, const StudyReport& r) {
+  std::vector<std::string> statements;
+  std::map<std::string, std::map<Outcome, std::vector<std::string>>> by;
+  for (const auto& c : r.claims) {
+    const std::string& st = c.claim->statement;
+    if (!by.count(st)) statements.push_back(st);
+    by[st][c.verdict.outcome].push_back("`" + claim_label(*c.claim) + "`");
+  }
+  const auto list = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + v[k];
+    return out.empty() ? std::string("none") : out;
+  };
+  md << "| the paper says | **agrees** | **differs** | not measured or exploratory |\n|---|---|---|---|\n";
+  for (const auto& st : statements) {
+    auto& o = by[st];
+    std::vector<std::string> other = o[Outcome::NotMeasured];
+    other.insert(other.end(), o[Outcome::Exploratory].begin(), o[Outcome::Exploratory].end());
+    md << "| " << cell(st) << " | " << list(o[Outcome::Agrees]) << " | " << list(o[Outcome::Differs]) << " | " << list(other) << " |\n";
+  }
+  md << "\n*" << r.claims.size() << " claims; each one's numbers and test in [Every claim](#every-claim).*\n\n";
+}
+
 }  // namespace
 
 std::string report_markdown(const StudyReport& r) {
@@ -368,9 +396,7 @@ std::string report_markdown(const StudyReport& r) {
   // Answer first: the verdicts and the key figure (the study's first), one short paragraph, the
   // headline table (the study's first) and the causes; then the rest, the runs and their
   // provenance last.
-  if (r.claims.empty()) {
-    md << "No claim of the paper is judged on this page.\n\n";
-  } else {
+  const auto claims_table = [&] {
     md << "| claim | the paper says | verdict | measured | test |\n|---|---|---|---|---|\n";
     for (const auto& c : r.claims) {
       std::string measured = c.verdict.numbers;
@@ -379,6 +405,16 @@ std::string report_markdown(const StudyReport& r) {
          << cell(measured) << " | " << cell(c.verdict.test) << " |\n";
     }
     md << "\n";
+  };
+  // A study of many claims (one statement in many configurations) keeps its first screen short:
+  // a row per statement with its claims by verdict, and the table of every claim further down.
+  const bool grouped = r.claims.size() > kVerdictRowsOnFirstScreen;
+  if (r.claims.empty()) {
+    md << "No claim of the paper is judged on this page.\n\n";
+  } else if (grouped) {
+    verdicts_by_statement(md, r);
+  } else {
+    claims_table();
   }
   const std::string dir = s.name + "/";
   auto image = [&](const RenderedFigure& f) {
@@ -387,6 +423,10 @@ std::string report_markdown(const StudyReport& r) {
   };
   if (!r.figures.empty()) image(r.figures.front());
   if (!s.discussion.empty()) md << s.discussion.front() << "\n\n";
+  if (grouped) {
+    md << "## Every claim\n\n";
+    claims_table();
+  }
   causes_section(md, r);
   if (!s.tables.empty()) {
     md << "## Findings\n\n";

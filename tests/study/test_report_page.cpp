@@ -137,15 +137,22 @@ TEST(ReportPages, TheFirstScreenHoldsTheVerdictsAndTheKeyFigure) {
   for (const auto& r : current_results()) {
     const std::string name = r.at("name");
     const auto lines = lines_of(test::read_file(kSource + "/reports/" + r.value("page", "")));
-    size_t last_verdict = 0, first_image = 0;
-    for (size_t k = 0; k < lines.size(); ++k) {
-      for (const auto& v : r.at("verdicts")) {
-        const std::string key = v.at("id");
-        const std::string label = v.value("claim", key) + (key.find('@') == std::string::npos ? "" : " (" + v.value("configuration", "") + ")");
-        if (lines[k].rfind("| " + label + " |", 0) == 0) last_verdict = std::max(last_verdict, k + 1);
+    size_t last_verdict = 0, first_image = 0;  // last_verdict: the latest of each verdict's first line
+    for (const auto& v : r.at("verdicts")) {
+      const std::string key = v.at("id");
+      const std::string label = v.value("claim", key) + (key.find('@') == std::string::npos ? "" : " (" + v.value("configuration", "") + ")");
+      for (size_t k = 0; k < lines.size(); ++k) {
+        // A row of its own, or (a page of many claims, report_page.cpp) named in its statement's row.
+        const bool row = lines[k].rfind("| " + label + " |", 0) == 0;
+        const bool named = lines[k].rfind("| ", 0) == 0 && lines[k].find("`" + label + "`") != std::string::npos;
+        if (row || named) {
+          last_verdict = std::max(last_verdict, k + 1);
+          break;
+        }
       }
-      if (!first_image && lines[k].rfind("![", 0) == 0) first_image = k + 1;
     }
+    for (size_t k = 0; k < lines.size() && !first_image; ++k)
+      if (lines[k].rfind("![", 0) == 0) first_image = k + 1;
     if (!r.at("verdicts").empty()) {
       EXPECT_GT(last_verdict, 0u) << name << ": no verdict row found";
       EXPECT_LE(last_verdict, 30u) << name << ": the last verdict is on line " << last_verdict;
