@@ -1,6 +1,6 @@
 if (!exists('brittle_output')) brittle_output = 'ledger.png'
 set encoding utf8
-set terminal pngcairo size 1529,1030 font 'DejaVu Sans,11' noenhanced
+set terminal pngcairo size 4409,1558 font 'DejaVu Sans,11' noenhanced
 set output brittle_output
 set datafile separator ','
 set linetype 1 lc rgb '#0072B2' lw 2
@@ -22,10 +22,10 @@ set title 'The paper''s statements: verdicts by configuration'
 set key below horizontal
 set tics nomirror scale 0
 unset border
-set xrange [-0.5:8.5]
-set yrange [34.5:-0.5]
-set xtics rotate by 30 right ('paper' 0, 'float' 1, 'authors_code' 2, 'whole_field_measure' 3, 'float_stable_stretch' 4, 'perturbed_traction_1em3' 5, 'in_loop_mirrored' 6, 'authors_code_mirrored' 7, 'edges_in_loop_mirrored' 8)
-set ytics ('t1-grows' 0, 't1-biased-larger' 1, 't1-symmetric-values' 2, 't1-biased-values' 3, '4a-branches' 4, '4a-symmetric' 5, '4b-more-asymmetric' 6, '4c-asymmetric' 7, '4c-more-branching' 8, '6-flat' 9, '6-growth' 10, '6-cap' 11, '7-single-branching' 12, '7-symmetry-breaking' 13, '7-similar-speeds' 14, '9-toward-notch' 15, '9a-single' 16, '9-successive' 17, '9d-asymmetric' 18, '9-damage-dependent-enhances' 19, '10-attempt-13us' 20, '10-lower-arrests' 21, '10-branching-21us' 22, '10-secondary-75us' 23, '10-secondary-after-edge' 24, '11-secondary' 25, '11-after-edge' 26, 'audit-order-breaks' 27, 'audit-mirrored-exact' 28, '9c-asymmetric-paper' 29, 'sens-exact-practical' 30, 'sens-grows' 31, 'sens-unstable-crack' 32, 'sens-not-branching' 33, 'sens-easily-severe' 34)
+set xrange [-0.5:32.5]
+set yrange [58.5:-0.5]
+set xtics rotate by 30 right ('paper' 0, 'float' 1, 'authors_code' 2, 'whole_field_measure' 3, 'float_stable_stretch' 4, 'perturbed_traction_1em3' 5, 'double' 6, 'single-coordinates' 7, 'single-displacements' 8, 'single-force-sums' 9, 'single-stretch' 10, 'single-constants' 11, 'single-delta' 12, 'single-micromodulus' 13, 'single-critical-stretch' 14, 'single-time-step' 15, 'single-traction' 16, 'coordinates-8-decimals' 17, 'position-verlet' 18, 'segment-precrack' 19, 'vertex' 20, 'vertex-per-node-horizon' 21, 'vertex-8-decimals' 22, 'vertex-8-decimals-per-node-horizon' 23, 'authors-preset' 24, 'authors-code' 25, 'in_loop_mirrored' 26, 'in_loop' 27, 'authors_code_mirrored' 28, 'edges_in_loop_mirrored' 29, 'unbreakable_rows' 30, 'upper_half' 31, 'damage_dependent' 32)
+set ytics ('t1-grows' 0, 't1-biased-larger' 1, 't1-symmetric-values' 2, 't1-biased-values' 3, '4a-branches' 4, '4a-symmetric' 5, '4b-more-asymmetric' 6, '4c-asymmetric' 7, '4c-more-branching' 8, '6-flat' 9, '6-growth' 10, '6-cap' 11, '7-single-branching' 12, '7-symmetry-breaking' 13, '7-similar-speeds' 14, '9-toward-notch' 15, '9a-single' 16, '9-successive' 17, '9d-asymmetric' 18, '9-damage-dependent-enhances' 19, '10-attempt-13us' 20, '10-lower-arrests' 21, '10-branching-21us' 22, '10-secondary-75us' 23, '10-secondary-after-edge' 24, '11-secondary' 25, '11-after-edge' 26, 'audit-order-breaks' 27, 'audit-mirrored-exact' 28, '9c-asymmetric-paper' 29, 'sens-exact-practical' 30, 'sens-grows' 31, 'sens-unstable-crack' 32, 'sens-not-branching' 33, 'sens-easily-severe' 34, 'st-probe-range' 35, 'st-fixed-s0-speeds-a' 36, 'st-fixed-s0-speeds-b' 37, 'st-fixed-s0-speeds-c' 38, 'st-lose-symmetry-soon' 39, 'st-enhanced-by-s0' 40, 'st-waves-ahead-31us' 41, 'st-tips-reach-edge' 42, 'st-stable-time-step' 43, 'ss-only-place' 44, 'rg-inherent' 45, 'rg-visible' 46, 'ls-no-branching-below-12' 47, 'ls-runs-below-12' 48, 'ls-straight-06' 49, 'ls-straight-08' 50, 'ls-straight-10' 51, 'ls-straight-11' 52, 'ls-branching-above-12' 53, 'ls-more-branching-events' 54, 'ls-wider-area' 55, 'mc-const-branches' 56, 'mc-const-branch-x' 57, 'mc-const-speed' 58)
 plot 'ledger.csv' using 2:(($3 == 0) ? $1 : NaN):(0.47):(0.47) skip 1 with boxxyerror fs solid 1.0 noborder fc rgb '#009E73' title 'agrees', \
      'ledger.csv' using 2:(($3 == 1) ? $1 : NaN):(0.47):(0.47) skip 1 with boxxyerror fs solid 1.0 noborder fc rgb '#D55E00' title 'differs', \
      'ledger.csv' using 2:(($3 == 2) ? $1 : NaN):(0.47):(0.47) skip 1 with boxxyerror fs solid 1.0 noborder fc rgb '#9ECAE9' title 'exploratory (no verdict)', \

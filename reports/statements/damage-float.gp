@@ -25,8 +25,8 @@ set ylabel 'y (mm)'
 set tics out nomirror
 set colorbox vertical
 
-# fig7a-float: Fig. 7a, damage-dependent s0, 203 x 82, float, t = 46 µs
-set title 'fig7a-float: Fig. 7a, damage-dependent s0, 203 x 82, float, t = 46 µs'
+# fig7a-float: Fig. 7a's grid, 203 x 82, damage-dependent s0, float, t = 46 µs
+set title 'fig7a-float: Fig. 7a''s grid, 203 x 82, damage-dependent s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.19704433:20.19704433]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -39,8 +39,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/fig7a-float-damage-46us.png' binary filetype=png flipy dx=0.4926108374 dy=0.4926108374 origin=(-49.75369458,-19.95073892) with rgbimage notitle, NaN with points palette notitle
 
-# fig7b-float: Fig. 7b, damage-dependent s0, 404 x 162, float, t = 46 µs
-set title 'fig7b-float: Fig. 7b, damage-dependent s0, 404 x 162, float, t = 46 µs'
+# fig7b-float: Fig. 7b's grid, 404 x 162, damage-dependent s0, float, t = 46 µs
+set title 'fig7b-float: Fig. 7b''s grid, 404 x 162, damage-dependent s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.04950495:20.04950495]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -53,8 +53,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/fig7b-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
 
-# fig7c-float: Fig. 7c, damage-dependent s0, 803 x 322, float, t = 46 µs
-set title 'fig7c-float: Fig. 7c, damage-dependent s0, 803 x 322, float, t = 46 µs'
+# fig7c-float: Fig. 7c's grid, 803 x 322, damage-dependent s0, float, t = 46 µs
+set title 'fig7c-float: Fig. 7c''s grid, 803 x 322, damage-dependent s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.0498132:20.0498132]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -67,8 +67,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/fig7c-float-damage-46us.png' binary filetype=png flipy dx=0.1245330012 dy=0.1245330012 origin=(-49.9377335,-19.9875467) with rgbimage notitle, NaN with points palette notitle
 
-# fixed7a-float: Fig. 7a's grid, constant s0, float, t = 46 µs
-set title 'fixed7a-float: Fig. 7a''s grid, constant s0, float, t = 46 µs'
+# fixed7a-float: Fig. 7a's grid, 203 x 82, constant s0, float, t = 46 µs
+set title 'fixed7a-float: Fig. 7a''s grid, 203 x 82, constant s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.19704433:20.19704433]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -81,8 +81,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/fixed7a-float-damage-46us.png' binary filetype=png flipy dx=0.4926108374 dy=0.4926108374 origin=(-49.75369458,-19.95073892) with rgbimage notitle, NaN with points palette notitle
 
-# fixed7b-float: Fig. 7b's grid, constant s0, float, t = 46 µs
-set title 'fixed7b-float: Fig. 7b''s grid, constant s0, float, t = 46 µs'
+# fixed7b-float: Fig. 7b's grid, 404 x 162, constant s0, float, t = 46 µs
+set title 'fixed7b-float: Fig. 7b''s grid, 404 x 162, constant s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.04950495:20.04950495]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
@@ -95,8 +95,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/fixed7b-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
 
-# fixed7c-float: Fig. 7c's grid, constant s0, float, t = 46 µs
-set title 'fixed7c-float: Fig. 7c''s grid, constant s0, float, t = 46 µs'
+# fixed7c-float: Fig. 7c's grid, 803 x 322, constant s0, float, t = 46 µs
+set title 'fixed7c-float: Fig. 7c''s grid, 803 x 322, constant s0, float, t = 46 µs'
 set xrange [-50:50]
 set yrange [-20.0498132:20.0498132]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')

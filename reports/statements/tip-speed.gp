@@ -29,10 +29,10 @@ set ylabel 'tip speed of the longest branch (m/s)'
 unset logscale y
 set format y '%g'
 set yrange [*:*]
-plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'fig7a: Fig. 7a, damage-dependent s0, 203 x 82', \
-     'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'fig7b: Fig. 7b, damage-dependent s0, 404 x 162', \
-     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'fig7c: Fig. 7c, damage-dependent s0, 803 x 322', \
-     'tip-speed.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fixed7a: Fig. 7a''s grid, constant s0', \
-     'tip-speed.csv' using ($1*1000000):($6*1) skip 1 with lines title 'fixed7b: Fig. 7b''s grid, constant s0', \
-     'tip-speed.csv' using ($1*1000000):($7*1) skip 1 with lines title 'fixed7c: Fig. 7c''s grid, constant s0'
+plot 'tip-speed.csv' using ($1*1000000):($2*1) skip 1 with lines title 'fig7a: Fig. 7a''s grid, 203 x 82, damage-dependent s0', \
+     'tip-speed.csv' using ($1*1000000):($3*1) skip 1 with lines title 'fig7b: Fig. 7b''s grid, 404 x 162, damage-dependent s0', \
+     'tip-speed.csv' using ($1*1000000):($4*1) skip 1 with lines title 'fig7c: Fig. 7c''s grid, 803 x 322, damage-dependent s0', \
+     'tip-speed.csv' using ($1*1000000):($5*1) skip 1 with lines title 'fixed7a: Fig. 7a''s grid, 203 x 82, constant s0', \
+     'tip-speed.csv' using ($1*1000000):($6*1) skip 1 with lines title 'fixed7b: Fig. 7b''s grid, 404 x 162, constant s0', \
+     'tip-speed.csv' using ($1*1000000):($7*1) skip 1 with lines title 'fixed7c: Fig. 7c''s grid, 803 x 322, constant s0'
 unset multiplot

@@ -53,8 +53,8 @@ unset arrow
 set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
 plot 'maps/inloop-7b-mirrored-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
 
-# lagged-10-mirrored: Fig. 10, mirrored order, lagged damage, t = 75 µs
-set title 'lagged-10-mirrored: Fig. 10, mirrored order, lagged damage, t = 75 µs'
+# lagged-10-mirrored: Fig. 10, mirrored order, lagged damage (brittle's default), t = 75 µs
+set title 'lagged-10-mirrored: Fig. 10, mirrored order, lagged damage (brittle''s default), t = 75 µs'
 set xrange [-50:50]
 set yrange [-20.04950495:20.04950495]
 set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')

@@ -31,7 +31,7 @@ set format y '1e%T'
 set yrange [*:*]
 plot 'whole-field.csv' using ($1*1000000):($2*1) skip 1 with lines title 'lagged-7b-mirrored: Fig. 7b, mirrored order, lagged damage (brittle''s default)', \
      'whole-field.csv' using ($1*1000000):($3*1) skip 1 with lines title 'inloop-7b-mirrored: Fig. 7b, mirrored order, in-loop damage update', \
-     'whole-field.csv' using ($1*1000000):($4*1) skip 1 with lines title 'lagged-10-mirrored: Fig. 10, mirrored order, lagged damage', \
+     'whole-field.csv' using ($1*1000000):($4*1) skip 1 with lines title 'lagged-10-mirrored: Fig. 10, mirrored order, lagged damage (brittle''s default)', \
      'whole-field.csv' using ($1*1000000):($5*1) skip 1 with lines title 'inloop-10-mirrored: Fig. 10, mirrored order, in-loop damage update', \
      'whole-field.csv' using ($1*1000000):($6*1) skip 1 with lines title 'random-4a-0.1: Fig. 4a, mirrored order, random grid, epsilon = 0.1', \
      'whole-field.csv' using ($1*1000000):($7*1) skip 1 with lines title 'random-4a-0.25: Fig. 4a, mirrored order, random grid, epsilon = 0.25', \
