@@ -7,6 +7,7 @@
 #   make audit       the precision audit (every scalar x order x accumulator x frame, stretch forms, double-double references; not part of reproduce: it takes longer)
 #   make sensitivity controlled perturbations of the exactly symmetric computation (issue 20; not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (issue 19; not part of reproduce)
+#   make conventions-paper-grids  the authors' code's set and single conventions on the paper's grids (not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (issue 21; under mpirun if present; not part of reproduce)
 #   make report-html the report pages as one HTML site (pandoc) in reports-html/
 #   make test-clients the outputs in ParaView (both XDMF readers), h5py and headless Chromium (not part of test)
@@ -26,7 +27,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions conventions-paper-grids convergence quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -71,6 +72,11 @@ sensitivity: build
 # The authors' code's conventions (issue 19): 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
+
+# The same conventions on the grids the paper ran each figure on (404 x 162, 803 x 322): 61 runs,
+# 35 of them on the reference kernel, so it is its own target.
+conventions-paper-grids: build
+	$(BRITTLE) study studies/conventions-paper-grids.json $(STUDY_FLAGS)
 
 # Fig. 7's delta-convergence past the paper (issue 21): up to 3203 x 1282, so it is its own target;
 # under mpirun when there is one, a run per rank (one thread each; as root mpirun needs --allow-run-as-root).

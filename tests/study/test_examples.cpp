@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -69,8 +70,12 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
                          ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                           "conventions", "convergence"),
-                         [](const auto& info) { return info.param; });
+                                           "conventions", "conventions-paper-grids", "convergence"),
+                         [](const auto& info) {  // test names take no '-'
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(StudyExamples, EveryStudyFileIsCovered) {
   // A study added to studies/ without being added above would go untested.
@@ -78,7 +83,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
   for (const auto& e : fs::directory_iterator(std::string(BRITTLE_SOURCE_DIR) + "/studies"))
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
   EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
-                                                    "conventions", "convergence"}));
+                                                    "conventions", "conventions-paper-grids", "convergence"}));
 }
 
 }  // namespace
