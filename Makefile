@@ -7,6 +7,7 @@
 #   make audit       the precision audit (every scalar x order x accumulator x frame, stretch forms, double-double references; not part of reproduce: it takes longer)
 #   make sensitivity controlled perturbations of the exactly symmetric computation (not part of reproduce)
 #   make conventions the authors' code's unstated conventions, each alone and all together (not part of reproduce)
+#   make conventions-paper-grids  the authors' code's set and single conventions on the paper's grids (not part of reproduce)
 #   make convergence Fig. 7's delta-convergence to 3203 x 1282 (under mpirun if present; not part of reproduce)
 #   make puzzle      Table 1 in double: each candidate mechanism of the paper's magnitudes alone, both frames (not part of reproduce)
 #   make statements  the paper's statements no figure page tests (probe, fixed-s0 speeds, the crack's waves; part of reproduce)
@@ -32,7 +33,7 @@ QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
 
-.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions convergence puzzle quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(OWN_TARGETS) $(addprefix quick-,$(STUDIES))
+.PHONY: all deps configure build test test-portable test-clients reproduce audit sensitivity conventions conventions-paper-grids convergence puzzle quick report-html bench bench-peer bench-mpi clean $(STUDIES) $(OWN_TARGETS) $(addprefix quick-,$(STUDIES))
 
 all: reproduce
 
@@ -82,6 +83,11 @@ sensitivity: build
 # The authors' code's conventions: 45 runs on 203 x 82, most on the reference kernel.
 conventions: build
 	$(BRITTLE) study studies/conventions.json $(STUDY_FLAGS)
+
+# The same conventions on the grids the paper ran each figure on (404 x 162, 803 x 322): 61 runs,
+# 35 of them on the reference kernel, so it is its own target.
+conventions-paper-grids: build
+	$(BRITTLE) study studies/conventions-paper-grids.json $(STUDY_FLAGS)
 
 # The double-precision puzzle: Table 1's scene with one candidate mechanism at a time, 42 runs on
 # 404 x 162, 22 of them on the reference kernel, so it is its own target.
