@@ -130,18 +130,40 @@ bench-peer: build
 clean:
 	rm -rf $(BUILD)
 
-# ---- hard-case tooling (issue 5) ----
-.PHONY: test-sanitize fuzz
+# ---- the sanitizers and the fuzzers ----
+.PHONY: sanitize-build test-sanitize test-sanitize-quick fuzz
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 
-# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
-test-sanitize: deps
+# The suite under AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer. LeakSanitizer
+# ignores Open MPI's own never-freed allocations and nothing else (tests/sanitize/openmpi.supp);
+# its rules match a library anywhere in an allocation's stack, so the stacks must be whole
+# (fast_unwind_on_malloc=0: Debian's Open MPI has no frame pointers, and the fast unwinder stops
+# at its first frame). ctest's tests, and mpirun's ranks (a local launch passes its environment
+# on), inherit these variables.
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/openmpi.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+sanitize-build: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRITTLE_SANITIZE=ON
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+test-sanitize: sanitize-build
+	$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+# The same build, only the tests where memory, MPI and the sanitizers' suppressions meet: the MPI
+# runs, checkpoints, HDF5 files, the kernels, the fuzz corpus and the leak probe (the README says
+# which changes run it). The names are test suites (with their typed and parameterized
+# instances); tests/sanitize/test_sanitizers.cpp checks that each one exists.
+SANITIZE_QUICK_SUITES := MpiRun MpiStudy RowStarts Checkpoint CheckpointSignals Hdf5File Xdmf FuzzCorpus LeakSuppressions \
+  FastKernel FastKernelMatchesReference StableStretchMatchesReference ReferenceKernel KernelTyped BondConventions \
+  BondStretch StencilGeometry MoveEdges ScheduleRows LaneSums Packs
+empty :=
+space := $(empty) $(empty)
+test-sanitize-quick: sanitize-build
+	$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) \
+	  -R '(^|/)($(subst $(space),|,$(strip $(SANITIZE_QUICK_SUITES))))(/[0-9]+)?\.'
 
 # libFuzzer on every target for FUZZ_SECONDS each, starting from the kept corpus; new inputs
 # go to $(FUZZ_BUILD)/corpus-*, crashers to $(FUZZ_BUILD)/artifacts (add them to tests/fuzz/corpus).

@@ -14,6 +14,14 @@ add_dependencies(brittle_tests brittle)
 # (the determinism tests set two), and threads that wait sleep instead of spinning.
 gtest_discover_tests(brittle_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+# The sanitizer build only: a program that leaks on purpose, which LeakSanitizer must still
+# report with Open MPI's suppressions in force (sanitize/test_sanitizers.cpp).
+if(BRITTLE_SANITIZE)
+  add_executable(leak_probe sanitize/leak_probe.cpp)
+  target_link_libraries(leak_probe PRIVATE brittle_engine)
+  set_source_files_properties(sanitize/test_sanitizers.cpp PROPERTIES COMPILE_DEFINITIONS BRITTLE_LEAK_PROBE="$<TARGET_FILE:leak_probe>")
+  add_dependencies(brittle_tests leak_probe)
+endif()
 
 # libFuzzer drivers (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DBRITTLE_FUZZ=ON; `make fuzz`.
 if(BRITTLE_FUZZ)

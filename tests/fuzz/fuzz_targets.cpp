@@ -47,21 +47,40 @@ int scene_target(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
-const char* const kCheckpointScene = R"({"name": "fuzzcp", "grid": {"nx": 14, "ny": 10},
+const char* const kCheckpointScenes[2] = {
+    R"({"name": "fuzzcp", "grid": {"nx": 14, "ny": 10},
   "loading": {"traction": 4e7}, "time": {"end": 2.5e-7},
-  "outputs": {"snapshots": [1e-7, 2.5e-7], "fields": ["damage", "displacement"], "energies": {"every": 5e-8}}})";
+  "outputs": {"snapshots": [1e-7, 2.5e-7], "fields": ["damage", "displacement"], "energies": {"every": 5e-8}}})",
+    R"({"name": "fuzzcp", "grid": {"nx": 14, "ny": 10},
+  "loading": {"mode": "preloaded", "traction": 4e7, "preload_fraction": 0.5, "rise_time": 1e-7}, "time": {"end": 2.5e-7},
+  "outputs": {"snapshots": [2.5e-7], "fields": ["damage", "velocity"], "energies": {"every": 5e-8}}})"};
+
+namespace {
+
+// What reading a checkpoint of one of kCheckpointScenes expects.
+struct CheckpointCase {
+  LoadedScene scene;
+  Derived derived;
+  CheckpointIdentity id;
+};
+
+CheckpointCase checkpoint_case(const char* scene_text) {
+  LoadedScene scene = load_scene_json(nlohmann::json::parse(scene_text), {});
+  const Derived derived = derive(scene.scene);
+  const CheckpointIdentity id{scene.resolved, "double", "fuzz"};
+  return {std::move(scene), derived, id};
+}
+
+}  // namespace
 
 int checkpoint_target(const std::uint8_t* data, std::size_t size) {
-  static const LoadedScene scene = load_scene_json(nlohmann::json::parse(kCheckpointScene), {});
-  static const Derived derived = derive(scene.scene);
-  static const CheckpointIdentity id{scene.resolved, "double", "fuzz"};
+  static const CheckpointCase cases[2] = {checkpoint_case(kCheckpointScenes[0]), checkpoint_case(kCheckpointScenes[1])};
   static const std::string path = [] {
     char name[] = "/tmp/brittle-fuzz-checkpoint-XXXXXX";
     const int fd = mkstemp(name);
     if (fd >= 0) close(fd);
     return std::string(name);
   }();
-  const std::int64_t bond_bytes = derived.nodes * ((derived.stencil_size + 7) / 8);
   for (int sealed = 0; sealed < 2; ++sealed) {
     {
       std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -71,10 +90,13 @@ int checkpoint_target(const std::uint8_t* data, std::size_t size) {
       if (size <= 512) return 0;
       reseal_checkpoint_for_fuzzing(path);
     }
-    try {
-      const auto cp = read_checkpoint<double>(path, id, scene.scene.grid.nx, scene.scene.grid.ny, bond_bytes, derived.steps);
-      (void)cp;
-    } catch (const CheckpointError&) {
+    for (const CheckpointCase& c : cases) {
+      const Scene::Grid& grid = c.scene.scene.grid;
+      const std::int64_t bond_bytes = c.derived.nodes * ((c.derived.stencil_size + 7) / 8);
+      try {
+        (void)read_checkpoint<double>(path, c.id, grid.nx, grid.ny, bond_bytes, c.derived.steps);
+      } catch (const CheckpointError&) {
+      }
     }
   }
   return 0;

@@ -12,11 +12,12 @@ namespace brittle::fuzz {
 // A scene document, optionally followed by "\n--set KEY=VALUE" lines (overrides).
 int scene_target(const std::uint8_t* data, std::size_t size);
 
-// A checkpoint file of the scene kCheckpointScene (double). The bytes are tried twice: as
-// they are (the checksum check must refuse almost all of them), and re-sealed with a correct
+// A checkpoint file of either scene of kCheckpointScenes (double). The bytes are tried twice:
+// as they are (the checksum check must refuse almost all of them), and re-sealed with a correct
 // checksum, so the HDF5 parsing and shape validation behind the checksum are fuzzed too.
 int checkpoint_target(const std::uint8_t* data, std::size_t size);
-extern const char* const kCheckpointScene;
+// Sudden loading, and preloaded (whose checkpoints also hold the complementary work per node).
+extern const char* const kCheckpointScenes[2];
 
 // A study file, placed in a directory laid out like studies/ (its scenes and the paper file
 // resolve to the repository's own). Loading validates it completely, as `brittle study` does.

@@ -11,7 +11,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -31,16 +30,7 @@ std::string mpirun(int ranks, const std::string& options = "") {
          " -np " + std::to_string(ranks) + " " + BRITTLE_BIN;
 }
 
-test::CommandResult shell(const std::string& command) {
-  test::CommandResult r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  char buffer[4096];
-  for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+test::CommandResult shell(const std::string& command) { return test::run_shell(command); }
 
 // The lines brittle printed (mpirun adds its own notes about a non-zero exit; they are not ours).
 std::vector<std::string> brittle_lines(const std::string& output) {

@@ -38,10 +38,9 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
-CommandResult run_brittle(const std::string& args) {
+CommandResult run_shell(const std::string& command) {
   CommandResult r;
-  const std::string cmd = std::string(BRITTLE_BIN) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   char buffer[4096];
   size_t n;
@@ -50,6 +49,8 @@ CommandResult run_brittle(const std::string& args) {
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+CommandResult run_brittle(const std::string& args) { return run_shell(std::string(BRITTLE_BIN) + " " + args); }
 
 std::string write_json(const TempDir& dir, const std::string& name, const nlohmann::json& value) {
   const std::string path = dir.file(name);

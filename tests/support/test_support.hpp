@@ -30,6 +30,8 @@ struct CommandResult {
   int status = 0;         // exit status
   std::string output;     // stdout and stderr together
 };
+// Runs COMMAND with a shell, as written (stderr into the output too).
+CommandResult run_shell(const std::string& command);
 // Runs `brittle ARGS` with a shell; ARGS is passed as written.
 CommandResult run_brittle(const std::string& args);
 
