@@ -359,13 +359,18 @@ void causes_section(std::ostringstream& md, const StudyReport& r) {
 // More claims than this and the page opens with verdicts_by_statement() instead of a row per
 // claim: the verdicts and the key figure must fit the first screen (30 lines).
 constexpr size_t kVerdictRowsOnFirstScreen = 20;
+constexpr size_t kStatementRowsOnFirstScreen = 15;
 
-// A row per statement of the page (in the order of its first claim): its claims by verdict.
+// A row per statement of the page (in the order of its first claim): its claims by verdict; a
+// row per section of the paper file instead when even the statements would not fit.
 void verdicts_by_statement(std::ostringstream& md, const StudyReport& r) {
+  std::set<std::string> distinct;
+  for (const auto& c : r.claims) distinct.insert(c.claim->statement);
+  const bool by_section = distinct.size() > kStatementRowsOnFirstScreen;
   std::vector<std::string> statements;
   std::map<std::string, std::map<Outcome, std::vector<std::string>>> by;
   for (const auto& c : r.claims) {
-    const std::string& st = c.claim->statement;
+    const std::string st = by_section ? "the claims of section `" + c.claim->section + "`" : c.claim->statement;
     if (!by.count(st)) statements.push_back(st);
     by[st][c.verdict.outcome].push_back("`" + claim_label(*c.claim) + "`");
   }
@@ -374,7 +379,7 @@ void verdicts_by_statement(std::ostringstream& md, const StudyReport& r) {
     for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + v[k];
     return out.empty() ? std::string("none") : out;
   };
-  md << "| the paper says | **agrees** | **differs** | not measured or exploratory |\n|---|---|---|---|\n";
+  md << "| " << (by_section ? "claims" : "the paper says") << " | **agrees** | **differs** | not measured or exploratory |\n|---|---|---|---|\n";
   for (const auto& st : statements) {
     auto& o = by[st];
     std::vector<std::string> other = o[Outcome::NotMeasured];

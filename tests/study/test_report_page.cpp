@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -131,6 +132,40 @@ TEST(ReportPages, APivotTableHasARowPerLabelAndAColumnPerHeading) {
                                          " --reports " + dir.file("reports2"));
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("has 1 runs for 2 columns"), std::string::npos) << refused.output;
+}
+
+TEST(ReportPages, APageOfManyClaimsOpensWithARowPerStatement) {
+  // 21 claims (one more than report_page.cpp's first-screen limit of 20) of two statements on one
+  // tiny run (41 x 16, 10 steps: no crack, 0 lasting branches): at most 9 agrees, at most -1 differs.
+  test::TempDir dir;
+  test::write_json(dir, "scene.json", test::small_scene());
+  json claims = json::array();
+  for (int k = 0; k < 21; ++k)
+    claims.push_back({{"id", "c" + std::to_string(k)}, {"statement", k % 2 ? "odd" : "even"}, {"fixed", "before_runs"},
+                      {"fixed_on", "2026-12-22"}, {"values", {{"runs", {"a"}}, {"quantity", "lasting_branches"}}},
+                      {"test", "at_most"}, {"value", k == 20 ? -1 : 9}});
+  test::write_json(dir, "paper.json", {{"tiny", {{"claims", claims}}}});
+  // The ledger wants an entry for the difference (study/causes.hpp; read beside paper.json).
+  test::write_json(dir, "causes.json", {{"conventions", "a test's"},
+                                        {"causes", {{{"statement", "c20"}, {"configurations", {"paper"}},
+                                                     {"unexplained", "the test's own"}, {"ruled_out", json::array()}}}}});
+  const json study = {{"name", "tiny"}, {"title", "many claims"}, {"paper", {{"file", "paper.json"}, {"section", "tiny"}}},
+                      {"runs", {{{"name", "a"}, {"scene", "scene.json"}}}}};
+  const auto r = test::run_brittle("study " + test::write_json(dir, "study.json", study) + " --out " + dir.file("runs") +
+                                   " --reports " + dir.file("reports") + " --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string page = test::read_file(dir.file("reports/tiny.md"));
+  const auto lines = lines_of(page);
+  const auto header = std::find(lines.begin(), lines.end(), "| the paper says | **agrees** | **differs** | not measured or exploratory |");
+  ASSERT_NE(header, lines.end()) << page;
+  ASSERT_LT(header + 3, lines.end());
+  EXPECT_EQ(header[2].rfind("| even | `c0`, `c2`, ", 0), 0u) << header[2];
+  EXPECT_NE(header[2].find("`c18` | `c20` | none |"), std::string::npos) << header[2];
+  EXPECT_EQ(header[3].rfind("| odd | `c1`, `c3`, ", 0), 0u) << header[3];
+  EXPECT_NE(header[3].find("`c19` | none | none |"), std::string::npos) << header[3];
+  // Every claim's own row further down, after the key statement rows.
+  EXPECT_NE(page.find("## Every claim\n\n| claim | the paper says | verdict | measured | test |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| c20 | even | **differs** |"), std::string::npos) << page;
 }
 
 TEST(ReportPages, TheFirstScreenHoldsTheVerdictsAndTheKeyFigure) {
