@@ -1,0 +1,111 @@
+if (!exists('brittle_output')) brittle_output = 'fig4c.png'
+set encoding utf8
+set terminal pngcairo size 2250,670 font 'DejaVu Sans,11' noenhanced
+set output brittle_output
+set datafile separator ','
+set linetype 1 lc rgb '#0072B2' lw 2
+set linetype 2 lc rgb '#D55E00' lw 2
+set linetype 3 lc rgb '#009E73' lw 2
+set linetype 4 lc rgb '#CC79A7' lw 2
+set linetype 5 lc rgb '#E69F00' lw 2
+set linetype 6 lc rgb '#56B4E9' lw 2
+set linetype 7 lc rgb '#000000' lw 2
+set linetype 8 lc rgb '#0072B2' lw 2 dt 2
+set linetype 9 lc rgb '#D55E00' lw 2 dt 2
+set linetype 10 lc rgb '#009E73' lw 2 dt 2
+set linetype 11 lc rgb '#CC79A7' lw 2 dt 2
+set linetype 12 lc rgb '#E69F00' lw 2 dt 2
+set linetype 13 lc rgb '#56B4E9' lw 2 dt 2
+set linetype 14 lc rgb '#000000' lw 2 dt 2
+set linetype cycle 14
+set multiplot layout 2,3
+set size ratio -1
+set xlabel 'x (mm)'
+set ylabel 'y (mm)'
+set tics out nomirror
+set colorbox vertical
+
+# fig4a: Fig. 4a: the paper's conventions, t = 46 µs
+set title 'fig4a: Fig. 4a: the paper''s conventions, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4a-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4a-float: Fig. 4a: the paper's conventions in float, t = 46 µs
+set title 'fig4a-float: Fig. 4a: the paper''s conventions in float, t = 46 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4a-float-damage-46us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4a-authors: Fig. 4a: the authors' code's set, t = 46 µs
+set title 'fig4a-authors: Fig. 4a: the authors'' code''s set, t = 46 µs'
+set xrange [-50.12406948:50.12406948]
+set yrange [-20.12406948:20.07444169]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50.12406948,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4a-authors-damage-46us.png' binary filetype=png flipy dx=0.2481389578 dy=0.2481389578 origin=(-50,-20) with rgbimage notitle, NaN with points palette notitle
+
+# fig4c: Fig. 4c: the paper's conventions, t = 38 µs
+set title 'fig4c: Fig. 4c: the paper''s conventions, t = 38 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4c-damage-38us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4c-float: Fig. 4c: the paper's conventions in float, t = 38 µs
+set title 'fig4c-float: Fig. 4c: the paper''s conventions in float, t = 38 µs'
+set xrange [-50:50]
+set yrange [-20.04950495:20.04950495]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+unset colorbox
+unset arrow
+set arrow 1 from -50,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4c-float-damage-38us.png' binary filetype=png flipy dx=0.2475247525 dy=0.2475247525 origin=(-49.87623762,-19.92574257) with rgbimage notitle, NaN with points palette notitle
+
+# fig4c-authors: Fig. 4c: the authors' code's set, t = 38 µs
+set title 'fig4c-authors: Fig. 4c: the authors'' code''s set, t = 38 µs'
+set xrange [-50.12406948:50.12406948]
+set yrange [-20.12406948:20.07444169]
+set palette defined (0 '#fcfdbf', 0.25 '#fe9f6d', 0.5 '#de4968', 0.75 '#8c2981', 1 '#3b0f70')
+unset logscale cb
+set format cb '%g'
+set cbrange [0:1]
+set cblabel 'damage D'
+set colorbox
+unset arrow
+set arrow 1 from -50.12406948,0 to 0,0 nohead front lc rgb '#000000' lw 2
+plot 'maps/fig4c-authors-damage-38us.png' binary filetype=png flipy dx=0.2481389578 dy=0.2481389578 origin=(-50,-20) with rgbimage notitle, NaN with points palette notitle
+unset multiplot
