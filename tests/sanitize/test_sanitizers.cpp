@@ -20,10 +20,11 @@ using namespace brittle;
 
 const std::string kSuppressions = std::string(BRITTLE_SOURCE_DIR) + "/tests/sanitize/openmpi.supp";
 
-// Open MPI's libraries (libmpi, its portability and run-time layers) and its dynamically loaded
-// components (mca_*.so): the only names a rule may give.
+// Open MPI's libraries (libmpi, its portability and run-time layers), its dynamically loaded
+// components (mca_*.so) and the event library its progress thread runs in (libevent_core, which
+// libopen-pal links and brittle does not): the only names a rule may give.
 bool names_open_mpi(const std::string& pattern) {
-  for (const char* library : {"libmpi.so", "libopen-pal.so", "libopen-rte.so"})
+  for (const char* library : {"libmpi.so", "libopen-pal.so", "libopen-rte.so", "libevent_core"})
     if (pattern == library) return true;
   return pattern.rfind("mca_", 0) == 0 && pattern.find_first_of("*^$") == std::string::npos;
 }
