@@ -6,12 +6,27 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace brittle {
 namespace fs = std::filesystem;
 
 namespace {
 std::string short_id(const std::string& id) { return id.substr(0, 12); }
+
+// A run's summary, or nothing if it cannot be parsed.
+std::optional<nlohmann::json> read_summary(const std::string& path) {
+  try {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string engine_of(const nlohmann::json& summary) {
+  return summary.contains("provenance") ? summary["provenance"].value("engine_id", "") : "";
+}
 }  // namespace
 
 RunDecision decide_run(const StudyRun& run, const std::string& out_dir, const std::string& engine_id, bool force) {
@@ -19,15 +34,11 @@ RunDecision decide_run(const StudyRun& run, const std::string& out_dir, const st
   if (force) return {true, "--force"};
   if (!fs::exists(paths.summary))
     return {true, fs::exists(paths.h5) ? "interrupted before its summary was written" : "not run yet"};
-  nlohmann::json summary;
-  try {
-    std::ifstream in(paths.summary);
-    summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return {true, "its summary is unreadable"};
-  }
+  const auto read = read_summary(paths.summary);
+  if (!read) return {true, "its summary is unreadable"};
+  const nlohmann::json& summary = *read;
   const std::string scene = summary.value("scene_sha256", "");
-  const std::string engine = summary.contains("provenance") ? summary["provenance"].value("engine_id", "") : "";
+  const std::string engine = engine_of(summary);
   if (scene != run.scene_sha256)
     return {true, "scene changed (summary " + short_id(scene) + ", now " + short_id(run.scene_sha256) + ")"};
   if (engine != engine_id)
@@ -45,20 +56,15 @@ RunDecision decide_render(const StudyRun& run, const std::string& out_dir) {
   };
   for (const auto& p : {paths.summary, paths.h5, paths.xmf})
     if (!fs::exists(p)) return missing("output " + p + " is missing");
-  nlohmann::json summary;
-  try {
-    std::ifstream in(paths.summary);
-    summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return missing("its summary is unreadable");
-  }
-  const std::string engine = summary.contains("provenance") ? summary["provenance"].value("engine_id", "") : "";
+  const auto read = read_summary(paths.summary);
+  if (!read) return missing("its summary is unreadable");
+  const nlohmann::json& summary = *read;
+  const std::string engine = engine_of(summary);
   const std::string drawn = "drawn as it is (engine " + (engine.empty() ? std::string("not recorded") : short_id(engine)) + ")";
   if (summary.value("scene_sha256", "") == run.scene_sha256) return {false, drawn};
   if (!summary.contains("scene")) return missing("its summary records another scene and not the scene itself");
   try {
-    nlohmann::json recorded = summary["scene"];
-    if (scene_sha256(load_scene_json(recorded, {})) == run.scene_sha256)
+    if (scene_sha256(load_scene_json(summary["scene"], {})) == run.scene_sha256)
       return {false, drawn + ", its recorded scene with this build's defaults for keys it predates"};
   } catch (const InputError& e) {
     return missing(std::string("its recorded scene does not load in this build (") + e.what() + ")");
