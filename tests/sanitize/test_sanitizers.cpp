@@ -21,10 +21,11 @@ using namespace brittle;
 const std::string kSuppressions = std::string(BRITTLE_SOURCE_DIR) + "/tests/sanitize/openmpi.supp";
 
 // Open MPI's libraries (libmpi, its portability and run-time layers), its dynamically loaded
-// components (mca_*.so) and the event library its progress thread runs in (libevent_core, which
-// libopen-pal links and brittle does not): the only names a rule may give.
+// components (mca_*.so) and the process-management library its run-time layer is built on and
+// loads through its pmix component (libpmix, which brittle does not link): the only names a rule
+// may give.
 bool names_open_mpi(const std::string& pattern) {
-  for (const char* library : {"libmpi.so", "libopen-pal.so", "libopen-rte.so", "libevent_core"})
+  for (const char* library : {"libmpi.so", "libopen-pal.so", "libopen-rte.so", "libpmix.so"})
     if (pattern == library) return true;
   return pattern.rfind("mca_", 0) == 0 && pattern.find_first_of("*^$") == std::string::npos;
 }
