@@ -228,6 +228,7 @@ GridPanel ledger_figure(const Ledger& ledger, const Causes& causes, const std::s
   p.data = data_file;
   p.categories = {{"agrees", "#009E73"},
                   {"differs", "#D55E00"},
+                  {"agrees and differs (its claims disagree)", "#CC79A7"},
                   {"exploratory (no verdict)", "#9ECAE9"},
                   {"not measured", "#BBBBBB"},
                   {"not tested", "#F0F0F0"}};
@@ -238,19 +239,29 @@ GridPanel ledger_figure(const Ledger& ledger, const Causes& causes, const std::s
   for (size_t r = 0; r < ledger.rows.size(); ++r) {
     const LedgerRow& row = ledger.rows[r];
     p.rows.push_back(row.statement_id);
-    std::vector<std::string> drawn;
+    // A cell stands for every claim of its column: a statement tested twice in one
+    // configuration shows both verdicts, not the first one's.
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<const LedgerEvaluation*>> cells;
     for (const auto& e : row.evaluations) {
       const std::string column = column_of(e, row);
-      if (std::find(drawn.begin(), drawn.end(), column) != drawn.end()) continue;  // the first of a column is drawn
-      drawn.push_back(column);
+      if (!cells.count(column)) order.push_back(column);
+      cells[column].push_back(&e);
+    }
+    for (const auto& column : order) {
+      bool agrees = false, differs = false, exploratory = false;
+      int mark = -1;  // over the differing claims: the weakest cause shown
+      for (const LedgerEvaluation* e : cells[column]) {
+        agrees = agrees || e->verdict == "agrees";
+        exploratory = exploratory || e->verdict == "exploratory";
+        if (e->verdict != "differs") continue;
+        differs = true;
+        const CauseEntry* c = causes.find(row.statement_id, e->configuration, e->grid);
+        mark = std::max(mark, !c ? 2 : c->unexplained ? 1 : 0);
+      }
+      const int category = agrees && differs ? 2 : differs ? 1 : agrees ? 0 : exploratory ? 3 : 4;
       auto at = std::find(p.columns.begin(), p.columns.end(), column);
       if (at == p.columns.end()) at = p.columns.insert(p.columns.end(), column);
-      const int category = e.verdict == "agrees" ? 0 : e.verdict == "differs" ? 1 : e.verdict == "exploratory" ? 2 : 3;
-      int mark = -1;
-      if (category == 1) {
-        const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid);
-        mark = !c ? 2 : c->unexplained ? 1 : 0;
-      }
       const size_t column_index = size_t(at - p.columns.begin());
       if (tested[r].size() <= column_index) tested[r].resize(column_index + 1, false);
       tested[r][column_index] = true;
@@ -261,7 +272,7 @@ GridPanel ledger_figure(const Ledger& ledger, const Causes& causes, const std::s
   // The cells no claim tests, drawn pale so the grid reads as a table.
   for (size_t r = 0; r < ledger.rows.size(); ++r)
     for (size_t c = 0; c < p.columns.size(); ++c)
-      if (c >= tested[r].size() || !tested[r][c]) data_csv += std::to_string(r) + "," + std::to_string(c) + ",4,-1\n";
+      if (c >= tested[r].size() || !tested[r][c]) data_csv += std::to_string(r) + "," + std::to_string(c) + ",5,-1\n";
   return p;
 }
 

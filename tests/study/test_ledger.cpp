@@ -85,11 +85,28 @@ TEST(Ledger, CountsAndCausesComeFromTheClaimsAndTheCausesFile) {
   const GridPanel figure = ledger_figure(l, causes, "ledger.csv", csv);
   EXPECT_EQ(figure.rows, (std::vector<std::string>{"a", "b", "e"}));
   EXPECT_EQ(figure.columns, (std::vector<std::string>{"paper", "float", "authors_code"}));
-  // a: differs with a measured cause (category 1, mark 0) in paper and float; e exploratory (2).
+  // a: differs with a measured cause (category 1, mark 0) in paper and float; e exploratory (3).
   EXPECT_NE(csv.find("0,0,1,0\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("0,1,1,0\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("2,0,2,-1\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("2,2,4,-1\n"), std::string::npos) << csv;  // not tested
+  EXPECT_NE(csv.find("2,0,3,-1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("2,2,5,-1\n"), std::string::npos) << csv;  // not tested
+}
+
+// A statement tested twice in one configuration: its cell in the figure stands for both claims,
+// so one that agrees and one that differs are drawn as a disagreement (category 2), with the
+// differing claim's cause, whichever claim comes first.
+TEST(Ledger, ACellOfTwoClaimsThatDisagreeIsDrawnAsSuch) {
+  json paper = paper_file();
+  paper["sec"]["claims"].push_back(claim("a-float-again", {{"statement_id", "a"}, {"configuration", "float"}}));
+  const auto claims = parse_paper_claims(paper, "paper.json");
+  auto studies = two_studies("agrees");
+  studies.push_back(results("three", 3, {verdict("a-float-again", "a-float-again", "a", "float", "differs")}));
+  const Ledger l = build_ledger(ledger_evaluations(studies, claims), Causes{});
+  std::string csv;
+  ledger_figure(l, Causes{}, "ledger.csv", csv);
+  EXPECT_NE(csv.find("0,1,2,2\n"), std::string::npos) << csv;  // row a, column float: disagree, no cause recorded
+  EXPECT_EQ(csv.find("0,1,0,"), std::string::npos) << csv;     // not drawn as the first claim's "agrees"
+  EXPECT_NE(csv.find("0,0,1,2\n"), std::string::npos) << csv;  // paper: the one claim that differs
 }
 
 // A reports directory holding the two studies' results and the paper file beside it.
