@@ -174,8 +174,9 @@ std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const st
         "A claim whose test was written after its runs were seen is *exploratory*: its page shows its numbers, it has "
         "no verdict. The counts are of the paper's configuration.\n\n"
      << "![The ledger: statements down, configurations across](" << figure << ")\n\n"
-     << "*Colour: the verdict. Filled circle: the difference has a measured cause; open circle: unexplained (causes "
-        "ruled out); cross: no cause recorded; pale: not tested in that configuration.*\n\n";
+     << "*Colour: the verdict of every claim of the cell (purple where one agrees and another differs). Filled circle: "
+        "the difference has a measured cause; open circle: unexplained (causes ruled out); cross: no cause recorded; "
+        "pale: not tested in that configuration.*\n\n";
   md << "| statement | source | grid | paper (double) | float | authors_code | other configurations |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const auto& row : ledger.rows) {
