@@ -15,7 +15,7 @@ namespace brittle::test {
 // that are long to run (make audit, make conventions, make sensitivity, make convergence). The
 // page tests pass over them only while their results.json is in the old format; once they are
 // regenerated they are checked like every page, and their names can go.
-inline const std::set<std::string> kPagesAwaitingRegeneration = {"audit", "convergence"};
+inline const std::set<std::string> kPagesAwaitingRegeneration = {"convergence"};
 
 // The paper's material and loading (docs/problem.md) on a small grid; override what a test needs.
 nlohmann::json small_scene(int nx = 41, int ny = 16, const std::string& name = "small");
