@@ -10,6 +10,14 @@ set linetype 4 lc rgb '#CC79A7' lw 2
 set linetype 5 lc rgb '#E69F00' lw 2
 set linetype 6 lc rgb '#56B4E9' lw 2
 set linetype 7 lc rgb '#000000' lw 2
+set linetype 8 lc rgb '#0072B2' lw 2 dt 2
+set linetype 9 lc rgb '#D55E00' lw 2 dt 2
+set linetype 10 lc rgb '#009E73' lw 2 dt 2
+set linetype 11 lc rgb '#CC79A7' lw 2 dt 2
+set linetype 12 lc rgb '#E69F00' lw 2 dt 2
+set linetype 13 lc rgb '#56B4E9' lw 2 dt 2
+set linetype 14 lc rgb '#000000' lw 2 dt 2
+set linetype cycle 14
 set grid lc rgb '#dddddd'
 set tics out nomirror
 set key outside right top vertical
