@@ -2,36 +2,25 @@
 
 namespace brittle {
 
-const char* scalar_name(ScalarKind kind) {
-  switch (kind) {
-    case ScalarKind::Float: return "float";
-    case ScalarKind::Double: return "double";
-    case ScalarKind::LongDouble: return "long double";
-    case ScalarKind::Float128: return "float128";
-    case ScalarKind::DoubleDouble: return "double-double";
-  }
-  return "?";
+const NameTable<ScalarKind>& scalar_names() {
+  static const NameTable<ScalarKind> table = {{ScalarKind::Float, "float"},
+                                              {ScalarKind::Double, "double"},
+                                              {ScalarKind::LongDouble, "long double"},
+                                              {ScalarKind::Float128, "float128"},
+                                              {ScalarKind::DoubleDouble, "double-double"}};
+  return table;
 }
 
+const char* scalar_name(ScalarKind kind) { return name_of(scalar_names(), kind).c_str(); }
+
 int mantissa_bits(ScalarKind kind) {
-  switch (kind) {
-    case ScalarKind::Float: return ScalarTraits<float>::mantissa_bits;
-    case ScalarKind::Double: return ScalarTraits<double>::mantissa_bits;
-    case ScalarKind::LongDouble: return ScalarTraits<long double>::mantissa_bits;
-    case ScalarKind::Float128: return ScalarTraits<float128>::mantissa_bits;
-    case ScalarKind::DoubleDouble: return ScalarTraits<dd_real>::mantissa_bits;
-  }
-  return 0;
+  return visit_scalar(kind, [](auto type) { return ScalarTraits<typename decltype(type)::type>::mantissa_bits; });
 }
 
 bool parse_scalar(const std::string& text, ScalarKind& kind) {
-  if (text == "float") kind = ScalarKind::Float;
-  else if (text == "double") kind = ScalarKind::Double;
-  else if (text == "long double") kind = ScalarKind::LongDouble;
-  else if (text == "float128") kind = ScalarKind::Float128;
-  else if (text == "double-double") kind = ScalarKind::DoubleDouble;
-  else return false;
-  return true;
+  const ScalarKind* named = value_named(scalar_names(), text);
+  if (named) kind = *named;
+  return named != nullptr;
 }
 
 }  // namespace brittle

@@ -3,9 +3,12 @@
 #include <boost/multiprecision/float128.hpp>
 #include <qd/dd_real.h>
 
+#include "core/name_table.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,25 +22,21 @@ template <class S> struct ScalarTraits;
 
 template <> struct ScalarTraits<float> {
   static constexpr ScalarKind kind = ScalarKind::Float;
-  static constexpr const char* name = "float";
   static constexpr int mantissa_bits = 24;
   static constexpr int significant_bytes = 4;  // bytes that carry the value (hashes use only these)
 };
 template <> struct ScalarTraits<double> {
   static constexpr ScalarKind kind = ScalarKind::Double;
-  static constexpr const char* name = "double";
   static constexpr int mantissa_bits = 53;
   static constexpr int significant_bytes = 8;
 };
 template <> struct ScalarTraits<long double> {
   static constexpr ScalarKind kind = ScalarKind::LongDouble;
-  static constexpr const char* name = "long double";
   static constexpr int mantissa_bits = 64;   // x87 extended on x86-64; checked by a test
   static constexpr int significant_bytes = 10;  // the other 6 bytes of the 16 are padding, not data
 };
 template <> struct ScalarTraits<float128> {
   static constexpr ScalarKind kind = ScalarKind::Float128;
-  static constexpr const char* name = "float128";
   static constexpr int mantissa_bits = 113;
   static constexpr int significant_bytes = 16;
 };
@@ -49,7 +48,6 @@ template <> struct ScalarTraits<float128> {
 // operators) are found by argument-dependent lookup in the global namespace.
 template <> struct ScalarTraits<dd_real> {
   static constexpr ScalarKind kind = ScalarKind::DoubleDouble;
-  static constexpr const char* name = "double-double";
   static constexpr int mantissa_bits = 106;   // 53 + 53; QD's epsilon is 2^-104 (its operations' bound)
   static constexpr int significant_bytes = 16;  // hi and lo, both hashed: the full bits
 };
@@ -61,10 +59,29 @@ template <> struct WideOf<float128> { using type = float128; };
 template <> struct WideOf<dd_real> { using type = dd_real; };  // its own 106 bits: wider than long double
 template <class S> using Wide = typename WideOf<S>::type;
 
+// numerics.scalar's names, the ones summaries, reports and bench/ use.
+const NameTable<ScalarKind>& scalar_names();
 const char* scalar_name(ScalarKind kind);
+template <class S> const char* scalar_name() { return scalar_name(ScalarTraits<S>::kind); }
 // The significand bits of the kind (ScalarTraits<S>::mantissa_bits).
 int mantissa_bits(ScalarKind kind);
 bool parse_scalar(const std::string& text, ScalarKind& kind);
+
+// f(ScalarType<S>{}) for the kind's type S: the one switch from a run-time kind to the
+// compiled arithmetic.
+template <class S> struct ScalarType {
+  using type = S;
+};
+template <class F> decltype(auto) visit_scalar(ScalarKind kind, F&& f) {
+  switch (kind) {
+    case ScalarKind::Float: return f(ScalarType<float>{});
+    case ScalarKind::Double: return f(ScalarType<double>{});
+    case ScalarKind::LongDouble: return f(ScalarType<long double>{});
+    case ScalarKind::Float128: return f(ScalarType<float128>{});
+    case ScalarKind::DoubleDouble: return f(ScalarType<dd_real>{});
+  }
+  throw std::logic_error("a scalar kind missing from visit_scalar");
+}
 
 template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // dd_real: QD's ::to_double
 

@@ -4,6 +4,7 @@
 // whether a part of the arithmetic held in float gives the paper's Table 1 magnitudes. The model
 // is a Fortran variable declared `real` in double code: every value stored in it is rounded to
 // binary32, the arithmetic around it stays double.
+#include "core/name_table.hpp"
 #include "core/state.hpp"
 #include "core/scalar.hpp"
 
@@ -18,6 +19,15 @@ enum class SinglePrecisionPart {
   ForceSums,      // each node's running force sum, after every term
   Stretch,        // each bond's stretch s before the break test and the force
 };
+inline const NameTable<SinglePrecisionPart>& single_precision_part_names() {
+  static const NameTable<SinglePrecisionPart> table = {
+      {SinglePrecisionPart::None, "none"},
+      {SinglePrecisionPart::Coordinates, "coordinates"},
+      {SinglePrecisionPart::Displacements, "displacements"},
+      {SinglePrecisionPart::ForceSums, "force_sums"},
+      {SinglePrecisionPart::Stretch, "stretch"}};
+  return table;
+}
 
 // Which constants are rounded to float once, where they are made, then used in double.
 struct SingleConstants {

@@ -2,15 +2,17 @@
 
 namespace brittle {
 
-const char* accumulator_name(AccumulatorKind kind) {
-  return kind == AccumulatorKind::Plain ? "plain" : "kahan";
+const NameTable<AccumulatorKind>& accumulator_names() {
+  static const NameTable<AccumulatorKind> table = {{AccumulatorKind::Plain, "plain"}, {AccumulatorKind::Kahan, "kahan"}};
+  return table;
 }
 
+const char* accumulator_name(AccumulatorKind kind) { return name_of(accumulator_names(), kind).c_str(); }
+
 bool parse_accumulator(const std::string& text, AccumulatorKind& kind) {
-  if (text == "plain") kind = AccumulatorKind::Plain;
-  else if (text == "kahan") kind = AccumulatorKind::Kahan;
-  else return false;
-  return true;
+  const AccumulatorKind* named = value_named(accumulator_names(), text);
+  if (named) kind = *named;
+  return named != nullptr;
 }
 
 }  // namespace brittle

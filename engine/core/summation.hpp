@@ -1,6 +1,7 @@
 #pragma once
 // How a node adds up the terms of its force sum. The accumulator is a template parameter of the
 // engine, so the choice costs nothing inside the bond loop.
+#include "core/name_table.hpp"
 #include "core/scalar.hpp"
 
 namespace brittle {
@@ -10,7 +11,6 @@ enum class AccumulatorKind { Plain, Kahan };
 // s += x, in the order the terms arrive.
 template <class S> struct PlainSum {
   static constexpr AccumulatorKind kind = AccumulatorKind::Plain;
-  static constexpr const char* name = "plain";
   S sum{0};
   void add(const S& x) { sum += x; }
   S value() const { return sum; }
@@ -21,7 +21,6 @@ template <class S> struct PlainSum {
 // -ffast-math, so the optimizer may not simplify (s - t) + x to zero; a test checks that.
 template <class S> struct KahanSum {
   static constexpr AccumulatorKind kind = AccumulatorKind::Kahan;
-  static constexpr const char* name = "kahan";
   S sum{0};
   S comp{0};
   void add(const S& x) {
@@ -33,6 +32,8 @@ template <class S> struct KahanSum {
   S value() const { return sum + comp; }
 };
 
+// numerics.accumulator's names.
+const NameTable<AccumulatorKind>& accumulator_names();
 const char* accumulator_name(AccumulatorKind kind);
 bool parse_accumulator(const std::string& text, AccumulatorKind& kind);
 

@@ -1,5 +1,6 @@
 #pragma once
 // The uniform grid and its coordinate frame. Node n = j * nx + i (rows along x).
+#include "core/name_table.hpp"
 #include "core/scalar.hpp"
 
 #include <algorithm>
@@ -12,6 +13,12 @@ namespace brittle {
 // The frame of the reference coordinates: symmetric about the plate centre (mirror rows have
 // exactly opposite y) or biased, with the origin at a corner.
 enum class Frame { Symmetric, Biased };
+inline const NameTable<Frame>& frame_names() {
+  static const NameTable<Frame> table = {
+      {Frame::Symmetric, "symmetric"},
+      {Frame::Biased, "biased"}};
+  return table;
+}
 
 // A point in metres, in the symmetric frame.
 struct Point {

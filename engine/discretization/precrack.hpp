@@ -3,6 +3,7 @@
 // created if its segment crosses y = 0 at x <= 0 (tip inclusive, as in the authors' code and
 // the LAMMPS deck). Decided in exact integer arithmetic on the symmetric lattice, so the
 // result is the same in every frame and every scalar type.
+#include "core/name_table.hpp"
 #include <cstdint>
 
 namespace brittle {
@@ -10,6 +11,12 @@ namespace brittle {
 // How a bond is found to cross the pre-crack: this lattice test (every frame, every scalar, the
 // same bonds), or the authors' segment test on the run's coordinates (precrack_segment.hpp).
 enum class PrecrackTest { Lattice, Segment };
+inline const NameTable<PrecrackTest>& precrack_test_names() {
+  static const NameTable<PrecrackTest> table = {
+      {PrecrackTest::Lattice, "lattice"},
+      {PrecrackTest::Segment, "segment"}};
+  return table;
+}
 
 // Nodes (i, j) and (i2, j2) of an nx-by-ny grid (ny even: no node on y = 0).
 inline bool bond_crosses_precrack(int nx, int ny, int i, int j, int i2, int j2) {

@@ -2,6 +2,7 @@
 // The family stencil of a uniform grid: the integer offsets (di, dj) of every node within the
 // horizon, in the paper's search order. Membership is decided on the integer lattice
 // (di^2 + dj^2 <= m^2), so round-off in coordinates can never change who is in a family.
+#include "core/name_table.hpp"
 #include <vector>
 
 namespace brittle {
@@ -9,6 +10,12 @@ namespace brittle {
 // The order in which a node visits its partners: the search order at every node, or the
 // mirrored order (below) at the nodes below the crack line.
 enum class FamilyOrder { Search, Mirrored };
+inline const NameTable<FamilyOrder>& family_order_names() {
+  static const NameTable<FamilyOrder> table = {
+      {FamilyOrder::Search, "search"},
+      {FamilyOrder::Mirrored, "mirrored"}};
+  return table;
+}
 
 struct Offset {
   int di = 0;

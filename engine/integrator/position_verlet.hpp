@@ -10,6 +10,7 @@
 // w(1/2) = v(0), so that the state (u, w, a) and the step count continue a run exactly as velocity
 // Verlet's (u, v, a) do (checkpoints, ranks). The velocity the outputs show is w, the mean velocity
 // over the step just taken, half a step behind u (the authors' is one step behind).
+#include "core/name_table.hpp"
 #include "core/state.hpp"
 #include "integrator/velocity_verlet.hpp"
 
@@ -18,6 +19,12 @@
 namespace brittle {
 
 enum class Integrator { VelocityVerlet, PositionVerlet };
+inline const NameTable<Integrator>& integrator_names() {
+  static const NameTable<Integrator> table = {
+      {Integrator::VelocityVerlet, "velocity_verlet"},
+      {Integrator::PositionVerlet, "position_verlet"}};
+  return table;
+}
 
 // One leapfrog step's kick and drift for nodes [first, end): w += dt a (not at the first step, which
 // is the forward-Euler one), u += dt w. The new accelerations are the caller's (and no second kick).

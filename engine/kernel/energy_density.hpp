@@ -54,14 +54,14 @@ template <class S> class EnergyDensity {
         if (form == StretchForm::Stable) {
           const Stretch<S, StretchForm::Stable> st =
               stretch<StretchForm::Stable>(geo, reach<false, StretchForm::Stable>(geo, np, rt), rt, np.i0);
-          s = st.s, xi_length = st.xi_length;
+          s = st.bond.value(), xi_length = st.xi_length;
         } else {
           const Stretch<S> st = stretch(geo, reach<false>(geo, np, rt), rt, np.i0);
-          s = st.s, xi_length = st.xi_length;
+          s = st.bond.value(), xi_length = st.xi_length;
         }
         // The reference's c s s |xi| / 2: x / 2 and x * 0.5 are the same real number, so their
         // correctly rounded results are the same bits (subnormals included); one division less.
-        const V e = c_vol * s * s * xi_length * half;
+        const V e = doubled_bond_energy(c_vol, s, xi_length) * half;
         return P::select(P::test_mask(bits, rt.bit), e, P::zero());
       };
       for (int j = j0; j < j1; ++j) {

@@ -25,7 +25,6 @@
 #include <omp.h>
 
 #include <stdexcept>
-#include <type_traits>
 #include <vector>
 
 namespace brittle {
@@ -112,7 +111,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
       run_band<Effect, BreakFirst, F>(sc, schedule_.band_first(t, nt), schedule_.band_end(t, nt), ux, uy, by, ax, ay);
       schedule_.seconds(t) = omp_get_wtime() - start;
     }
-    if constexpr (!std::is_same_v<Effect, NoFracture>) {
+    if constexpr (Effect::breaks) {
       for (const ThreadScratch<S>& sc : scratch_) bonds_.queue_breaks(sc.events);
       bonds_.apply_breaks();
     }

@@ -26,8 +26,8 @@
 #include "kernel/row_plan.hpp"
 #include "kernel/schedule.hpp"
 #include "kernel/simd.hpp"
-#include "kernel/bond_stretch.hpp"
 #include "kernel/stencil_geometry.hpp"
+#include "model/bond_law.hpp"
 #include "model/fracture_effects.hpp"
 #include "model/stretch_form.hpp"
 
@@ -77,7 +77,7 @@ BRITTLE_ALWAYS_INLINE typename simd::Pack<S>::V partner_lanes(const StencilGeome
 // The reference's stretch of an entry, for the pack's nodes and their partners at t.column:
 // eta first, then xi + eta (docs/problem.md, "Model"), |xi| from the table. In two halves, so that a loop
 // can start several square roots before their divisions (PackLoop::sum_pack). The stable form
-// (numerics.stretch) also carries its numerator and denominator (kernel/bond_stretch.hpp).
+// (numerics.stretch) also carries its numerator and denominator (model/bond_law.hpp).
 template <class S, StretchForm F = StretchForm::Difference> struct Reach {  // up to the square root: r = xi + eta and |r|
   typename simd::Pack<S>::V rx, ry, length;
 };
@@ -85,10 +85,8 @@ template <class S> struct Reach<S, StretchForm::Stable> {
   typename simd::Pack<S>::V rx, ry, length, num;
 };
 template <class S, StretchForm F = StretchForm::Difference> struct Stretch {
-  typename simd::Pack<S>::V rx, ry, length, xi_length, s;
-};
-template <class S> struct Stretch<S, StretchForm::Stable> {  // s only where energies need it
-  typename simd::Pack<S>::V rx, ry, length, xi_length, s, num, den;
+  typename simd::Pack<S>::V rx, ry, length, xi_length;
+  BondStretch<simd::Pack<S>, F> bond;  // s itself only where energies need it (stable form)
 };
 template <bool Interior, StretchForm F = StretchForm::Difference, class S>
 BRITTLE_ALWAYS_INLINE Reach<S, F> reach(const StencilGeometry<S>& geo, const NodePack<S>& np, const RowTerm<S>& t) {
@@ -112,13 +110,8 @@ BRITTLE_ALWAYS_INLINE Stretch<S, F> stretch(const StencilGeometry<S>& geo, const
     b.xi_length = geo.steps_exact ? P::from_steps(t.length_steps + i0, t.length_base) : P::load(t.length + i0);
   else
     b.xi_length = P::load(t.length + i0);
-  if constexpr (F == StretchForm::Stable) {
-    b.num = r.num;
-    b.den = stable_denominator(b.xi_length, b.length);
-    b.s = b.num / b.den;  // dead code in the force loops unless a bond breaks (record_breaks)
-  } else {
-    b.s = difference_stretch(b.length, b.xi_length);
-  }
+  if constexpr (F == StretchForm::Stable) b.bond = {r.num, stable_denominator(b.xi_length, b.length)};
+  else b.bond = {difference_stretch(b.length, b.xi_length)};
   return b;
 }
 
@@ -165,26 +158,20 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE Bond evaluate(const NodePack<S>& np, const Term& t, const Reach<S, Form>& r, const Words& bits,
                                       const Constants& k) const {
-    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const Stretch<S, Form> st = stretch<Form>(geo_, r, t, np.i0);
-    const V s = st.s, rx = st.rx, ry = st.ry, length = st.length, xi_length = st.xi_length;
     const M exists = P::test_mask(bits, t.bit);
     M keep = exists, broke = P::none();
-    if constexpr (fracture) {
-      V critical = k.s0;
-      if constexpr (std::is_same_v<Effect, DamageDependentCritical>)
-        critical = P::minimum(np.critical, partner_lanes<Interior>(geo_, t.critical, np.i0, t.column));
-      M over;
-      if constexpr (Form == StretchForm::Stable) over = P::greater(st.num, critical * st.den);  // no division
-      else over = P::greater(s, critical);
+    if constexpr (Effect::breaks) {
+      const V critical = Effect::template critical<P>(k.s0, [&] {
+        return std::pair{np.critical, partner_lanes<Interior>(geo_, t.critical, np.i0, t.column)};
+      });
+      const M over = exceeds(st.bond, critical);
       broke = P::both(exists, over);
       if constexpr (BreakFirst) keep = P::but_not(exists, over);
     }
-    V coefficient;
-    if constexpr (Form == StretchForm::Stable) coefficient = stable_force_coefficient(k.c_volume, st.num, st.den, length);
-    else coefficient = (k.c_volume * s) / length;
-    return {P::select(keep, coefficient * rx, P::zero()), P::select(keep, coefficient * ry, P::zero()), s, xi_length,
-            broke};
+    const V coefficient = force_coefficient(st.bond, k.c_volume, st.length);
+    return {P::select(keep, coefficient * st.rx, P::zero()), P::select(keep, coefficient * st.ry, P::zero()),
+            st.bond.value(), st.xi_length, broke};
   }
 
   // A bond this pack owns: its term, also left in the ring for the partner row, and its break
@@ -196,7 +183,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     S* const wait = t.wx + np.i0;  // read once: for all GCC knows, the first store could change t.wx
     P::store(wait, b.fx);
     P::store(wait + y_offset, b.fy);
-    if constexpr (!std::is_same_v<Effect, NoFracture>) broke = P::either(broke, b.broke);
+    if constexpr (Effect::breaks) broke = P::either(broke, b.broke);
     return b;
   }
 
@@ -205,7 +192,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE void same_row_ahead(ThreadScratch<S>& sc, const RowPlan<S>& plan, int j, int j1, int block,
                                             const S* ux, const S* uy, const Constants& k) {
-    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
+    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a local: geo_.pitch would be reloaded after each store
     // The same-row slots are all in bond word 0 (RowPlanner::plan_row), which stays in a register.
     M broke = P::none();
@@ -220,8 +207,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   BRITTLE_ALWAYS_INLINE void sum_pack(ThreadScratch<S>& sc, const RowPlan<S>& plan, const std::vector<TermRun>& runs, int j,
                                       int j1, int block, const S* ux, const S* uy, const S* by, S* ax, S* ay,
                                       const Constants& k) {
-    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
-    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, std::is_same_v<Effect, DamageDependentCritical>);
+    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
@@ -273,7 +259,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
             const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k);
             sx.add(b.fx);
             sy.add(b.fy);
-            if constexpr (fracture) broke = P::either(broke, b.broke);
+            if constexpr (Effect::breaks) broke = P::either(broke, b.broke);
           }
           record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
                                                         np.backward[run.word], true, k);
@@ -292,7 +278,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   BRITTLE_ALWAYS_INLINE void record_if_broke(M& broke, ThreadScratch<S>& sc, int j, int j1, const NodePack<S>& np,
                                              const Term* begin, const Term* end, const Words& bits, bool cross,
                                              const Constants& k) {
-    if constexpr (!std::is_same_v<Effect, NoFracture>)
+    if constexpr (Effect::breaks)
       if (P::any(broke)) {
         record_run_breaks<Effect, BreakFirst, Interior>(sc, j, j1, np, begin, end, bits, cross, k);
         broke = P::none();
@@ -324,8 +310,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     const unsigned lanes = P::lane_bits(broke);
     for (int l = 0; l < W; ++l) {
       if (!((lanes >> l) & 1u)) continue;
-      // This end's half of the bond energy c s^2 |xi| / 2 V_i V_j, as the reference computes it.
-      const S energy = law_.c_volume * law_.volume * s[l] * s[l] * length[l] / S(4);
+      const S energy = broken_end_energy(law_.c_volume, law_.volume, s[l], length[l]);
       const std::int64_t n = std::int64_t(j) * nx + i0 + l;
       if (cross) {  // evaluated at this (upper) end: the owner records its own end
         bonds_.clear_backward(t.word, n, t.bit);

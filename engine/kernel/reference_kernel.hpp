@@ -8,7 +8,7 @@
 #include "core/single_precision.hpp"
 #include "core/summation.hpp"
 #include "kernel/force_kernel.hpp"
-#include "kernel/bond_stretch.hpp"
+#include "model/bond_law.hpp"
 #include "model/fracture_effects.hpp"
 
 #include <omp.h>
@@ -34,14 +34,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
-    switch (law_.model) {
-      case FractureModel::None: loop<NoFracture>(ux, uy, by, ax, ay); break;
-      case FractureModel::Constant: loop<ConstantCritical>(ux, uy, by, ax, ay); break;
-      case FractureModel::DamageDependent:
-        update_node_critical_stretch();
-        loop<DamageDependentCritical>(ux, uy, by, ax, ay);
-        break;
-    }
+    if (law_.stretch == StretchForm::Stable) accelerations_in<StretchForm::Stable>(ux, uy, by, ax, ay);
+    else accelerations_in<StretchForm::Difference>(ux, uy, by, ax, ay);
   }
 
   void damage(std::vector<S>& out) const override {
@@ -71,9 +65,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
         if (!intact_[e]) continue;
-        const S s = stretch(e, n, ux, uy);
-        // bond micropotential c s^2 |xi| / 2 (eq. 4) times the partner volume
-        w += Wide<S>(c_volume_of(e) * s * s * family_.xi_length[e] / S(2));
+        const S s = law_.stretch == StretchForm::Stable ? entry<StretchForm::Stable>(e, n, ux, uy).bond.value()
+                                                        : entry<StretchForm::Difference>(e, n, ux, uy).bond.value();
+        w += Wide<S>(doubled_bond_energy(c_volume_of(e), s, family_.xi_length[e]) / S(2));
       }
       out[n] = w / Wide<S>(2);
     }
@@ -144,21 +138,39 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     for (std::int64_t n = 0; n < n_nodes; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
   }
 
-  // s = (|xi + eta| - |xi|) / |xi| with eta = u_j - u_i computed first, then xi + eta: the
-  // same operations on negated operands from the other end, so the same bits. The stable form
-  // as kernel/bond_stretch.hpp says.
-  S stretch(std::int64_t e, std::int64_t n, const S* ux, const S* uy) const {
+  template <StretchForm F> void accelerations_in(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
+    switch (law_.model) {
+      case FractureModel::None: loop<NoFracture, F>(ux, uy, by, ax, ay); break;
+      case FractureModel::Constant: loop<ConstantCritical, F>(ux, uy, by, ax, ay); break;
+      case FractureModel::DamageDependent:
+        update_node_critical_stretch();
+        loop<DamageDependentCritical, F>(ux, uy, by, ax, ay);
+        break;
+    }
+  }
+
+  // The stretch of entry e of node n: eta = u_j - u_i computed first, then xi + eta, so the same
+  // operations on negated operands from the other end give the same bits (model/bond_law.hpp).
+  template <StretchForm F> struct Entry {
+    S rx, ry, length;
+    BondStretch<ScalarLanes<S>, F> bond;
+  };
+  template <StretchForm F> Entry<F> entry(std::int64_t e, std::int64_t n, const S* ux, const S* uy) const {
     const std::int32_t m = family_.partner[e];
     const S ex = ux[m] - ux[n];
     const S ey = uy[m] - uy[n];
-    const S rx = family_.xi_x[e] + ex;
-    const S ry = family_.xi_y[e] + ey;
-    const S length = sqrt(rx * rx + ry * ry);
-    if (law_.stretch == StretchForm::Stable)
-      return stable_numerator(family_.xi_x[e], family_.xi_y[e], ex, ey) / stable_denominator(family_.xi_length[e], length);
-    const S s = difference_stretch(length, family_.xi_length[e]);
-    return conventions_.single_part == SinglePrecisionPart::Stretch ? stored_as_float(s) : s;
+    Entry<F> b;
+    b.rx = family_.xi_x[e] + ex;
+    b.ry = family_.xi_y[e] + ey;
+    b.length = sqrt(b.rx * b.rx + b.ry * b.ry);
+    b.bond = bond_stretch<F, ScalarLanes<S>>(family_.xi_x[e], family_.xi_y[e], family_.xi_length[e], ex, ey, b.length);
+    if (conventions_.single_part == SinglePrecisionPart::Stretch) store_as_float(b.bond);
+    return b;
   }
+  // numerics.single_precision_part = stretch: s is a float variable (the difference form; the
+  // stable form's parts stay in S).
+  static void store_as_float(BondStretch<ScalarLanes<S>, StretchForm::Difference>& b) { b.s = stored_as_float(b.s); }
+  static void store_as_float(BondStretch<ScalarLanes<S>, StretchForm::Stable>&) {}
 
   // numerics.single_precision_part = force_sums: the running sum is a float variable (plain sums
   // only; the scene refuses the compensated accumulator with it).
@@ -166,19 +178,15 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     if constexpr (std::is_same_v<Acc, PlainSum<S>>) sum.sum = stored_as_float(sum.sum);
   }
 
-  template <class Effect>
+  template <class Effect, StretchForm F>
   void loop(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    constexpr bool fracture = !std::is_same_v<Effect, NoFracture>;
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
-    const S c_volume = law_.c_volume, density = law_.density, s0 = law_.s0;
+    const S density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.break_before_force;
     // In-loop damage (the authors' code's convention 6): node n's s_crit is refreshed as soon as its loop ends, so later
     // nodes see it; that order is the loop's, so the loop runs on one thread (same bits for any
     // thread count). Bond state is per entry, so a bond can break at one end only.
-    const bool in_loop = std::is_same_v<Effect, DamageDependentCritical> && conventions_.update == DamageUpdate::InLoop;
-    const bool max_damage = conventions_.pair == DamagePair::MaxDamage;
-    const bool stable = law_.stretch == StretchForm::Stable;
-    const bool float_stretch = conventions_.single_part == SinglePrecisionPart::Stretch;
+    const bool in_loop = Effect::reads_node_critical && conventions_.update == DamageUpdate::InLoop;
     const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums;
     const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
@@ -186,50 +194,35 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       Acc fx, fy;
       std::int32_t broke = 0;
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
-        if constexpr (fracture) {
+        if constexpr (Effect::breaks) {
           if (!intact_[e]) continue;
         }
         const std::int32_t m = family_.partner[e];
-        const S ex = ux[m] - ux[n];
-        const S ey = uy[m] - uy[n];
-        const S rx = family_.xi_x[e] + ex;
-        const S ry = family_.xi_y[e] + ey;
-        const S length = sqrt(rx * rx + ry * ry);
-        // The stable form's numerator and denominator; it needs s itself only for energies.
-        const S num = stable ? stable_numerator(family_.xi_x[e], family_.xi_y[e], ex, ey) : S(0);
-        const S den = stable ? stable_denominator(family_.xi_length[e], length) : S(0);
-        S s = stable ? S(0) : difference_stretch(length, family_.xi_length[e]);
-        if (float_stretch) s = stored_as_float(s);
-        if constexpr (fracture) {
-          S critical = s0;
-          if constexpr (std::is_same_v<Effect, DamageDependentCritical>) {
-            // min(s_crit(D_i), s_crit(D_j)): symmetric in the two ends.
-            critical = node_critical_[n] < node_critical_[m] ? node_critical_[n] : node_critical_[m];
-            // max_damage: s_crit(max(D_i, D_j)), the larger s_crit, as s_crit(D) does not decrease.
-            if (max_damage) critical = node_critical_[n] < node_critical_[m] ? node_critical_[m] : node_critical_[n];
-          }
+        const Entry<F> b = entry<F>(e, n, ux, uy);
+        if constexpr (Effect::breaks) {
+          S critical = Effect::template critical<ScalarLanes<S>>(
+              s0, [&] { return std::pair{node_critical_[n], node_critical_[m]}; }, conventions_.pair);
           // Per-node horizons: this end's own s0_i times the factor of eq. 11 (node_critical_ holds
           // s0 times it), as the authors' code multiplies its node's critical strain.
           if (s0_scale) critical = critical * s0_scale[n];
-          if ((stable ? num > critical * den : s > critical) && breakable(n, m)) {
-            // Irreversible. This end's half of the bond energy c s^2 |xi| / 2 V_i V_j.
-            const S s_broken = stable ? num / den : s;
+          if (exceeds(b.bond, critical) && breakable(n, m)) {
+            // Irreversible. This end's half of the bond energy.
+            const S s_broken = b.bond.value();
             intact_[e] = 0;
             ++broke;
-            broken_energy_[n] += c_volume_of(e) * law_.volume * s_broken * s_broken * family_.xi_length[e] / S(4);
+            broken_energy_[n] += broken_end_energy(c_volume_of(e), law_.volume, s_broken, family_.xi_length[e]);
             if (break_before_force) continue;
             // Default: the bond still pulls in this evaluation and is gone from the next.
           }
         }
-        const S c_volume_e = c_volume_entry_.empty() ? c_volume : c_volume_entry_[e];
-        const S coefficient = stable ? stable_force_coefficient(c_volume_e, num, den, length) : c_volume_e * s / length;
-        fx.add(coefficient * rx);
-        fy.add(coefficient * ry);
+        const S coefficient = force_coefficient(b.bond, c_volume_of(e), b.length);
+        fx.add(coefficient * b.rx);
+        fy.add(coefficient * b.ry);
         if (float_sums) store_sum_as_float(fx), store_sum_as_float(fy);
       }
       ax[n] = fx.value() / density;
       ay[n] = (fy.value() + by[n]) / density;
-      if constexpr (fracture) intact_count_[n] -= broke;
+      if constexpr (Effect::breaks) intact_count_[n] -= broke;
       if (in_loop) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
     }
   }

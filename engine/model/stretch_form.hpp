@@ -6,11 +6,19 @@
 //               eps |xi| / | |r| - |xi| | = eps / |s|.
 //   stable:     s = (2 xi.eta + eta.eta) / (|xi| (|r| + |xi|)), the same real number
 //               (|r|^2 - |xi|^2 = 2 xi.eta + eta.eta), with no subtraction of nearly equal
-//               values: relative error a few eps (kernel/stable_stretch.hpp).
+//               values: relative error a few eps (model/bond_law.hpp).
+#include "core/name_table.hpp"
+
 namespace brittle {
 
 enum class StretchForm { Difference, Stable };
+inline const NameTable<StretchForm>& stretch_form_names() {
+  static const NameTable<StretchForm> table = {
+      {StretchForm::Difference, "difference"},
+      {StretchForm::Stable, "stable"}};
+  return table;
+}
 
-inline const char* stretch_form_name(StretchForm f) { return f == StretchForm::Stable ? "stable" : "difference"; }
+inline const char* stretch_form_name(StretchForm f) { return name_of(stretch_form_names(), f).c_str(); }
 
 }  // namespace brittle

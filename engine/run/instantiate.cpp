@@ -8,14 +8,10 @@ namespace brittle {
 template <class S, class Acc>
 std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& grid, const LawConstants<S>& law,
                                             int threads) {
-  // The scene resolves perturbed coordinates to the reference kernel (scene.cpp); the fast one
-  // would silently use the unperturbed uniform spacing.
-  if (scene.numerics.kernel == KernelKind::Fast && scene.perturbation.moves_nodes())
-    throw std::logic_error("the fast kernel cannot run perturbed coordinates");
-  if (scene.numerics.kernel == KernelKind::Fast && !reference_only_keys(scene).empty())
-    throw std::logic_error("the fast kernel cannot serve " + reference_only_keys(scene));
-  if (scene.numerics.kernel == KernelKind::Fast && ScalarTraits<S>::kind == ScalarKind::DoubleDouble)
-    throw std::logic_error("the fast kernel cannot run double-double");  // scene.cpp says why
+  // The scene resolves to the reference kernel whatever the fast one cannot run (scene.cpp); the
+  // fast one would silently compute something else.
+  if (scene.numerics.kernel == KernelKind::Fast && !kernel_reason(scene).empty())
+    throw std::logic_error("the fast kernel cannot run this scene: " + kernel_reason(scene));
   if (scene.numerics.kernel == KernelKind::Fast)
     return std::make_unique<FastKernel<S, Acc>>(kernel_setup(scene, threads), grid, law);
   Family<S> family =
@@ -68,14 +64,9 @@ LoadedScene scene_of_checkpoint(const std::string& dir_and_name) {
 }
 
 nlohmann::json run_scene(const LoadedScene& scene, const RunOptions& options) {
-  switch (scene.scene.numerics.scalar) {
-    case ScalarKind::Float: return run_with_accumulator<float>(scene, options);
-    case ScalarKind::Double: return run_with_accumulator<double>(scene, options);
-    case ScalarKind::LongDouble: return run_with_accumulator<long double>(scene, options);
-    case ScalarKind::Float128: return run_with_accumulator<float128>(scene, options);
-    case ScalarKind::DoubleDouble: return run_with_accumulator<dd_real>(scene, options);
-  }
-  throw InputError("numerics.scalar", "unknown scalar type");
+  return visit_scalar(scene.scene.numerics.scalar, [&](auto type) {
+    return run_with_accumulator<typename decltype(type)::type>(scene, options);
+  });
 }
 
 }  // namespace brittle

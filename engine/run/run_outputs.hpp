@@ -38,9 +38,9 @@ nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, c
   s["name"] = scene.name;
   s["description"] = scene.description;
   s["scene_sha256"] = scene_sha256(loaded);
-  s["scalar"] = ScalarTraits<S>::name;
+  s["scalar"] = scalar_name<S>();
   s["order"] = order_name(scene.numerics.order);
-  s["accumulator"] = Acc::name;
+  s["accumulator"] = accumulator_name(Acc::kind);
   s["frame"] = frame_name(scene.grid.frame);
   s["kernel"] = kernel_name(scene.numerics.kernel);
   s["fracture_model"] = fracture_model_name(scene.fracture.model);

@@ -134,7 +134,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   Engine<S, Acc> engine(scene, options.threads);
   Recorder<S, Acc> recorder(scene, derived, engine);
   Recording<S> rec;
-  const CheckpointIdentity id{loaded.resolved, ScalarTraits<S>::name, current_build_identity()};
+  const CheckpointIdentity id{loaded.resolved, scalar_name<S>(), current_build_identity()};
   const std::int64_t total_steps = recorder.schedule().total_steps;
   const std::int64_t bond_bytes = derived.nodes * ((derived.stencil_size + 7) / 8);
   double earlier_loop_seconds = 0;

@@ -13,11 +13,7 @@ namespace brittle {
 namespace {
 
 int scalar_bytes(ScalarKind kind) {
-  switch (kind) {
-    case ScalarKind::Float: return 4;
-    case ScalarKind::Double: return 8;
-    default: return 16;
-  }
+  return visit_scalar(kind, [](auto type) { return int(sizeof(typename decltype(type)::type)); });
 }
 
 }  // namespace

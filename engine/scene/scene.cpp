@@ -205,7 +205,6 @@ void resolve_conventions(Scene& s, const json& doc) {
   if (s.loading.mode == LoadingMode::Preloaded)
     throw InputError("loading.mode", "the static preload is solved on the fast kernel's stencil, which cannot serve " +
                                          why + "; allowed here: sudden");
-  s.numerics.kernel = KernelKind::Reference;
 }
 
 // Checks that involve more than one key.
@@ -266,14 +265,9 @@ void cross_validate(Scene& s, const json& doc) {
   std::sort(s.outputs.snapshots.begin(), s.outputs.snapshots.end());
   s.outputs.snapshots.erase(std::unique(s.outputs.snapshots.begin(), s.outputs.snapshots.end()),
                             s.outputs.snapshots.end());
-  // The fast kernel keeps |xi| per row and slot and x per column of a uniform grid, which
-  // per-node coordinate changes break; the reference kernel stores every bond's xi. The two
-  // give the same bits wherever both run, so the choice changes the speed, not the result.
-  if (s.perturbation.moves_nodes()) s.numerics.kernel = KernelKind::Reference;
-  // QD's double-double subtraction is not exactly antisymmetric (a - b adds a.lo, then subtracts
-  // b.lo), so a bond's terms from its two ends differ in their low bits, and the fast kernel's
-  // one evaluation per bond would not give the reference's bits.
-  if (s.numerics.scalar == ScalarKind::DoubleDouble) s.numerics.kernel = KernelKind::Reference;
+  // The two kernels give the same bits wherever both run, so the choice changes the speed, not
+  // the result.
+  if (!kernel_reason(s).empty()) s.numerics.kernel = KernelKind::Reference;
   if (s.outputs.mirror_pair.enabled) {
     check_on_plate("outputs.mirror_pair.a", s.outputs.mirror_pair.a, s);
     check_on_plate("outputs.mirror_pair.b", s.outputs.mirror_pair.b, s);
@@ -364,22 +358,11 @@ LoadedScene load_scene_file(const std::string& path, const Overrides& overrides)
   return load_scene_json(read_json_input(path, "scene"), overrides);
 }
 
-const char* frame_name(Frame f) { return f == Frame::Symmetric ? "symmetric" : "biased"; }
-const char* order_name(FamilyOrder o) { return o == FamilyOrder::Search ? "search" : "mirrored"; }
-const char* fracture_model_name(FractureModel m) {
-  return m == FractureModel::None ? "none" : m == FractureModel::Constant ? "constant" : "damage_dependent";
-}
-const char* kernel_name(KernelKind k) { return k == KernelKind::Reference ? "reference" : "fast"; }
-const char* perturbation_kind_name(PerturbationKind k) {
-  switch (k) {
-    case PerturbationKind::None: return "none";
-    case PerturbationKind::Coordinates: return "coordinates";
-    case PerturbationKind::Traction: return "traction";
-    case PerturbationKind::Velocity: return "velocity";
-    case PerturbationKind::RandomGrid: return "random_grid";
-  }
-  return "?";
-}
+const char* frame_name(Frame f) { return name_of(frame_names(), f).c_str(); }
+const char* order_name(FamilyOrder o) { return name_of(family_order_names(), o).c_str(); }
+const char* fracture_model_name(FractureModel m) { return name_of(fracture_model_names(), m).c_str(); }
+const char* kernel_name(KernelKind k) { return name_of(kernel_names(), k).c_str(); }
+const char* perturbation_kind_name(PerturbationKind k) { return name_of(perturbation_kind_names(), k).c_str(); }
 
 std::string reference_only_keys(const Scene& s) {
   std::string why = s.conventions.reference_kernel_reason();
@@ -396,23 +379,20 @@ std::string reference_only_keys(const Scene& s) {
 }
 
 std::string kernel_reason(const Scene& s) {
+  // The fast kernel keeps |xi| per row and slot and x per column of a uniform grid, which
+  // per-node coordinate changes break; the reference kernel stores every bond's xi.
   if (s.perturbation.moves_nodes())
     return std::string("perturbation.kind = ") + perturbation_kind_name(s.perturbation.kind) + " moves nodes off the uniform grid the fast kernel assumes";
   const std::string reference_only = reference_only_keys(s);
   if (!reference_only.empty()) return "the fast kernel's stencil cannot serve " + reference_only;
+  // QD's double-double subtraction is not exactly antisymmetric (a - b adds a.lo, then subtracts
+  // b.lo), so a bond's terms from its two ends differ in their low bits, and the fast kernel's
+  // one evaluation per bond would not give the reference's bits.
   if (s.numerics.scalar == ScalarKind::DoubleDouble)
     return "double-double subtraction is not antisymmetric, which the fast kernel's one evaluation per bond needs";
   return "";
 }
 
-const char* field_name(Field f) {
-  switch (f) {
-    case Field::Damage: return "damage";
-    case Field::Displacement: return "displacement";
-    case Field::Velocity: return "velocity";
-    case Field::EnergyDensity: return "energy_density";
-  }
-  return "?";
-}
+const char* field_name(Field f) { return name_of(field_names(), f).c_str(); }
 
 }  // namespace brittle

@@ -1,6 +1,7 @@
 #pragma once
 // A scene: what to simulate, in SI units, after parsing and validation. Every value here has
 // passed the schema (scene/schema.cpp); nothing downstream re-checks user input.
+#include "core/name_table.hpp"
 #include "core/scalar.hpp"
 #include "core/single_precision.hpp"
 #include "core/summation.hpp"
@@ -21,9 +22,38 @@
 namespace brittle {
 
 enum class KernelKind { Reference, Fast };
+inline const NameTable<KernelKind>& kernel_names() {
+  static const NameTable<KernelKind> table = {
+      {KernelKind::Fast, "fast"},
+      {KernelKind::Reference, "reference"}};
+  return table;
+}
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
+inline const NameTable<Field>& field_names() {
+  static const NameTable<Field> table = {
+      {Field::Damage, "damage"},
+      {Field::Displacement, "displacement"},
+      {Field::Velocity, "velocity"},
+      {Field::EnergyDensity, "energy_density"}};
+  return table;
+}
 enum class PerturbationKind { None, Coordinates, Traction, Velocity, RandomGrid };
+inline const NameTable<PerturbationKind>& perturbation_kind_names() {
+  static const NameTable<PerturbationKind> table = {
+      {PerturbationKind::None, "none"},
+      {PerturbationKind::Coordinates, "coordinates"},
+      {PerturbationKind::Traction, "traction"},
+      {PerturbationKind::Velocity, "velocity"},
+      {PerturbationKind::RandomGrid, "random_grid"}};
+  return table;
+}
 enum class LoadingMode { Sudden, Preloaded };
+inline const NameTable<LoadingMode>& loading_mode_names() {
+  static const NameTable<LoadingMode> table = {
+      {LoadingMode::Sudden, "sudden"},
+      {LoadingMode::Preloaded, "preloaded"}};
+  return table;
+}
 
 struct Scene {
   std::string name;
@@ -134,8 +164,9 @@ const char* fracture_model_name(FractureModel m);
 const char* kernel_name(KernelKind k);
 const char* field_name(Field f);
 const char* perturbation_kind_name(PerturbationKind k);
-// Why the scene runs on its kernel, if not by its own choice ("" otherwise): perturbed
-// coordinates need the reference kernel, which cross-validation has chosen.
+// Why the fast kernel cannot run the scene ("" if it can): the one statement of it, which
+// cross-validation follows (such scenes run on the reference kernel), `brittle check` prints and
+// the kernel's construction asserts.
 std::string kernel_reason(const Scene& s);
 // The keys in force that only the reference kernel serves, named for a message ("" if none):
 // the conventions' and the controlled numerics tests' (node coordinates off the uniform grid,

@@ -82,6 +82,13 @@ KeySpec choice(std::string path, std::string def, std::vector<std::string> choic
   return k;
 }
 
+// A key whose values are the names of an enumeration's values (its one name table).
+template <class E, class Set>
+KeySpec choice(std::string path, const NameTable<E>& table, E def, std::string doc, Set set) {
+  return choice(std::move(path), name_of(table, def), names_of(table), std::move(doc),
+                [&table, set](Scene& s, const std::string& v) { set(s, *value_named(table, v)); });
+}
+
 KeySpec number_list(std::string path, json def, std::string doc,
                     std::function<void(Scene&, const std::vector<double>&)> set) {
   KeySpec k;
@@ -128,9 +135,9 @@ std::vector<KeySpec> build_schema() {
                       [](Scene& s, int v) { s.grid.ny = v; }));
   t.push_back(number("grid.length", 0.1, 0, false, kInf, false, "plate length L along x, m; dx = L / nx",
                      [](Scene& s, double v) { s.grid.length = v; }));
-  t.push_back(choice("grid.frame", "symmetric", {"symmetric", "biased"},
+  t.push_back(choice("grid.frame", frame_names(), Frame::Symmetric,
                      "symmetric: origin at the plate centre; biased: origin at the lower-left corner",
-                     [](Scene& s, const std::string& v) { s.grid.frame = v == "biased" ? Frame::Biased : Frame::Symmetric; }));
+                     [](Scene& s, Frame v) { s.grid.frame = v; }));
   t.push_back(number("grid.horizon_factor", 4.01, 1.0, true, 8.0, true, "m: horizon delta = m dx",
                      [](Scene& s, double v) { s.grid.horizon_factor = v; }));
   t.push_back(integer("grid.coordinate_decimals", 0, 0, 17,
@@ -143,23 +150,19 @@ std::vector<KeySpec> build_schema() {
   t.push_back(boolean("precrack.counts_as_damage", false,
                       "count the never-created pre-crack bonds as broken in the damage index",
                       [](Scene& s, bool v) { s.precrack.counts_as_damage = v; }));
-  t.push_back(choice("precrack.test", "lattice", {"lattice", "segment"},
+  t.push_back(choice("precrack.test", precrack_test_names(), PrecrackTest::Lattice,
                      "lattice: exact integer test on the grid indices; segment: the authors' segment-intersection "
                      "test on the run's coordinates, cross products rounded to float (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.precrack.test = v == "segment" ? PrecrackTest::Segment : PrecrackTest::Lattice;
-                     }));
+                     [](Scene& s, PrecrackTest v) { s.precrack.test = v; }));
 
   t.push_back(number("loading.traction", 12e6, 0, true, kInf, false,
                      "traction sigma on the top and bottom rows, Pa (body force +-sigma/dx): from t = 0 on (sudden), or reached at the end of the pulse (preloaded)",
                      [](Scene& s, double v) { s.loading.traction = v; }));
   // The loading history (the alternative of the paper's Sec. 4.1): a quasi-static preload, then a pulse up to loading.traction.
-  t.push_back(choice("loading.mode", "sudden", {"sudden", "preloaded"},
+  t.push_back(choice("loading.mode", loading_mode_names(), LoadingMode::Sudden,
                      "sudden: loading.traction from t = 0 on; preloaded: start at rest in static equilibrium "
                      "under the preload, then raise the traction to loading.traction over loading.rise_time",
-                     [](Scene& s, const std::string& v) {
-                       s.loading.mode = v == "preloaded" ? LoadingMode::Preloaded : LoadingMode::Sudden;
-                     }));
+                     [](Scene& s, LoadingMode v) { s.loading.mode = v; }));
   t.push_back(number("loading.preload_fraction", 0.0, 0, true, 1, false,
                      "preloaded only: preload as a fraction of sigma_crit, the largest static traction that "
                      "breaks no bond (computed for the grid)",
@@ -169,13 +172,9 @@ std::vector<KeySpec> build_schema() {
                      "loading.traction, s (0: a step)",
                      [](Scene& s, double v) { s.loading.rise_time = v; }));
 
-  t.push_back(choice("fracture.model", "constant", {"none", "constant", "damage_dependent"},
+  t.push_back(choice("fracture.model", fracture_model_names(), FractureModel::Constant,
                      "none: elastic only; constant: s_crit = s0; damage_dependent: eq. 11",
-                     [](Scene& s, const std::string& v) {
-                       s.fracture.model = v == "none" ? FractureModel::None
-                                          : v == "constant" ? FractureModel::Constant
-                                                            : FractureModel::DamageDependent;
-                     }));
+                     [](Scene& s, FractureModel v) { s.fracture.model = v; }));
   t.push_back(boolean("fracture.break_before_force", false,
                       "false: a bond over s_crit still pulls in that force evaluation; true: it is dropped at once",
                       [](Scene& s, bool v) { s.fracture.break_before_force = v; }));
@@ -189,105 +188,73 @@ std::vector<KeySpec> build_schema() {
   // The authors' code's unstated choices (model/conventions.hpp): each default is
   // today's behaviour; conventions.preset = authors_code selects the code's set, and a key
   // given explicitly overrides the preset (scene/convention_preset.hpp).
-  t.push_back(choice("conventions.preset", "paper", {"paper", "authors_code"},
+  t.push_back(choice("conventions.preset", convention_preset_names(), ConventionPreset::Paper,
                      "paper: every conventions.* key as brittle reads the paper; authors_code: the authors' code's "
                      "set (every key below and precrack.counts_as_damage = true), explicit keys overriding it",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.preset = v == "authors_code" ? ConventionPreset::AuthorsCode : ConventionPreset::Paper;
-                     }));
-  t.push_back(choice("conventions.node_placement", "cell_centred", {"cell_centred", "vertex"},
+                     [](Scene& s, ConventionPreset v) { s.conventions.preset = v; }));
+  t.push_back(choice("conventions.node_placement", node_placement_names(), NodePlacement::CellCentred,
                      "cell_centred: dx = L/nx, every volume dx^2; vertex: nodes edge to edge, dx = L/(nx-1), "
                      "dy = grid.width/(ny-1), volumes halved on edges and quartered at corners, delta = m max(dx, dy), "
                      "strict |xi| < delta (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.node_placement = v == "vertex" ? NodePlacement::Vertex : NodePlacement::CellCentred;
-                     }));
+                     [](Scene& s, NodePlacement v) { s.conventions.node_placement = v; }));
   t.push_back(number("grid.width", 0.04, 0, false, kInf, false,
                      "plate width W, m; read only with conventions.node_placement = vertex (cell_centred: ny dx)",
                      [](Scene& s, double v) { s.grid.width = v; }));
-  t.push_back(choice("conventions.partial_volume", "none", {"none", "linear"},
+  t.push_back(choice("conventions.partial_volume", partial_volume_names(), PartialVolume::None,
                      "none: whole partner volumes; linear: partner volume times (delta + r - |xi|) / (2 r), "
                      "r = max(dx, dy) / 2, where |xi| > delta - r (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.partial_volume = v == "linear" ? PartialVolume::Linear : PartialVolume::None;
-                     }));
-  t.push_back(choice("conventions.micromodulus", "eq8", {"eq8", "authors"},
+                     [](Scene& s, PartialVolume v) { s.conventions.partial_volume = v; }));
+  t.push_back(choice("conventions.micromodulus", micromodulus_form_names(), MicromodulusForm::Eq8,
                      "eq8: c = 9E/(pi delta^3), s0 of eq. 10; authors: c = 13.5E/(pi delta^3), "
                      "s0 = sqrt(8 pi G0/(27 E delta)) (same G0 = c s0^2 delta^4/4)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.micromodulus = v == "authors" ? MicromodulusForm::Authors : MicromodulusForm::Eq8;
-                     }));
-  t.push_back(choice("conventions.edge_rows", "breakable", {"breakable", "unbreakable"},
+                     [](Scene& s, MicromodulusForm v) { s.conventions.micromodulus = v; }));
+  t.push_back(choice("conventions.edge_rows", edge_rows_names(), EdgeRows::Breakable,
                      "unbreakable: no bond with an end on the loaded top or bottom row ever breaks (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.edge_rows = v == "unbreakable" ? EdgeRows::Unbreakable : EdgeRows::Breakable;
-                     }));
-  t.push_back(choice("conventions.damage_pair", "min_scrit", {"min_scrit", "max_damage"},
+                     [](Scene& s, EdgeRows v) { s.conventions.edge_rows = v; }));
+  t.push_back(choice("conventions.damage_pair", damage_pair_names(), DamagePair::MinCritical,
                      "eq. 11 per bond: min_scrit: the smaller s_crit of the two ends; max_damage: s_crit of "
                      "max(D_i, D_j) (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.damage_pair = v == "max_damage" ? DamagePair::MaxDamage : DamagePair::MinCritical;
-                     }));
-  t.push_back(choice("conventions.damage_update", "lagged", {"lagged", "in_loop"},
+                     [](Scene& s, DamagePair v) { s.conventions.damage_pair = v; }));
+  t.push_back(choice("conventions.damage_update", damage_update_names(), DamageUpdate::Lagged,
                      "lagged: s_crit from the previous step's damage; in_loop: a node's damage is refreshed as the "
                      "node loop (index order, bottom to top) passes it, bond state per end (sequential, reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.damage_update = v == "in_loop" ? DamageUpdate::InLoop : DamageUpdate::Lagged;
-                     }));
-  t.push_back(choice("conventions.horizon", "uniform", {"uniform", "per_node"},
+                     [](Scene& s, DamageUpdate v) { s.conventions.damage_update = v; }));
+  t.push_back(choice("conventions.horizon", horizon_rule_names(), HorizonRule::Uniform,
                      "uniform: delta = m max(dx, dy) everywhere; per_node: the authors' delta_i = m h_i, h_i the "
                      "longest of the element edges node i measures (corners: one edge), with the node's own c, s0, "
                      "family and partner radius h_j / 2; not part of the preset (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.conventions.horizon = v == "per_node" ? HorizonRule::PerNode : HorizonRule::Uniform;
-                     }));
+                     [](Scene& s, HorizonRule v) { s.conventions.horizon = v; }));
 
-  t.push_back(choice("numerics.scalar", "double", {"float", "double", "long double", "float128", "double-double"},
+  t.push_back(choice("numerics.scalar", scalar_names(), ScalarKind::Double,
                      "arithmetic of the whole run (double-double: QD's dd_real, about 106 bits)",
-                     [](Scene& s, const std::string& v) { parse_scalar(v, s.numerics.scalar); }));
-  t.push_back(choice("numerics.order", "search", {"search", "mirrored"},
+                     [](Scene& s, ScalarKind v) { s.numerics.scalar = v; }));
+  t.push_back(choice("numerics.order", family_order_names(), FamilyOrder::Search,
                      "family order: search (paper Fig. 3) or mirrored below the crack line",
-                     [](Scene& s, const std::string& v) {
-                       s.numerics.order = v == "mirrored" ? FamilyOrder::Mirrored : FamilyOrder::Search;
-                     }));
-  t.push_back(choice("numerics.accumulator", "plain", {"plain", "kahan"},
+                     [](Scene& s, FamilyOrder v) { s.numerics.order = v; }));
+  t.push_back(choice("numerics.accumulator", accumulator_names(), AccumulatorKind::Plain,
                      "force sums: plain += or compensated (Neumaier)",
-                     [](Scene& s, const std::string& v) { parse_accumulator(v, s.numerics.accumulator); }));
-  t.push_back(choice("numerics.kernel", "fast", {"fast", "reference"},
+                     [](Scene& s, AccumulatorKind v) { s.numerics.accumulator = v; }));
+  t.push_back(choice("numerics.kernel", kernel_names(), KernelKind::Fast,
                      "bond loop: fast (stencil kernel) or reference (straightforward gather); same bits",
-                     [](Scene& s, const std::string& v) {
-                       s.numerics.kernel = v == "reference" ? KernelKind::Reference : KernelKind::Fast;
-                     }));
-  t.push_back(choice("numerics.stretch", "difference", {"difference", "stable"},
+                     [](Scene& s, KernelKind v) { s.numerics.kernel = v; }));
+  t.push_back(choice("numerics.stretch", stretch_form_names(), StretchForm::Difference,
                      "bond stretch, r = xi + eta: difference (len r - len xi) / len xi, or stable (2 xi.eta + "
                      "eta.eta) / (len xi (len r + len xi)), the same number without cancellation at small strain",
-                     [](Scene& s, const std::string& v) {
-                       s.numerics.stretch = v == "stable" ? StretchForm::Stable : StretchForm::Difference;
-                     }));
+                     [](Scene& s, StretchForm v) { s.numerics.stretch = v; }));
   t.push_back(number("numerics.time_step", 25e-9, 0, false, kInf, false, "time step dt, s (paper: 25 ns)",
                      [](Scene& s, double v) { s.numerics.time_step = v; }));
   t.push_back(boolean("numerics.allow_unstable_time_step", false,
                       "accept a time step above the Silling-Askari stability bound",
                       [](Scene& s, bool v) { s.numerics.allow_unstable_time_step = v; }));
-  t.push_back(choice("numerics.integrator", "velocity_verlet", {"velocity_verlet", "position_verlet"},
+  t.push_back(choice("numerics.integrator", integrator_names(), Integrator::VelocityVerlet,
                      "velocity_verlet (the paper's and the authors' code's); position_verlet: Stormer-Verlet with a "
                      "forward-Euler first step, the alternative the authors' code has commented out",
-                     [](Scene& s, const std::string& v) {
-                       s.numerics.integrator = v == "position_verlet" ? Integrator::PositionVerlet : Integrator::VelocityVerlet;
-                     }));
-  t.push_back(choice("numerics.single_precision_part", "none",
-                     {"none", "coordinates", "displacements", "force_sums", "stretch"},
+                     [](Scene& s, Integrator v) { s.numerics.integrator = v; }));
+  t.push_back(choice("numerics.single_precision_part", single_precision_part_names(), SinglePrecisionPart::None,
                      "a double run with one part stored in float, as a Fortran `real` variable in double code: "
                      "the reference coordinates, u after every drift, each node's running force sum, or each "
                      "bond's stretch (numerics.scalar = double; reference kernel except displacements)",
-                     [](Scene& s, const std::string& v) {
-                       using P = SinglePrecisionPart;
-                       s.numerics.single_precision_part = v == "coordinates"     ? P::Coordinates
-                                                          : v == "displacements" ? P::Displacements
-                                                          : v == "force_sums"    ? P::ForceSums
-                                                          : v == "stretch"       ? P::Stretch
-                                                                                 : P::None;
-                     }));
+                     [](Scene& s, SinglePrecisionPart v) { s.numerics.single_precision_part = v; }));
   {
     KeySpec k;
     k.path = "numerics.single_precision_constants";
@@ -313,18 +280,12 @@ std::vector<KeySpec> build_schema() {
   }
 
   // Controlled perturbations, run/perturbation.hpp.
-  t.push_back(choice("perturbation.kind", "none", {"none", "coordinates", "traction", "velocity", "random_grid"},
+  t.push_back(choice("perturbation.kind", perturbation_kind_names(), PerturbationKind::None,
                      "mirror-asymmetric perturbation of the upper half: none; coordinates (x, y += epsilon dx p; "
                      "runs on the reference kernel); traction (top row b_y *= 1 + epsilon p); velocity (v(0) = epsilon "
                      "sigma / sqrt(rho E) p); p: a fixed hash of the node index, max |p| = 1; random_grid: x, y += "
                      "epsilon dx p on every node of both halves, each independently of its mirror (reference kernel)",
-                     [](Scene& s, const std::string& v) {
-                       s.perturbation.kind = v == "coordinates"   ? PerturbationKind::Coordinates
-                                             : v == "traction"    ? PerturbationKind::Traction
-                                             : v == "velocity"    ? PerturbationKind::Velocity
-                                             : v == "random_grid" ? PerturbationKind::RandomGrid
-                                                                  : PerturbationKind::None;
-                     }));
+                     [](Scene& s, PerturbationKind v) { s.perturbation.kind = v; }));
   // Up to a quarter: a node then stays within a quarter spacing of its lattice site, so no two
   // nodes meet and every bond keeps at least 1 - 2 sqrt(2) / 4 = 0.29 of its length (the
   // stability bound counts that, scene/derived.cpp).

@@ -12,6 +12,7 @@
 // space the rigid-body modes; plate_gauge.hpp removes them).
 #include "core/scalar.hpp"
 #include "discretization/family.hpp"
+#include "model/bond_law.hpp"
 #include "statics/plate_gauge.hpp"
 
 #include <Eigen/Sparse>
@@ -33,11 +34,12 @@ void internal_force(const Family<S>& f, const S& c_volume, const std::vector<S>&
     S sx(0), sy(0);
     for (std::int64_t e = f.first[n]; e < f.first[n + 1]; ++e) {
       const std::int32_t m = f.partner[e];
-      const S rx = f.xi_x[e] + (ux[m] - ux[n]);
-      const S ry = f.xi_y[e] + (uy[m] - uy[n]);
+      const S ex = ux[m] - ux[n], ey = uy[m] - uy[n];
+      const S rx = f.xi_x[e] + ex;
+      const S ry = f.xi_y[e] + ey;
       const S length = sqrt(rx * rx + ry * ry);
-      const S s = (length - f.xi_length[e]) / f.xi_length[e];
-      const S coefficient = c_volume * s / length;
+      const auto bond = bond_stretch<StretchForm::Difference, ScalarLanes<S>>(f.xi_x[e], f.xi_y[e], f.xi_length[e], ex, ey, length);
+      const S coefficient = force_coefficient(bond, c_volume, length);
       sx += coefficient * rx;
       sy += coefficient * ry;
     }
@@ -74,9 +76,9 @@ Eigen::SparseMatrix<S> stiffness(const Family<S>& f, const S& c_volume, const Pl
         const S rx = f.xi_x[e] + (ux[m] - ux[n]);
         const S ry = f.xi_y[e] + (uy[m] - uy[n]);
         const S length = sqrt(rx * rx + ry * ry);
-        const S s = (length - f.xi_length[e]) / f.xi_length[e];
+        const auto bond = BondStretch<ScalarLanes<S>, StretchForm::Difference>{difference_stretch(length, f.xi_length[e])};
         const S ex = rx / length, ey = ry / length;
-        const S a = c_volume / f.xi_length[e], b = c_volume * s / length;
+        const S a = c_volume / f.xi_length[e], b = force_coefficient(bond, c_volume, length);
         block[0][0] = a * ex * ex + b * (S(1) - ex * ex);
         block[0][1] = block[1][0] = a * ex * ey - b * ex * ey;
         block[1][1] = a * ey * ey + b * (S(1) - ey * ey);

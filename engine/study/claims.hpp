@@ -26,7 +26,7 @@
 // Operands: {"run" | "runs", "quantity", "time" | "times"} expand to one value per run and
 // time (a group's name in "runs" stands for its runs); {"figure": NAME, "at": x | "at_values":
 // [...]} evaluate a function figure.
-#include "study/name_table.hpp"
+#include "core/name_table.hpp"
 #include "study/run_outputs.hpp"
 
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // Reading one JSON object of a study or reference file against the keys it may have: an unknown
 // key fails with the nearest known key suggested, a wrong type names the key's full path
 // (e.g. "runs[2].scene") and what was expected. Every failure is an InputError (exit status 2).
-#include "study/name_table.hpp"
+#include "core/name_table.hpp"
 
 #include <nlohmann/json.hpp>
 

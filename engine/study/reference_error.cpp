@@ -31,12 +31,9 @@ std::vector<float128> wide_field(const RunOutputs& run, const std::string& field
   const std::string path = group + "/" + field;
   if (!file.exists(path)) throw RunFailure(run.h5_path() + " has no field " + field + " at t = " + std::to_string(time * 1e6) + " us");
   const std::string scalar = run.summary().at("scalar").get<std::string>();
-  if (scalar == "float") return widen<float>(file, path);
-  if (scalar == "double") return widen<double>(file, path);
-  if (scalar == "long double") return widen<long double>(file, path);
-  if (scalar == "float128") return widen<float128>(file, path);
-  if (scalar == "double-double") return widen<dd_real>(file, path);
-  throw RunFailure(run.summary_path() + ": unknown scalar '" + scalar + "'");
+  ScalarKind kind;
+  if (!parse_scalar(scalar, kind)) throw RunFailure(run.summary_path() + ": unknown scalar '" + scalar + "'");
+  return visit_scalar(kind, [&](auto type) { return widen<typename decltype(type)::type>(file, path); });
 }
 
 double relative_l2_difference(const std::vector<float128>& u, const std::vector<float128>& ref) {

@@ -577,8 +577,8 @@ class Loader {
     if (!paper.is_object() || paper.empty())
       f.fail("paper", "expected an object from frame name (symmetric, biased) to a path into the paper section");
     for (auto it = paper.begin(); it != paper.end(); ++it) {
-      if (it.key() != "symmetric" && it.key() != "biased")
-        throw InputError(f.path("paper") + "." + it.key(), "unknown frame; " + did_you_mean(it.key(), {"symmetric", "biased"}) +
+      if (!value_named(frame_names(), it.key()))
+        throw InputError(f.path("paper") + "." + it.key(), "unknown frame; " + did_you_mean(it.key(), names_of(frame_names())) +
                                                             " in " + where_);
       if (!it->is_string()) throw InputError(f.path("paper") + "." + it.key(), "expected a path such as \"data.divergence.symmetric\"");
       t.paper_by_frame.push_back({it.key(), it->get<std::string>()});

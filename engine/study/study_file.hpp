@@ -30,7 +30,7 @@
 // runs are all mapped, with the runs replaced, as that configuration of the same statement.
 #include "scene/scene.hpp"
 #include "study/claims.hpp"
-#include "study/name_table.hpp"
+#include "core/name_table.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -61,7 +61,7 @@ TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
   ::testing::Test::RecordProperty("plain_error_relative", std::to_string(worst_plain / scale));
   ::testing::Test::RecordProperty("modified_error_relative", std::to_string(worst_modified / scale));
   std::printf("%s: |E - E0| / scale = %.3e (bound %.3e), |E~ - E~0| / scale = %.3e (bound %.3e)\n",
-              ScalarTraits<S>::name, worst_plain / scale, (max_truncation + roundoff) / scale, worst_modified / scale,
+              scalar_name<S>(), worst_plain / scale, (max_truncation + roundoff) / scale, worst_modified / scale,
               (nonlinear + roundoff) / scale);
   EXPECT_GT(scale, 0);
   EXPECT_LE(worst_plain, max_truncation + roundoff);

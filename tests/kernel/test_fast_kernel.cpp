@@ -136,7 +136,7 @@ template <class S, class Acc> void compare_all_configurations(FractureModel mode
                          {"fracture.break_before_force", break_first ? "true" : "false"}};
         if (form == StretchForm::Stable) set.push_back({"numerics.stretch", "stable"});
         std::ostringstream what;
-        what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model)
+        what << scalar_name<S>() << " " << accumulator_name(Acc::kind) << " " << fracture_model_name(model)
              << " stretch=" << stretch_form_name(form) << " order=" << order
              << " frame=" << frame << " break_before_force=" << break_first;
         // One thread: ctest runs two tests at once on this 2-core machine, and more threads than
@@ -190,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(AllCombinations, FastKernelMatchesReference,
                                                               FractureModel::DamageDependent)),
                          case_name);
 
-// The stable stretch (numerics.stretch, kernel/bond_stretch.hpp) on the same runs: its own
+// The stable stretch (numerics.stretch, model/bond_law.hpp) on the same runs: its own
 // arithmetic, one division per bond and a division-free break test, in both kernels. Plain
 // sums only: the accumulator does not touch the stretch.
 using StableCase = std::tuple<ScalarKind, FractureModel>;
@@ -344,7 +344,7 @@ template <class S, class Acc> void compare_thread_counts(FractureModel model, co
                                         {"fracture.break_before_force", break_first ? "true" : "false"}})
                           .scene;
   std::ostringstream what;
-  what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " " << order;
+  what << scalar_name<S>() << " " << accumulator_name(Acc::kind) << " " << fracture_model_name(model) << " " << order;
   omp_set_num_threads(1);
   const Outcome one = run_engine<S, Acc>(scene, run_size(scalar).steps);
   if (model != FractureModel::None) {
@@ -412,7 +412,7 @@ template <class S, class Acc> void compare_moving_bands(FractureModel model, int
   }
   const Outcome moved = outcome_of(engine);
   EXPECT_GT(one.broken, 50);
-  expect_same_bits(moved, one, std::string(ScalarTraits<S>::name) + ", bands moved every step, threads " + std::to_string(threads));
+  expect_same_bits(moved, one, std::string(scalar_name<S>()) + ", bands moved every step, threads " + std::to_string(threads));
   omp_set_num_threads(1);
 }
 
@@ -451,7 +451,7 @@ template <class S, class Acc> void compare_column_tiles(FractureModel model) {
           ASSERT_GT(kernel->schedule().tile_count(), 1);
           for (int k = 0; k < steps; ++k) engine.step();
           std::ostringstream what;
-          what << ScalarTraits<S>::name << " " << Acc::name << " " << fracture_model_name(model) << " " << order
+          what << scalar_name<S>() << " " << accumulator_name(Acc::kind) << " " << fracture_model_name(model) << " " << order
                << " break_before_force=" << break_first << ", tiles of " << tile << " packs, threads " << threads;
           expect_same_bits(outcome_of(engine), reference, what.str());
         }
@@ -493,7 +493,7 @@ template <class S, class Acc> void compare_length_fallback(FractureModel model) 
   kernel->read_lengths_as_scalars();
   EXPECT_FALSE(kernel->reads_length_steps());
   for (int k = 0; k < steps; ++k) engine.step();
-  expect_same_bits(outcome_of(engine), reference, std::string(ScalarTraits<S>::name) + " " + Acc::name + ", |xi| as scalars");
+  expect_same_bits(outcome_of(engine), reference, std::string(scalar_name<S>()) + " " + accumulator_name(Acc::kind) + ", |xi| as scalars");
 }
 
 TEST(FastKernel, SameBitsWithLengthsReadAsScalars) {

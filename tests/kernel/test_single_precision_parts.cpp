@@ -22,7 +22,7 @@ void set_smooth_displacement(DoubleEngine& engine, double amplitude) {
 }
 
 TEST(SinglePrecisionParts, ForceSumsAreFloatVariablesAddedInFamilyOrder) {
-  // Expected: each node's terms as the kernel forms them (kernel/bond_stretch.hpp, difference form:
+  // Expected: each node's terms as the kernel forms them (model/bond_law.hpp, difference form:
   // s = (|r| - |xi|) / |xi|, term = (c V s / |r|) r), added in the family's search order (dj outer,
   // di inner) to a sum stored in float after every term; a = (sum + b) / rho.
   nlohmann::json scene = test::small_scene(16, 12);

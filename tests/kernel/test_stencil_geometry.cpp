@@ -31,7 +31,7 @@ template <class S> void check_geometry(const char* frame, int lane_width) {
   // 203x82: the benchmark's coarse grid, large enough for rounding to make y[j+dj] - y[j]
   // take several values per dj (the reason |xi| is tabulated per value, not per dj).
   const Scene scene =
-      test::load(test::small_scene(203, 82), {{"grid.frame", frame}, {"numerics.scalar", ScalarTraits<S>::name}}).scene;
+      test::load(test::small_scene(203, 82), {{"grid.frame", frame}, {"numerics.scalar", scalar_name<S>()}}).scene;
   const Grid<S> grid = make_grid<S>(scene.grid);
   const Family<S> family = make_family<S>(grid, scene.grid.horizon_factor,
       scene.numerics.order, scene.precrack.enabled);
@@ -58,9 +58,9 @@ template <class S> void check_geometry(const char* frame, int lane_width) {
       }
     }
   }
-  EXPECT_EQ(mismatches, 0) << ScalarTraits<S>::name << " frame " << frame;
+  EXPECT_EQ(mismatches, 0) << scalar_name<S>() << " frame " << frame;
   // Steps for float and double (stencil_geometry.hpp); the other scalars read |xi| as it is.
-  EXPECT_EQ(g.steps_exact, (std::is_same_v<S, float> || std::is_same_v<S, double>)) << ScalarTraits<S>::name;
+  EXPECT_EQ(g.steps_exact, (std::is_same_v<S, float> || std::is_same_v<S, double>)) << scalar_name<S>();
 }
 
 TEST(StencilGeometry, ReproducesTheReferenceBondsInEveryScalarAndFrame) {

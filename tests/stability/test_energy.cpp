@@ -59,7 +59,7 @@ TYPED_TEST(StabilityEnergy, ElasticEnergyIsConservedToTheVerletBound) {
   Engine<S, PlainSum<S>> engine(scene.scene);
   const auto a = test::audit_energy(engine, elastic_steps<S>(), 500, 0.0, 10.0);
   std::printf("%s elastic, %d x %d, %d steps: |E - E0| / W = %.3e, bound %.3e, shadow drift / W = %.3e\n",
-              ScalarTraits<S>::name, scene.scene.grid.nx, scene.scene.grid.ny, elastic_steps<S>(),
+              scalar_name<S>(), scene.scene.grid.nx, scene.scene.grid.ny, elastic_steps<S>(),
               a.worst_balance / a.scale, (a.worst_balance - a.worst_excess) / a.scale, a.worst_shadow_drift / a.scale);
   EXPECT_TRUE(a.finite);
   EXPECT_LE(a.worst_excess, 0.0);
@@ -73,7 +73,7 @@ TYPED_TEST(StabilityEnergy, FractureThroughBranching) {
   const auto scene = test::load(paper_scene("fig4a", {{"grid.nx", "203"}, {"grid.ny", "82"}}));
   Engine<S, PlainSum<S>> engine(scene.scene);
   const auto a = test::audit_energy(engine, 1840, 20, 0.1, 10.0);
-  std::printf("%s coarse fracture: |balance| / W = %.3e, broken / W = %.3e\n", ScalarTraits<S>::name,
+  std::printf("%s coarse fracture: |balance| / W = %.3e, broken / W = %.3e\n", scalar_name<S>(),
               a.worst_balance / a.scale, a.final_broken / a.scale);
   EXPECT_TRUE(a.finite);
   EXPECT_LE(a.worst_excess, 0.0);

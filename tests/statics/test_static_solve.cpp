@@ -55,7 +55,7 @@ TYPED_TEST(StaticSolveTyped, ForceResidualIsAtTheRoundingFloor) {
   StaticSolve<S> solve(p.family, p.grid.shape, p.law.c_volume, preload_solver_settings());
   const auto by = edge_traction_body_force(p.grid.shape, S(p.scene.loading.traction), p.grid.dx);
   const StaticField<S> field = solve.solve(by, 40);
-  EXPECT_LE(field.newton_residuals.back(), solve.residual_floor(by)) << ScalarTraits<S>::name;
+  EXPECT_LE(field.newton_residuals.back(), solve.residual_floor(by)) << scalar_name<S>();
   std::vector<S> rx, ry;
   force_residual(p.family, p.law.c_volume, by, field.ux, field.uy, rx, ry);
   const double eps = to_double(eps_of<S>());
@@ -65,9 +65,9 @@ TYPED_TEST(StaticSolveTyped, ForceResidualIsAtTheRoundingFloor) {
     const double bound = 4 * terms * eps * to_double(p.law.c_volume) + eps * std::abs(to_double(by[n]));
     worst = std::max(worst, std::max(std::abs(to_double(rx[n])), std::abs(to_double(ry[n]))) / bound);
   }
-  EXPECT_LE(worst, 1.0) << ScalarTraits<S>::name;
+  EXPECT_LE(worst, 1.0) << scalar_name<S>();
   std::printf("%s: force residual after %d Newton steps: %.3e (linear solve %.3e), floor %.3e, worst node %.3f of its bound\n",
-              ScalarTraits<S>::name, field.newton_steps, field.newton_residuals.back(), field.newton_residuals.front(),
+              scalar_name<S>(), field.newton_steps, field.newton_residuals.back(), field.newton_residuals.front(),
               solve.residual_floor(by), worst);
 }
 
@@ -101,7 +101,7 @@ TYPED_TEST(StaticSolveTyped, LinearResidualIsWithinTheBackwardErrorBound) {
   double worst = 0;
   for (int r = 0; r < k.rows(); ++r)
     worst = std::max(worst, to_double(abs(residual[r]) / (W(nonzeros[r]) * W(eps_of<S>()) * scale[r])));
-  EXPECT_LE(worst, 1.0) << ScalarTraits<S>::name;
+  EXPECT_LE(worst, 1.0) << scalar_name<S>();
 }
 
 // Dense check of the assembly: K u equals -F(u) to first order, for a small random-free

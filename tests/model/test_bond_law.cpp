@@ -1,20 +1,24 @@
-// The two stretch forms of kernel/bond_stretch.hpp against a float128 reference:
+// The bond law of model/bond_law.hpp: the two stretch forms against a float128 reference:
 // the stable form removes the difference form's cancellation at small strain, by the factor
 // the rounding-error bounds predict; and its division-free break test decides as the quotient
 // would except in a window of 2 u around s_crit.
 #include "core/scalar.hpp"
 #include "discretization/grid.hpp"
 #include "discretization/stencil.hpp"
-#include "kernel/bond_stretch.hpp"
+#include "model/bond_law.hpp"
+#include "model/fracture_effects.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace brittle {
@@ -94,7 +98,7 @@ std::vector<BondSample> small_strain_bonds() {
 }
 
 Errors errors_of(const BondSample& b) {
-  // float, as the kernels compute it (kernel/bond_stretch.hpp)
+  // float, as the kernels compute it (model/bond_law.hpp)
   const float rx = b.xi_x + b.ex, ry = b.xi_y + b.ey;
   const float length = std::sqrt(rx * rx + ry * ry);
   const float xi_length = std::sqrt(b.xi_x * b.xi_x + b.xi_y * b.xi_y);
@@ -172,7 +176,7 @@ TEST(BondStretch, StableFormBeatsTheDifferenceInFloatByThePredictedFactor) {
 }
 
 // The stable break test num > s_crit den against the quotient's fl(num / den) > s_crit: they
-// may disagree only when num / den lies within 2 u s_crit of s_crit (kernel/bond_stretch.hpp),
+// may disagree only when num / den lies within 2 u s_crit of s_crit (model/bond_law.hpp),
 // and they do disagree there (so the window is real, not a bound that could be dropped).
 template <class S> void check_break_window() {
   const double u = std::ldexp(1.0, -std::numeric_limits<S>::digits);
@@ -201,6 +205,98 @@ template <class S> void check_break_window() {
 TEST(BondStretch, DivisionFreeBreakTestDiffersOnlyWithinTwoUnitsOfRoundoff) {
   check_break_window<float>();
   check_break_window<double>();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The law's other parts, on values whose every operation is exact (small dyadic numbers), so the
+// expected bits are the closed forms themselves.
+
+using Lanes = ScalarLanes<double>;
+
+// A bond xi = (1, 0) stretched along itself by eta = (0.5, 0): |r| = 1.5, s = 0.5 (eq. 1). The
+// force term c V s r / |r| (eq. 2) has magnitude c V s along r: with c V = 3 it is (1.5, 0).
+TEST(BondLaw, ABondStretchedAlongItselfPullsWithCTimesS) {
+  const double xi_x = 1, xi_y = 0, xi_length = 1, ex = 0.5, ey = 0, length = 1.5, c_volume = 3;
+  const auto difference = bond_stretch<StretchForm::Difference, Lanes>(xi_x, xi_y, xi_length, ex, ey, length);
+  const auto stable = bond_stretch<StretchForm::Stable, Lanes>(xi_x, xi_y, xi_length, ex, ey, length);
+  EXPECT_EQ(difference.value(), 0.5);
+  EXPECT_EQ(stable.num, 1.25);  // 2 xi.eta + eta.eta = 1 + 0.25
+  EXPECT_EQ(stable.den, 2.5);   // |xi| (|r| + |xi|) = 1 (1.5 + 1)
+  EXPECT_EQ(stable.value(), 0.5);
+  EXPECT_EQ(force_coefficient(difference, c_volume, length) * (xi_x + ex), 1.5);
+  EXPECT_EQ(force_coefficient(stable, c_volume, length) * (xi_x + ex), 1.5);
+}
+
+// From the other end xi and eta are negated: s, the coefficient and the break decision are the
+// same bits and the term is exactly negated (what one evaluation per bond relies on), in both
+// forms, for bonds in every direction with eta up to 1e-3 |xi|.
+TEST(BondLaw, TheOtherEndsTermIsExactlyTheNegative) {
+  std::mt19937_64 random(7);  // fixed seed
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int k = 0; k < 10000; ++k) {
+    const double xi_x = unit(random), xi_y = unit(random), ex = 1e-3 * unit(random), ey = 1e-3 * unit(random);
+    auto term = [](double xx, double xy, double hx, double hy, auto form) {
+      constexpr StretchForm F = decltype(form)::value;
+      const double rx = xx + hx, ry = xy + hy, length = std::sqrt(rx * rx + ry * ry);
+      const double xi_length = std::sqrt(xx * xx + xy * xy);
+      const auto b = bond_stretch<F, Lanes>(xx, xy, xi_length, hx, hy, length);
+      const double c = force_coefficient(b, 2.0, length);
+      return std::array<double, 4>{c * rx, c * ry, b.value(), double(exceeds(b, 1e-4))};
+    };
+    for (auto form : {0, 1}) {
+      const auto here = form == 0 ? term(xi_x, xi_y, ex, ey, std::integral_constant<StretchForm, StretchForm::Difference>{})
+                                  : term(xi_x, xi_y, ex, ey, std::integral_constant<StretchForm, StretchForm::Stable>{});
+      const auto there = form == 0 ? term(-xi_x, -xi_y, -ex, -ey, std::integral_constant<StretchForm, StretchForm::Difference>{})
+                                   : term(-xi_x, -xi_y, -ex, -ey, std::integral_constant<StretchForm, StretchForm::Stable>{});
+      ASSERT_EQ(there[0], -here[0]) << "bond " << k << ", form " << form;
+      ASSERT_EQ(there[1], -here[1]) << "bond " << k << ", form " << form;
+      ASSERT_EQ(there[2], here[2]) << "bond " << k << ", form " << form;
+      ASSERT_EQ(there[3], here[3]) << "bond " << k << ", form " << form;
+    }
+  }
+}
+
+// s > s_crit breaks (eq. 3); s = s_crit does not, in either form.
+TEST(BondLaw, ABondBreaksOnlyAboveTheCriticalStretch) {
+  const BondStretch<Lanes, StretchForm::Difference> at{0.25}, above{0.25 + 0x1p-54};
+  EXPECT_FALSE(exceeds(at, 0.25));
+  EXPECT_TRUE(exceeds(above, 0.25));
+  const BondStretch<Lanes, StretchForm::Stable> stable_at{0.5, 2.0};  // num / den = 0.25 exactly
+  EXPECT_FALSE(exceeds(stable_at, 0.25));
+  EXPECT_TRUE(exceeds(stable_at, 0.25 - 0x1p-54));
+}
+
+// Energies with c V = 2 (c = 4, V = 0.5), s = 0.25, |xi| = 4: w = c s^2 |xi| / 2 = 0.5 (eq. 4), so
+// the doubled density term c V s^2 |xi| = 2 w V = 0.5, and the bond's energy w V_i V_j = 0.125
+// splits into two ends' halves of 0.0625.
+TEST(BondLaw, EnergiesAreTheMicropotentialsClosedForm) {
+  const double c_volume = 2, volume = 0.5, s = 0.25, xi_length = 4;
+  EXPECT_EQ(doubled_bond_energy(c_volume, s, xi_length), 0.5);
+  EXPECT_EQ(broken_end_energy(c_volume, volume, s, xi_length), 0.0625);
+}
+
+// The effects' critical stretch: s0 without reading the ends; min(s_crit(D_i), s_crit(D_j)), or
+// the larger with the authors' max-damage pairing; the same from either end.
+TEST(FractureEffects, EachPolicyGivesItsCriticalStretch) {
+  const double s0 = 1e-3;
+  EXPECT_FALSE(NoFracture::breaks);
+  EXPECT_TRUE(ConstantCritical::breaks && DamageDependentCritical::breaks);
+  EXPECT_FALSE(ConstantCritical::reads_node_critical);
+  EXPECT_TRUE(DamageDependentCritical::reads_node_critical);
+  bool read = false;
+  const double constant = ConstantCritical::critical<Lanes>(s0, [&] {
+    read = true;
+    return std::pair{0.0, 0.0};
+  });
+  EXPECT_EQ(constant, s0);
+  EXPECT_FALSE(read) << "the constant model read the ends' s_crit(D)";
+  const double a = 1.2e-3, b = 1.4e-3;
+  const auto ab = [&] { return std::pair{a, b}; };
+  const auto ba = [&] { return std::pair{b, a}; };
+  EXPECT_EQ(DamageDependentCritical::critical<Lanes>(s0, ab), a);
+  EXPECT_EQ(DamageDependentCritical::critical<Lanes>(s0, ba), a);
+  EXPECT_EQ(DamageDependentCritical::critical<Lanes>(s0, ab, DamagePair::MaxDamage), b);
+  EXPECT_EQ(DamageDependentCritical::critical<Lanes>(s0, ba, DamagePair::MaxDamage), b);
 }
 
 }  // namespace

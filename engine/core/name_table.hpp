@@ -1,6 +1,7 @@
 #pragma once
-// The names a study file uses for the values of an enumeration (figure kinds, table kinds, ...),
-// in one table per enumeration: parsing looks names up here, code switches on the values.
+// The names of an enumeration's values (in scene files, study files, summaries and reports), in
+// one table per enumeration: parsing looks names up here, code switches on the values, and
+// what a file says is the table's name of what the code did.
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -8,7 +9,6 @@
 
 namespace brittle {
 
-// The names a study file uses for the values of an enumeration, in one table per enumeration.
 template <class E> using NameTable = std::vector<std::pair<E, std::string>>;
 
 template <class E> std::vector<std::string> names_of(const NameTable<E>& table) {
@@ -20,6 +20,12 @@ template <class E> const std::string& name_of(const NameTable<E>& table, E value
   for (const auto& entry : table)
     if (entry.first == value) return entry.second;
   throw std::logic_error("a value missing from its name table");
+}
+// The value named `name`, or nullptr.
+template <class E> const E* value_named(const NameTable<E>& table, const std::string& name) {
+  for (const auto& entry : table)
+    if (entry.second == name) return &entry.first;
+  return nullptr;
 }
 
 }  // namespace brittle
