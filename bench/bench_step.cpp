@@ -34,8 +34,8 @@ Scene scene_with(const Overrides& overrides) { return load_scene_file(kScene, ov
 
 // The scene with the engine's scalar and accumulator set to S and Acc.
 template <class S, class Acc> Scene scene_for(Overrides overrides) {
-  overrides.push_back({"numerics.scalar", ScalarTraits<S>::name});
-  overrides.push_back({"numerics.accumulator", Acc::name});
+  overrides.push_back({"numerics.scalar", scalar_name<S>()});
+  overrides.push_back({"numerics.accumulator", accumulator_name(Acc::kind)});
   return scene_with(overrides);
 }
 
@@ -201,7 +201,7 @@ template <class S> void register_pairs(const std::string& scalar) {
         [=] { return make_stepper<S, Kahan>(scene("constant", order), 1); });
   auto mirrored_over_search = [&](auto accumulator) {
     using Acc = decltype(accumulator);
-    reg("paired/mirrored_over_search/" + scalar + "/" + Acc::name + "/constant/threads:1",
+    reg("paired/mirrored_over_search/" + scalar + "/" + accumulator_name(Acc::kind) + "/constant/threads:1",
         [=] { return make_stepper<S, Acc>(scene("constant", "search"), 1); },
         [=] { return make_stepper<S, Acc>(scene("constant", "mirrored"), 1); });
   };
@@ -252,7 +252,7 @@ template <class S> void divider_floor(benchmark::State& state) {
 }
 
 template <class S, class Acc> void register_scalar(const std::string& scalar) {
-  const std::string acc = Acc::name;
+  const std::string acc = accumulator_name(Acc::kind);
   for (const char* order : {"search", "mirrored"})
     for (const char* fracture : {"constant", "none"})
       for (int threads : {1, 2}) {
