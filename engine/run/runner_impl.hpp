@@ -8,8 +8,8 @@
 #include "run/engine.hpp"
 #include "run/interrupt.hpp"
 #include "run/recording.hpp"
-#include "run/run_outputs.hpp"
 #include "run/runner.hpp"
+#include "run/write_outputs.hpp"
 #include "scene/derived.hpp"
 
 
@@ -107,6 +107,91 @@ template <class F> auto writing_outputs(const std::string& dir, F&& write) {
   }
 }
 
+// Before a run, on rank 0: an output directory that takes the run's files, with the stale
+// partial files of an earlier run gone and nothing overwritten without --force.
+template <class S>
+void prepare_out_dir(const Scene& scene, const Derived& derived, const RunOptions& options, const RunPaths& paths,
+                     const std::string& dir_and_name) {
+  ensure_writable_directory(options.out_dir, "--out");
+  ensure_free_space(options.out_dir, output_bytes_estimate<S>(scene, derived), "--out");
+  remove_stale_partials(options.out_dir, scene.name);
+  if (!options.force)
+    for (const auto& p : {paths.h5, paths.xmf, paths.summary})
+      if (std::filesystem::exists(p)) throw InputError("--out", "'" + p + "' exists; pass --force to overwrite it");
+  // A signal writes a checkpoint in any run, and a finished run removes its checkpoints: both
+  // need the two names free for files.
+  const auto cps = checkpoint_paths(dir_and_name);
+  for (const auto& p : {cps.latest, cps.previous})
+    if (std::filesystem::exists(p) && !std::filesystem::is_regular_file(p))
+      throw InputError("--out", "'" + p + "' is not a file; the run's checkpoints are written there: move it away");
+}
+
+// The engine and the recording at this step, for a checkpoint.
+template <class S, class Acc>
+Checkpoint<S> checkpoint_of(const Engine<S, Acc>& engine, const Recording<S>& rec, double loop_seconds) {
+  Checkpoint<S> cp;
+  cp.step = engine.steps_done();
+  cp.loop_seconds = loop_seconds;
+  cp.state = engine.state();
+  cp.complementary_work = engine.complementary_work_per_node();
+  engine.kernel().append_bond_state(cp.bond_bits);
+  cp.broken_energy = engine.kernel().broken_energy_per_node();
+  cp.recording = rec;
+  return cp;
+}
+
+// A complete run's checkpoints have done their job.
+inline void remove_checkpoints(const std::string& dir_and_name) {
+  const auto cps = checkpoint_paths(dir_and_name);
+  std::filesystem::remove(cps.latest);
+  std::filesystem::remove(cps.previous);
+}
+
+// The engine and the recording as the checkpoint left them.
+template <class S, class Acc> void resume_from(Engine<S, Acc>& engine, Recording<S>& rec, Checkpoint<S>&& cp) {
+  try {
+    engine.kernel().restore_bond_state(cp.bond_bits, cp.broken_energy);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--resume", std::string("checkpoint bond state does not fit the scene: ") + e.what());
+  }
+  engine.restore(std::move(cp.state), cp.step, std::move(cp.complementary_work));
+  rec = std::move(cp.recording);
+}
+
+// Throws RunFailure if the state at `step` is non-finite or its kinetic energy unbounded.
+template <class S, class Acc>
+void check_stable(const Engine<S, Acc>& engine, const Derived& derived, std::int64_t step, double dt, int threads) {
+  const bool finite = state_is_finite(engine.state(), threads);
+  if (finite && energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume, threads))
+    return;
+  std::ostringstream msg;
+  msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
+      << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
+      << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
+  throw RunFailure(msg.str());
+}
+
+// x of the main tip at the last crack sample (NaN before there is one): the progress line's.
+template <class S> double leading_tip_x(const Recording<S>& rec) {
+  const auto& crack = rec.series.crack;
+  return crack.empty() || crack.back().state.tips.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                          : crack.back().state.tips.front().x;
+}
+
+// The timing of a finished run but its wall time.
+template <class S, class Acc>
+RunTiming run_timing(const Engine<S, Acc>& engine, int threads, int ranks, double loop_seconds) {
+  RunTiming timing;
+  timing.loop_seconds = loop_seconds;
+  timing.threads = team_size(threads);
+  timing.ranks = ranks;
+  timing.halo_seconds = engine.communication().halo_seconds;
+  timing.gather_seconds = engine.communication().gather_seconds;
+  timing.row_moves = engine.communication().row_moves;
+  timing.rank_rows = engine.rank_rows();
+  return timing;
+}
+
 template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -117,20 +202,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
 
   Communicator& processes = options.processes ? *options.processes : world();
   const bool root = processes.rank() == 0;
-  on_root(processes, [&] {  // the file system is rank 0's: it alone writes
-    ensure_writable_directory(options.out_dir, "--out");
-    ensure_free_space(options.out_dir, output_bytes_estimate<S>(scene, derived), "--out");
-    remove_stale_partials(options.out_dir, scene.name);
-    if (!options.force)
-      for (const auto& p : {paths.h5, paths.xmf, paths.summary})
-        if (std::filesystem::exists(p)) throw InputError("--out", "'" + p + "' exists; pass --force to overwrite it");
-    // A signal writes a checkpoint in any run, and a finished run removes its checkpoints: both
-    // need the two names free for files.
-    const auto cps = checkpoint_paths(dir_and_name);
-    for (const auto& p : {cps.latest, cps.previous})
-      if (std::filesystem::exists(p) && !std::filesystem::is_regular_file(p))
-        throw InputError("--out", "'" + p + "' is not a file; the run's checkpoints are written there: move it away");
-  });
+  on_root(processes, [&] { prepare_out_dir<S>(scene, derived, options, paths, dir_and_name); });  // rank 0 alone writes
   Engine<S, Acc> engine(scene, options.threads);
   Recorder<S, Acc> recorder(scene, derived, engine);
   Recording<S> rec;
@@ -140,28 +212,15 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   double earlier_loop_seconds = 0;
   if (options.resume) {
     Checkpoint<S> cp = load_usable_checkpoint<S>(dir_and_name, id, engine.grid().shape, bond_bytes, total_steps, root);
-    try {
-      engine.kernel().restore_bond_state(cp.bond_bits, cp.broken_energy);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--resume", std::string("checkpoint bond state does not fit the scene: ") + e.what());
-    }
-    engine.restore(std::move(cp.state), cp.step, std::move(cp.complementary_work));
-    rec = std::move(cp.recording);
     earlier_loop_seconds = cp.loop_seconds;
+    resume_from(engine, rec, std::move(cp));
   } else {
     recorder.record(0, rec);
   }
   engine.distribute(processes);  // after the restore: every rank starts from the whole plate
   auto save = [&](double loop_seconds) {
     on_root(processes, [&] {
-      Checkpoint<S> cp;
-      cp.step = engine.steps_done();
-      cp.loop_seconds = loop_seconds;
-      cp.state = engine.state();
-      cp.complementary_work = engine.complementary_work_per_node();
-      engine.kernel().append_bond_state(cp.bond_bits);
-      cp.broken_energy = engine.kernel().broken_energy_per_node();
-      cp.recording = rec;
+      const Checkpoint<S> cp = checkpoint_of(engine, rec, loop_seconds);
       writing_outputs(options.out_dir, [&] { write_checkpoint(checkpoint_paths(dir_and_name), id, cp); });
     });
   };
@@ -184,27 +243,10 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
       if (check_due || saving || recorder.due(step))
         engine.synchronize(saving ? Engine<S, Acc>::Gather::Everything : Engine<S, Acc>::Gather::Samples);
     }
-    if (check_due) {
-      on_root(processes, [&] {
-        const bool finite = state_is_finite(engine.state(), options.threads);
-        if (!finite || !energy_is_bounded(engine.state(), engine.body_force(), engine.law().density,
-                                          engine.law().volume, options.threads)) {
-          std::ostringstream msg;
-          msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
-              << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
-              << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
-          throw RunFailure(msg.str());
-        }
-      });
-    }
+    if (check_due) on_root(processes, [&] { check_stable(engine, derived, step, dt, options.threads); });
     recorder.record(step, rec);
-    if (progress.due(step)) {
-      const auto& crack = rec.series.crack;
-      const double tip_x = crack.empty() || crack.back().state.tips.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                                                           : crack.back().state.tips.front().x;
-      // (on a split run, rank 0 counts the other ranks' rows as of the last synchronize)
-      progress.show(step, scene.has_fracture() ? engine.kernel().broken_bonds() : 0, tip_x);
-    }
+    // (on a split run, rank 0 counts the other ranks' rows as of the last synchronize)
+    if (progress.due(step)) progress.show(step, scene.has_fracture() ? engine.kernel().broken_bonds() : 0, leading_tip_x(rec));
     if (checkpoint_due) save(loop_seconds());
     if (step < total_steps && interrupted) {
       save(loop_seconds());
@@ -216,26 +258,14 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   }
   progress.finish();
 
-  RunTiming timing;
-  timing.loop_seconds = loop_seconds();
-  timing.threads = team_size(options.threads);
-  timing.ranks = processes.size();
-  timing.halo_seconds = engine.communication().halo_seconds;
-  timing.gather_seconds = engine.communication().gather_seconds;
-  timing.row_moves = engine.communication().row_moves;
-  timing.rank_rows = engine.rank_rows();
+  RunTiming timing = run_timing(engine, options.threads, processes.size(), loop_seconds());
   timing.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   nlohmann::json summary;
   on_root(processes, [&] {
     summary = writing_outputs(options.out_dir,
                               [&] { return write_run_outputs(paths, loaded, derived, engine, recorder, rec, timing); });
   });
-  if (root && (options.checkpoint_every > 0 || options.resume)) {
-    // The run is complete: its checkpoints have done their job.
-    const auto cps = checkpoint_paths(dir_and_name);
-    std::filesystem::remove(cps.latest);
-    std::filesystem::remove(cps.previous);
-  }
+  if (root && (options.checkpoint_every > 0 || options.resume)) remove_checkpoints(dir_and_name);
   return summary;
 }
 

@@ -7,6 +7,7 @@
 #include "io/state_hash.hpp"
 #include "io/xdmf.hpp"
 #include "run/recording.hpp"
+#include "run/run_summary.hpp"
 #include "run/runner.hpp"
 #include "run/scene_hash.hpp"
 #include "scene/derived.hpp"
@@ -29,65 +30,66 @@ struct RunTiming {
 };
 
 template <class S, class Acc>
-nlohmann::json summary_json(const LoadedScene& loaded, const Derived& derived, const Engine<S, Acc>& engine,
-                            const Recorder<S, Acc>& recorder, const Recording<S>& rec, const RunTiming& timing) {
+RunSummary run_summary(const LoadedScene& loaded, const Derived& derived, const Engine<S, Acc>& engine,
+                       const Recorder<S, Acc>& recorder, const Recording<S>& rec, const RunTiming& timing) {
   const Scene& scene = loaded.scene;
   const GridShape& g = engine.grid().shape;
   const std::int64_t steps = engine.steps_done(), bonds = engine.bond_entries();
-  nlohmann::json s;
-  s["name"] = scene.name;
-  s["description"] = scene.description;
-  s["scene_sha256"] = scene_sha256(loaded);
-  s["scalar"] = ScalarTraits<S>::name;
-  s["order"] = order_name(scene.numerics.order);
-  s["accumulator"] = Acc::name;
-  s["frame"] = frame_name(scene.grid.frame);
-  s["kernel"] = kernel_name(scene.numerics.kernel);
-  s["fracture_model"] = fracture_model_name(scene.fracture.model);
-  s["break_before_force"] = scene.fracture.break_before_force;
-  s["nx"] = g.nx;
-  s["ny"] = g.ny;
-  s["steps"] = steps;
-  s["end_time"] = double(steps) * scene.numerics.time_step;
-  s["bonds"] = bonds;
-  s["broken_bonds"] = engine.kernel().broken_bonds();
-  s["threads"] = timing.threads;
-  s["ranks"] = timing.ranks;
-  s["loop_seconds"] = timing.loop_seconds;
-  s["wall_seconds"] = timing.wall_seconds;
-  if (timing.ranks > 1) {
-    s["communication_seconds"] = {{"halo", timing.halo_seconds}, {"gather", timing.gather_seconds}};
-    s["rank_rows"] = {{"moves", timing.row_moves}, {"last_starts", timing.rank_rows}};
-  }
-  s["ns_per_bond_update"] = steps > 0 && bonds > 0 ? timing.loop_seconds * 1e9 / (double(steps) * double(bonds)) : 0.0;
-  s["state_sha256"] = state_sha256(engine.state(), engine.kernel());
-  s["derived"] = derived_json(derived);
-  s["scene"] = loaded.resolved;
-  s["provenance"] = build_provenance();
-  if (engine.preload()) s["preload"] = preload_summary_json(*engine.preload(), preload_solver_settings());
-  s["mirror_pair"] = mirror_json(rec.series, g, recorder.probe_a(), recorder.probe_b());
-  const auto first = mirror_damage_first_difference(rec.series);
-  s["mirror_damage_first_difference"] = first ? nlohmann::json(*first) : nlohmann::json(nullptr);
-  if (scene.has_fracture()) s["crack"] = crack_json(rec.series, scene.outputs.crack, 2 * derived.delta);
-  if (recorder.schedule().energy_every) s["energies"] = energies_json(rec.series);
+  RunSummary s;
+  s.name = scene.name;
+  s.description = scene.description;
+  s.scene_sha256 = scene_sha256(loaded);
+  s.scalar = ScalarTraits<S>::name;
+  s.order = order_name(scene.numerics.order);
+  s.accumulator = Acc::name;
+  s.frame = frame_name(scene.grid.frame);
+  s.kernel = kernel_name(scene.numerics.kernel);
+  s.fracture_model = fracture_model_name(scene.fracture.model);
+  s.break_before_force = scene.fracture.break_before_force;
+  s.nx = g.nx;
+  s.ny = g.ny;
+  s.steps = steps;
+  s.end_time = double(steps) * scene.numerics.time_step;
+  s.bonds = bonds;
+  s.broken_bonds = engine.kernel().broken_bonds();
+  s.threads = timing.threads;
+  s.ranks = timing.ranks;
+  s.loop_seconds = timing.loop_seconds;
+  s.wall_seconds = timing.wall_seconds;
+  if (timing.ranks > 1)
+    s.communication = RunSummary::Communication{timing.halo_seconds, timing.gather_seconds, timing.row_moves, timing.rank_rows};
+  s.ns_per_bond_update = steps > 0 && bonds > 0 ? timing.loop_seconds * 1e9 / (double(steps) * double(bonds)) : 0.0;
+  s.state_sha256 = state_sha256(engine.state(), engine.kernel());
+  s.derived = derived_json(derived);
+  s.scene = loaded.resolved;
+  s.provenance = build_provenance();
+  if (engine.preload()) s.preload = preload_summary_json(*engine.preload(), preload_solver_settings());
+  s.mirror_pair = mirror_json(rec.series, g, recorder.probe_a(), recorder.probe_b());
+  s.mirror_damage_first_difference = mirror_damage_first_difference(rec.series);
+  if (scene.has_fracture()) s.crack = crack_json(rec.series, scene.outputs.crack, 2 * derived.delta);
+  if (recorder.schedule().energy_every) s.energies = energies_json(rec.series);
   return s;
 }
 
 template <class S, class Acc>
-void write_h5(const std::string& path, const nlohmann::json& summary, const Engine<S, Acc>& engine,
+void write_h5(const std::string& path, const RunSummary& summary, const Engine<S, Acc>& engine,
               const Recording<S>& rec, std::vector<XdmfSnapshot>& xdmf) {
   H5File file(path, H5File::Mode::Create);
   const GridShape& g = engine.grid().shape;
-  file.attribute("/", "name", summary["name"].template get<std::string>());
-  file.attribute("/", "scene", summary["scene"].dump());
-  file.attribute("/", "derived", summary["derived"].dump());
-  file.attribute("/", "provenance", summary["provenance"].dump());
-  for (auto it = summary["provenance"].begin(); it != summary["provenance"].end(); ++it)
+  file.attribute("/", "name", *summary.name);
+  file.attribute("/", "scene", summary.scene->dump());
+  file.attribute("/", "derived", summary.derived->dump());
+  file.attribute("/", "provenance", summary.provenance->dump());
+  for (auto it = summary.provenance->begin(); it != summary.provenance->end(); ++it)
     file.attribute("/", it.key(), it->is_string() ? it->template get<std::string>() : it->dump());
-  for (const char* key : {"scalar", "accumulator", "order", "frame", "kernel", "state_sha256"})
-    file.attribute("/", key, summary[key].template get<std::string>());
-  file.attribute("/", "threads", std::int64_t(summary["threads"].template get<int>()));
-  file.attribute("/", "ranks", std::int64_t(summary["ranks"].template get<int>()));
+  file.attribute("/", "scalar", *summary.scalar);
+  file.attribute("/", "accumulator", *summary.accumulator);
+  file.attribute("/", "order", *summary.order);
+  file.attribute("/", "frame", *summary.frame);
+  file.attribute("/", "kernel", *summary.kernel);
+  file.attribute("/", "state_sha256", *summary.state_sha256);
+  file.attribute("/", "threads", std::int64_t(*summary.threads));
+  file.attribute("/", "ranks", std::int64_t(*summary.ranks));
   const std::vector<hsize_t> plane{hsize_t(g.ny), hsize_t(g.nx)};
   const std::vector<double> x = as_double(engine.grid().x), y = as_double(engine.grid().y);
   file.write("/grid/x", x, plane);
@@ -128,15 +130,16 @@ template <class S, class Acc>
 nlohmann::json write_run_outputs(const RunPaths& paths, const LoadedScene& loaded, const Derived& derived,
                                  const Engine<S, Acc>& engine, const Recorder<S, Acc>& recorder, const Recording<S>& rec,
                                  const RunTiming& timing) {
-  const nlohmann::json summary = summary_json(loaded, derived, engine, recorder, rec, timing);
+  const RunSummary summary = run_summary(loaded, derived, engine, recorder, rec, timing);
   std::vector<XdmfSnapshot> xdmf;
   PendingFile h5(paths.h5);
   write_h5(h5.temp_path(), summary, engine, rec, xdmf);
   h5.commit();
   const GridShape& g = engine.grid().shape;
   write_file_atomically(paths.xmf, xdmf_document(std::filesystem::path(paths.h5).filename().string(), g.nx, g.ny, xdmf));
-  write_file_atomically(paths.summary, summary.dump(2) + "\n");  // last: its presence marks a complete run
-  return summary;
+  const nlohmann::json json = summary_to_json(summary);
+  write_file_atomically(paths.summary, json.dump(2) + "\n");  // last: its presence marks a complete run
+  return json;
 }
 
 }  // namespace brittle
