@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/hdf5_file.hpp"
+#include "study/same_sample_time.hpp"
 
 #include <cmath>
 #include <limits>
@@ -25,7 +26,7 @@ std::vector<float128> wide_field(const RunOutputs& run, const std::string& field
   const H5File file(run.h5_path(), H5File::Mode::ReadOnly);
   const std::string group = "/snapshots/" + std::to_string(*k);
   const double stored = file.read<double>(group + "/time").at(0);
-  if (std::abs(stored - time) > 0.01 * run.time_step())
+  if (!same_sample_time(stored, time, run.time_step()))
     throw RunFailure(run.h5_path() + ": snapshot " + std::to_string(*k) + " is at another time than its scene says");
   // The native dataset, never the `_f64` viewer copy of a wider run.
   const std::string path = group + "/" + field;
