@@ -15,29 +15,33 @@ enum class TimeUse {
   Required,  // only at a given time
 };
 
-// What a study can measure; the table quantities() gives each its study-file name.
-enum class Quantity {
-  LastingBranches, SideBranches, Attempts, TipsAndAttempts, ArrestedAttempts, FirstBranchX, FirstBranchY, FirstBranchTime,
-  BranchTimesSpan, MirrorSymmetry, DamagedNodes, MirrorDistance, MaxTipX, TipSpreadY, CrackLength,
-  CrackStartTime, EdgeArrivalTime, MeanTipSpeed, PeakTipSpeed, Divergence, WholeField, SecondaryCracks,
-  FirstSecondaryCrackTime, EnergyBalanceError, WallSeconds, NsPerBondUpdate, ReferenceError, MaxDivergence,
-  MaxWholeField, MirrorSamples, ExactMirrorSamples, MirrorDamageFirstDifference, PerturbationEpsilon,
-  WholeFieldPerEpsilon, GrowthBeforeCrack, GrowthStraight, GrowthAfterBranching, GrowthBeforeCrackR2, GrowthStraightR2,
-  GrowthAfterBranchingR2, ReferenceCrackDistance, Horizon, CriticalStretch, CriticalTraction, ProbeDisplacementA,
-  ProbeDisplacementB, MaxTipAbsY, BranchingEvents, AsymmetryOnset, AsymmetryOnsetAfterBranch, TimeStep, StableTimeStep,
-  CrackWaveChange, CrackWaveArrival
+// What a quantity asks of the run besides its summary, checked when the study file is read.
+enum class RunNeeds {
+  Nothing,
+  DamageSnapshots,          // every damage snapshot of the run
+  ElasticTwinDisplacement,  // an elastic twin, both writing displacement snapshots
+  ReferenceDisplacement,    // a reference run, both with a displacement snapshot at the time
+  ReferenceDamage,          // a reference run, both with a damage snapshot at the time
 };
 
+// One row of the table quantities(): what a study can measure, with its measuring functions.
 struct QuantityInfo {
-  Quantity id;
+  // On the whole run, or (with a time) from the run's series at that time; nullptr: only at a
+  // snapshot. The time is given whenever `time` is Required.
+  using Measure = std::optional<double> (*)(const RunOutputs& run, std::optional<double> time);
+  // At a snapshot the run has (with a time: needs a damage snapshot at that time); nullptr: never.
+  using AtSnapshot = std::optional<double> (*)(const RunOutputs& run, double time);
+
   std::string name;
   std::string label;         // table heading
   std::string unit;          // display unit ("" for counts and ratios)
   double display_scale = 1;  // SI value * scale = displayed value
   TimeUse time = TimeUse::None;
-  bool from_snapshot = false;  // with a time: needs a damage snapshot at that time
+  Measure measure = nullptr;
+  AtSnapshot at_snapshot = nullptr;
   std::string doc;
   std::string missing = "n/a";  // how a value the run does not have is shown
+  RunNeeds needs = RunNeeds::Nothing;
 };
 
 const std::vector<QuantityInfo>& quantities();
@@ -74,5 +78,7 @@ std::optional<GrowthFit> fit_growth(const std::vector<double>& times, const std:
 // "18.2 mm", "2", "3.1e-15", or "n/a" (without the unit for table cells under a heading that has it).
 std::string display(const QuantityInfo& q, std::optional<double> value, bool with_unit = true);
 std::string display_number(double value);
+// A time in microseconds, rounded to the picosecond: "12.5 µs".
+std::string display_microseconds(double seconds);
 
 }  // namespace brittle

@@ -31,12 +31,10 @@ std::string cell(std::string text) {
   return out;
 }
 
-std::string micro(double t) { return display_number(std::round(t * 1e9) / 1e3) + " µs"; }
-
 std::string heading(const QuantityInfo& q, std::optional<double> time, const std::string& label) {
   std::string h = label.empty() ? q.label : label;
   if (!q.unit.empty()) h += " (" + q.unit + ")";
-  if (time && label.empty()) h += " at " + micro(*time);
+  if (time && label.empty()) h += " at " + display_microseconds(*time);
   return h;
 }
 
@@ -55,7 +53,7 @@ std::optional<double> operand_value(const Study& study, const RunSet& runs, cons
 OperandText operand_text(const Operand& op, std::optional<double> v) {
   if (!op.figure.empty()) return {op.figure + "(D)", display_number(op.at), v ? display_number(*v) : "n/a"};
   const QuantityInfo& q = *find_quantity(op.quantity);
-  return {"`" + op.run + "` " + q.label, op.time ? micro(*op.time) : "", display(q, v)};
+  return {"`" + op.run + "` " + q.label, op.time ? display_microseconds(*op.time) : "", display(q, v)};
 }
 
 // UTC date and time a run finished: when its summary (written last) was written.
@@ -89,7 +87,7 @@ void runs_section(std::ostringstream& md, const Study& s) {
     md << "| `" << r.name << "` | " << cell(r.label) << " | `" << fs::path(r.scene_file).filename().string() << "` | "
        << (sets.empty() ? "none" : sets) << " | " << sc.grid.nx << " x " << sc.grid.ny << ", " << frame_name(sc.grid.frame)
        << " | " << fracture_model_name(sc.fracture.model) << " | " << display_number(sc.loading.traction * 1e-6) << " MPa | "
-       << micro(sc.time.end) << " |\n";
+       << display_microseconds(sc.time.end) << " |\n";
   }
   md << "\nStudy-level overrides (applied to every run): ";
   if (s.overrides.empty()) md << "none.\n\n";
@@ -108,7 +106,7 @@ void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable
   std::map<std::string, std::vector<double>> paper;
   for (const auto& [frame, path] : t.paper_by_frame) paper[frame] = paper_numbers(s.paper, path, "paper." + frame);
   md << "| run | frame |";
-  for (double time : t.times) md << " " << micro(time) << " | ours / paper |";
+  for (double time : t.times) md << " " << display_microseconds(time) << " | ours / paper |";
   md << " within " << display_number(t.factor) << "x at every time |\n|---|---|";
   for (size_t k = 0; k < t.times.size(); ++k) md << "---|---|";
   md << "---|\n";
@@ -155,7 +153,7 @@ void versus_paper_table(std::ostringstream& md, const Study& s, const StudyTable
   const std::string f = display_number(t.factor);
   md << "\n*Criterion: ours / paper within [1/" << f << ", " << f << "] at a time.* "
      << "Within " << f << "x of the paper at all " << t.times.size() << " times: " << list(all) << ". "
-     << "At the first two times (" << micro(t.times.at(0)) << ", " << micro(t.times.at(std::min<size_t>(1, t.times.size() - 1)))
+     << "At the first two times (" << display_microseconds(t.times.at(0)) << ", " << display_microseconds(t.times.at(std::min<size_t>(1, t.times.size() - 1)))
      << ") but not at all: " << list(early) << ". Not even there: " << list(none) << ".\n";
 }
 
@@ -232,7 +230,7 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, 
       for (size_t k = 0; k < t.columns.size(); ++k) md << "---|";
       md << "\n";
       for (size_t row = 0; row < t.times.size(); ++row) {
-        md << "| " << micro(t.times[row]) << " |";
+        md << "| " << display_microseconds(t.times[row]) << " |";
         for (const auto& c : t.columns) {
           std::string text = "n/a";
           if (!c.paper.empty()) {
@@ -265,14 +263,14 @@ void provenance_section(std::ostringstream& md, const Study& s, const RunSet& ru
   for (const auto& r : s.runs) {
     const RunOutputs* run = find_run(runs, r.name);
     if (!run) continue;
-    const json& sum = run->summary();
-    const json& p = sum.at("provenance");
+    const RunSummary& sum = run->typed_summary();
+    const json& p = sum.provenance.value();
     md << "| `" << r.name << "` | `" << p.value("commit", "?").substr(0, 12) << "`"
        << (p.value("dirty", "") == "true" ? " (dirty)" : "") << " | `" << p.value("engine_id", "none").substr(0, 12) << "` | "
-       << sum.value("scalar", "?") << " | " << sum.value("order", "?") << " order, " << sum.value("accumulator", "?") << " | "
-       << sum.value("kernel", "?") << " | " << sum.value("threads", 0) << " | "
-       << display_number(std::round(sum.value("wall_seconds", 0.0) * 10) / 10) << " s | "
-       << display_number(sum.value("ns_per_bond_update", 0.0)) << " | " << finished_at(*run) << " |\n";
+       << sum.scalar.value_or("?") << " | " << sum.order.value_or("?") << " order, " << sum.accumulator.value_or("?") << " | "
+       << sum.kernel.value_or("?") << " | " << sum.threads.value_or(0) << " | "
+       << display_number(std::round(sum.wall_seconds.value_or(0.0) * 10) / 10) << " s | "
+       << display_number(sum.ns_per_bond_update.value_or(0.0)) << " | " << finished_at(*run) << " |\n";
     builds.insert(p.value("compiler", "?") + ", " + p.value("build_type", "?") + ", flags `" + p.value("flags", "?") + "`");
     machines.insert(p.value("cpu", "?") + ", " + std::to_string(p.value("cores", 0)) + " cores");
   }
@@ -389,6 +387,24 @@ void verdicts_by_statement(std::ostringstream& md, const StudyReport& r) {
   md << "\n*" << r.claims.size() << " claims; each one's numbers and test in [Every claim](#every-claim).*\n\n";
 }
 
+// What the paper reports: its source and every claim with how it is tested and when the test
+// was written.
+void paper_section(std::ostringstream& md, const StudyReport& r) {
+  const Study& s = *r.study;
+  md << "## What the paper reports\n\n";
+  if (s.paper.contains("source")) md << "Source: " << s.paper.at("source").get<std::string>() << ".\n\n";
+  if (r.claims.empty()) md << "No checkable claims.\n\n";
+  for (const auto& c : r.claims) {
+    const Claim& claim = *c.claim;
+    md << "- **" << claim_label(claim) << "**: " << claim.statement;
+    if (!claim.source.empty()) md << " (" << claim.source << ")";
+    if (!claim.interpretation.empty()) md << ". Tested as: " << claim.interpretation;
+    md << (claim.exploratory() ? ". Exploratory: the test was written on " + claim.fixed_on + ", after the runs had been seen"
+                               : ". Test written on " + claim.fixed_on + ", before the runs");
+    md << "\n";
+  }
+}
+
 }  // namespace
 
 std::string report_markdown(const StudyReport& r) {
@@ -442,18 +458,7 @@ std::string report_markdown(const StudyReport& r) {
     for (size_t k = 1; k < s.discussion.size(); ++k) md << s.discussion[k] << "\n\n";
   }
 
-  md << "## What the paper reports\n\n";
-  if (s.paper.contains("source")) md << "Source: " << s.paper.at("source").get<std::string>() << ".\n\n";
-  if (r.claims.empty()) md << "No checkable claims.\n\n";
-  for (const auto& c : r.claims) {
-    const Claim& claim = *c.claim;
-    md << "- **" << claim_label(claim) << "**: " << claim.statement;
-    if (!claim.source.empty()) md << " (" << claim.source << ")";
-    if (!claim.interpretation.empty()) md << ". Tested as: " << claim.interpretation;
-    md << (claim.exploratory() ? ". Exploratory: the test was written on " + claim.fixed_on + ", after the runs had been seen"
-                               : ". Test written on " + claim.fixed_on + ", before the runs");
-    md << "\n";
-  }
+  paper_section(md, r);
   md << "\n## Our figures\n\n";
   for (size_t k = 0; k < r.figures.size(); ++k) {
     const auto& f = r.figures[k];

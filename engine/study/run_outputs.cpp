@@ -4,6 +4,7 @@
 #include "io/hdf5_file.hpp"
 #include "io/recording.hpp"
 #include "run/runner.hpp"
+#include "study/same_sample_time.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -18,6 +19,7 @@ RunOutputs::RunOutputs(const std::string& out_dir, const std::string& name) : na
   if (!in) throw RunFailure("run " + name + " has no summary " + summary_path_);
   try {
     summary_ = nlohmann::json::parse(in);
+    typed_ = summary_from_json(summary_);
   } catch (const nlohmann::json::exception& e) {
     throw RunFailure("summary " + summary_path_ + " is malformed: " + e.what());
   }
@@ -25,8 +27,9 @@ RunOutputs::RunOutputs(const std::string& out_dir, const std::string& name) : na
 
 GridShape RunOutputs::grid() const {
   GridShape g;
-  g.nx = summary_.at("nx").get<int>();
-  g.ny = summary_.at("ny").get<int>();
+  if (!typed_.nx || !typed_.ny) throw RunFailure("summary " + summary_path_ + " has no grid size (nx, ny)");
+  g.nx = *typed_.nx;
+  g.ny = *typed_.ny;
   g.dx = summary_.at("derived").at("dx").get<double>();
   g.dy = summary_.at("derived").value("dy", 0.0);  // only vertex grids (conventions.node_placement = vertex) write it
   return g;
@@ -48,7 +51,7 @@ std::optional<int> RunOutputs::snapshot_index(double time) const {
   // The run numbers its snapshots 0, 1, ... in time order, as the resolved scene lists them.
   const auto times = snapshot_times();
   for (size_t k = 0; k < times.size(); ++k)
-    if (std::abs(times[k] - time) <= 0.01 * time_step()) return int(k);
+    if (same_sample_time(times[k], time, time_step())) return int(k);
   return std::nullopt;
 }
 
@@ -58,7 +61,7 @@ std::vector<double> RunOutputs::field(const std::string& field, double time) con
   const H5File file(h5_, H5File::Mode::ReadOnly);
   const std::string group = "/snapshots/" + std::to_string(*k);
   const double stored = file.read<double>(group + "/time").at(0);
-  if (std::abs(stored - time) > 0.01 * time_step())
+  if (!same_sample_time(stored, time, time_step()))
     throw RunFailure(h5_ + ": snapshot " + std::to_string(*k) + " is at another time than its scene says");
   // Wider-than-double runs also store a double copy (`_f64`); narrower ones convert on reading.
   const std::string wide = group + "/" + field + "_f64";

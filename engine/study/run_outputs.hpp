@@ -3,6 +3,7 @@
 // snapshot fields from NAME.h5, with the crack tracker applied to a damage snapshot.
 #include "discretization/grid.hpp"
 #include "observers/crack_tracker.hpp"
+#include "run/run_summary.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,8 @@ class RunOutputs {
 
   const std::string& name() const { return name_; }
   const nlohmann::json& summary() const { return summary_; }
+  // The same summary typed: its keys as the run wrote them (run/run_summary.hpp).
+  const RunSummary& typed_summary() const { return typed_; }
   const std::string& h5_path() const { return h5_; }
   const std::string& summary_path() const { return summary_path_; }
   GridShape grid() const;
@@ -49,6 +52,7 @@ class RunOutputs {
  private:
   std::string name_, h5_, summary_path_;
   nlohmann::json summary_;
+  RunSummary typed_;
   mutable std::map<double, CrackState> cracks_;
   const RunOutputs* reference_ = nullptr;
   const RunOutputs* elastic_twin_ = nullptr;

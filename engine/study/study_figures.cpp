@@ -37,8 +37,6 @@ std::string time_tag(double t) {
   return text;
 }
 
-std::string micro(double t) { return display_number(std::round(t * 1e9) / 1e3) + " µs"; }
-
 // Series of several runs on a shared time axis (times from the same dt agree exactly; the key
 // is rounded to picoseconds so that they also agree as numbers).
 CsvTable wide_table(const std::vector<std::string>& names, const std::vector<std::vector<double>>& times,
@@ -119,7 +117,7 @@ Picked pick_run(const MapPanelSpec& spec, const RunSet& runs) {
 std::string axis_label(const QuantityColumn& c) {
   const QuantityInfo& q = *find_quantity(c.quantity);
   std::string label = c.label.empty() ? q.label : c.label;
-  if (c.time) label += " at " + micro(*c.time);
+  if (c.time) label += " at " + display_microseconds(*c.time);
   if (!q.unit.empty()) label += " (" + q.unit + ")";
   return label;
 }
@@ -154,7 +152,8 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
     // A perturbed run's colour names its perturbation too (perturbation.kind), so ladders of different kinds part.
     const std::string kind = sum.at("scene").value("perturbation", nlohmann::json::object()).value("kind", "none");
     perturbed = perturbed || kind != "none";
-    const int colour = index_of(panel.colours, sum.value("scalar", "?") + ", " + sum.value("accumulator", "?") +
+    const RunSummary& typed = run.typed_summary();
+    const int colour = index_of(panel.colours, typed.scalar.value_or("?") + ", " + typed.accumulator.value_or("?") +
                                                    (kind == "none" ? "" : ", " + kind + " perturbation"));
     const int shape = index_of(panel.shapes, sum.value("order", "?") + " order, " + sum.value("frame", "?") + " frame");
     char row[200];
@@ -188,7 +187,7 @@ RenderedFigure draw_maps_figure(const Study& study, const StudyFigure& fig, cons
       const Picked p = pick_run(spec, runs);
       spec.run = p.run;
       const QuantityInfo& q = *find_quantity(spec.by);
-      const std::string what = q.label + (spec.by_time ? " at " + micro(*spec.by_time) : "") + " = " + display(q, p.value);
+      const std::string what = q.label + (spec.by_time ? " at " + display_microseconds(*spec.by_time) : "") + " = " + display(q, p.value);
       // The title keeps the panel's own label; what it was picked by goes in the caption (titles must fit a panel).
       out.caption += (out.caption.empty() ? "" : " ") + std::string("Panel ") + std::to_string(k + 1) + ": `" + p.run +
                      "`, the run with the " + (spec.pick == "min" ? "smallest " : "largest ") + what + " among " +
@@ -210,7 +209,7 @@ RenderedFigure draw_maps_figure(const Study& study, const StudyFigure& fig, cons
     p.pixel = g.dx * 1e3;
     p.x0 = g.sym_x(0) * 1e3;
     p.y0 = g.sym_y(0) * 1e3;
-    p.title = (spec.label.empty() ? "" : spec.label + "  ") + label_of(study, spec.run) + ", t = " + micro(spec.time);
+    p.title = (spec.label.empty() ? "" : spec.label + "  ") + label_of(study, spec.run) + ", t = " + display_microseconds(spec.time);
     p.scale = scale;
     p.colour_label = energy ? "strain energy density W (J/m^3)" : "damage D";
     // One colour bar per run of same-field panels in a row: on the last of them.
@@ -271,7 +270,7 @@ RenderedFigure draw_energies_figure(const Study& study, const StudyFigure& fig, 
   const char* titles[] = {"kinetic", "elastic", "work of the loads", "fracture (broken bonds)",
                           "|balance| = |kinetic + elastic + fracture - work|"};
   for (const auto& name : fig.runs) {
-    const json& e = run_of(runs, name).summary().at("energies");
+    const json& e = run_of(runs, name).typed_summary().energies.value();
     CsvTable t;
     t.header = {"time_s", "kinetic", "elastic", "external_work", "broken", "balance", "abs_balance"};
     const auto time = numbers(e.at("times"));

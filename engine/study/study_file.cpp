@@ -7,6 +7,7 @@
 #include "scene/schema.hpp"
 #include "study/json_fields.hpp"
 #include "study/quantities.hpp"
+#include "study/same_sample_time.hpp"
 #include "study/sweep.hpp"
 
 #include <algorithm>
@@ -132,7 +133,7 @@ class Loader {
     const auto& snaps = r.scene.scene.outputs.snapshots;
     const double dt = r.scene.scene.numerics.time_step;
     for (double t : snaps)
-      if (std::abs(t - time) <= 0.01 * dt) return;
+      if (same_sample_time(t, time, dt)) return;
     throw InputError(key, "run '" + r.name + "' has no snapshot at " + display_number(time * 1e6) + " us (its snapshots: " +
                               (snaps.empty() ? std::string("none") : times_list(snaps)) + ") in " + where_);
   }
@@ -151,13 +152,13 @@ class Loader {
     if (time && !(*time > 0 && *time <= r.scene.scene.time.end * (1 + 1e-12)))
       throw InputError(key, "time " + display_number(*time) + " s is outside run '" + run + "' (0, " +
                                 display_number(r.scene.scene.time.end) + "] s, in " + where_);
-    if (time && q->from_snapshot) check_snapshot(r, *time, key);
-    if (q->id == Quantity::AsymmetryOnset || q->id == Quantity::AsymmetryOnsetAfterBranch) {
+    if (time && q->at_snapshot) check_snapshot(r, *time, key);
+    if (q->needs == RunNeeds::DamageSnapshots) {
       if (r.scene.scene.outputs.snapshots.empty() || !r.scene.scene.wants_field(Field::Damage))
         throw InputError(key, "quantity '" + quantity + "' reads the damage snapshots of run '" + run +
                                   "', which has none (add snapshots and 'damage' to its outputs), in " + where_);
     }
-    if (q->id == Quantity::CrackWaveChange || q->id == Quantity::CrackWaveArrival) {
+    if (q->needs == RunNeeds::ElasticTwinDisplacement) {
       if (r.elastic_twin.empty())
         throw InputError(key, "quantity '" + quantity + "' needs run '" + run + "' to name an \"elastic_twin\" run, in " + where_);
       const StudyRun& twin = run_named(r.elastic_twin, key);
@@ -169,12 +170,12 @@ class Loader {
       if (!time)
         for (double t : r.scene.scene.outputs.snapshots) check_snapshot(twin, t, key);
     }
-    if (q->id == Quantity::ReferenceError || q->id == Quantity::ReferenceCrackDistance) {
+    if (q->needs == RunNeeds::ReferenceDisplacement || q->needs == RunNeeds::ReferenceDamage) {
       if (r.reference.empty()) {
         if (is_reference_scalar(r.scene.scene.numerics.scalar)) return;  // a reference itself: shown as n/a
         throw InputError(key, "quantity '" + quantity + "' needs run '" + run + "' to name a \"reference\" run, in " + where_);
       }
-      const Field field = q->id == Quantity::ReferenceError ? Field::Displacement : Field::Damage;
+      const Field field = q->needs == RunNeeds::ReferenceDisplacement ? Field::Displacement : Field::Damage;
       for (const StudyRun* x : {&r, &run_named(r.reference, key)}) {
         check_snapshot(*x, *time, key);
         if (!x->scene.scene.wants_field(field))

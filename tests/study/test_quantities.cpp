@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -127,12 +128,40 @@ TEST(Quantities, MirrorSeriesStatistics) {
   EXPECT_EQ(display(*find_quantity("mirror_damage_first_difference"), std::nullopt), "never");
 }
 
+TEST(Quantities, EveryRowCarriesItsMeasuringFunctions) {
+  for (const auto& q : quantities()) {
+    EXPECT_FALSE(q.name.empty());
+    EXPECT_FALSE(q.label.empty()) << q.name;
+    EXPECT_FALSE(q.doc.empty()) << q.name;
+    EXPECT_FALSE(q.missing.empty()) << q.name;
+    EXPECT_GT(q.display_scale, 0) << q.name;
+    // A row measures on the whole run, at a snapshot, or both; one only at a snapshot needs a time.
+    EXPECT_TRUE(q.measure || q.at_snapshot) << q.name;
+    if (!q.measure) EXPECT_EQ(q.time, TimeUse::Required) << q.name;
+    if (q.at_snapshot) EXPECT_NE(q.time, TimeUse::None) << q.name;
+    EXPECT_EQ(find_quantity(q.name), &q) << q.name << " is listed twice";
+  }
+}
+
+TEST(Quantities, UnitsAreDisplayUnits) {
+  // The units the table uses (display_scale converts the SI value to them); "" for counts and ratios.
+  const std::vector<std::string> units{"", "mm", "µs", "m/s", "m", "MPa", "s", "ns", "1/µs"};
+  for (const auto& q : quantities())
+    EXPECT_NE(std::find(units.begin(), units.end(), q.unit), units.end()) << q.name << ": '" << q.unit << "'";
+}
+
+TEST(Quantities, MicrosecondsRoundToThePicosecond) {
+  // 36 us (Fig. 9c's time) as 36e-6 s, with the round-off of 1440 steps of 25 ns.
+  EXPECT_EQ(display_microseconds(1440 * 2.5e-8), "36 µs");
+  EXPECT_EQ(display_microseconds(12.5e-6), "12.5 µs");  // a time between whole microseconds keeps its decimal
+}
+
 TEST(Quantities, EveryListedQuantityIsMeasured) {
   Fixture f;
   // A quantity in the table without code behind it would throw std::logic_error here.
   for (const auto& q : quantities()) {
     if (q.time == TimeUse::Required) {
-      if (!q.from_snapshot) {
+      if (!q.at_snapshot) {
         EXPECT_NO_THROW(f.m(q.name, 5e-6)) << q.name;
       }
       continue;
