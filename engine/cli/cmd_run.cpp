@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
+#include "run/run_summary.hpp"
 #include "run/runner.hpp"
 #include "scene/scene.hpp"
 
@@ -49,13 +50,13 @@ void register_run(CLI::App& app) {
       if (args->scene.empty()) throw InputError("scene", "give a scene file, or --resume DIR/NAME");
       scene = load_scene_file(args->scene, overrides);
     }
-    const auto summary = run_scene(scene, options);
-    if (!args->options.quiet && !summary.is_null())  // rank 0's
-      std::printf("%s: %lld steps, %lld bonds, %.2f s (%.3f ns per bond update, %d threads), state %s\n",
-                  summary["name"].get<std::string>().c_str(), (long long)summary["steps"].get<long long>(),
-                  (long long)summary["bonds"].get<long long>(), summary["wall_seconds"].get<double>(),
-                  summary["ns_per_bond_update"].get<double>(), summary["threads"].get<int>(),
-                  summary["state_sha256"].get<std::string>().substr(0, 16).c_str());
+    const auto json = run_scene(scene, options);
+    if (args->options.quiet || json.is_null()) return;  // rank 0 has the summary
+    const RunSummary summary = summary_from_json(json);
+    std::printf("%s: %lld steps, %lld bonds, %.2f s (%.3f ns per bond update, %d threads), state %s\n",
+                summary.name.value().c_str(), (long long)summary.steps.value(), (long long)summary.bonds.value(),
+                summary.wall_seconds.value(), summary.ns_per_bond_update.value(), summary.threads.value(),
+                summary.state_sha256.value().substr(0, 16).c_str());
   });
 }
 

@@ -7,6 +7,7 @@
 #include "parallel/communicator.hpp"
 #include "render/figures.hpp"
 #include "render/gnuplot.hpp"
+#include "run/run_summary.hpp"
 #include "run/runner.hpp"
 #include "study/causes.hpp"
 #include "study/ledger.hpp"
@@ -184,10 +185,9 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
       ro.quiet = options.quiet || ranks.rank() != 0;  // one progress line on the terminal
       ro.force = true;  // whatever is there is stale or incomplete
       ro.processes = &solo();
-      const auto summary = run_scene(run.scene, ro);
+      const RunSummary summary = summary_from_json(run_scene(run.scene, ro));
       std::ostringstream line;
-      line << "    " << run.name << ": " << summary["steps"].get<long long>() << " steps in "
-           << summary["wall_seconds"].get<double>() << " s";
+      line << "    " << run.name << ": " << (long long)summary.steps.value() << " steps in " << summary.wall_seconds.value() << " s";
       if (ranks.size() > 1) line << " (rank " << ranks.rank() << ")";
       log << line.str() + "\n" << std::flush;
     }

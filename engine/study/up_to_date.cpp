@@ -1,6 +1,7 @@
 #include "study/up_to_date.hpp"
 
 #include "core/errors.hpp"
+#include "run/run_summary.hpp"
 #include "run/runner.hpp"
 #include "run/scene_hash.hpp"
 
@@ -15,17 +16,17 @@ namespace {
 std::string short_id(const std::string& id) { return id.substr(0, 12); }
 
 // A run's summary, or nothing if it cannot be parsed.
-std::optional<nlohmann::json> read_summary(const std::string& path) {
+std::optional<RunSummary> read_summary(const std::string& path) {
   try {
     std::ifstream in(path);
-    return nlohmann::json::parse(in);
+    return summary_from_json(nlohmann::json::parse(in));
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
 }
 
-std::string engine_of(const nlohmann::json& summary) {
-  return summary.contains("provenance") ? summary["provenance"].value("engine_id", "") : "";
+std::string engine_of(const RunSummary& summary) {
+  return summary.provenance ? summary.provenance->value("engine_id", "") : "";
 }
 }  // namespace
 
@@ -36,8 +37,8 @@ RunDecision decide_run(const StudyRun& run, const std::string& out_dir, const st
     return {true, fs::exists(paths.h5) ? "interrupted before its summary was written" : "not run yet"};
   const auto read = read_summary(paths.summary);
   if (!read) return {true, "its summary is unreadable"};
-  const nlohmann::json& summary = *read;
-  const std::string scene = summary.value("scene_sha256", "");
+  const RunSummary& summary = *read;
+  const std::string scene = summary.scene_sha256.value_or("");
   const std::string engine = engine_of(summary);
   if (scene != run.scene_sha256)
     return {true, "scene changed (summary " + short_id(scene) + ", now " + short_id(run.scene_sha256) + ")"};
@@ -58,18 +59,18 @@ RunDecision decide_render(const StudyRun& run, const std::string& out_dir) {
     if (!fs::exists(p)) return missing("output " + p + " is missing");
   const auto read = read_summary(paths.summary);
   if (!read) return missing("its summary is unreadable");
-  const nlohmann::json& summary = *read;
+  const RunSummary& summary = *read;
   const std::string engine = engine_of(summary);
   const std::string drawn = "drawn as it is (engine " + (engine.empty() ? std::string("not recorded") : short_id(engine)) + ")";
-  if (summary.value("scene_sha256", "") == run.scene_sha256) return {false, drawn};
-  if (!summary.contains("scene")) return missing("its summary records another scene and not the scene itself");
+  if (summary.scene_sha256.value_or("") == run.scene_sha256) return {false, drawn};
+  if (!summary.scene) return missing("its summary records another scene and not the scene itself");
   try {
-    if (scene_sha256(load_scene_json(summary["scene"], {})) == run.scene_sha256)
+    if (scene_sha256(load_scene_json(*summary.scene, {})) == run.scene_sha256)
       return {false, drawn + ", its recorded scene with this build's defaults for keys it predates"};
   } catch (const InputError& e) {
     return missing(std::string("its recorded scene does not load in this build (") + e.what() + ")");
   }
-  return missing("scene changed (summary " + short_id(summary.value("scene_sha256", "")) + ", now " + short_id(run.scene_sha256) + ")");
+  return missing("scene changed (summary " + short_id(summary.scene_sha256.value_or("")) + ", now " + short_id(run.scene_sha256) + ")");
 }
 
 }  // namespace brittle
