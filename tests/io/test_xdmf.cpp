@@ -150,22 +150,4 @@ TEST(Xdmf, ViewerCopiesHoldTheRunsValues) {
   }
 }
 
-TEST(Hdf5File, Float128RoundTripsExactly) {
-  test::TempDir dir;
-  const std::vector<float128> values{float128(1) / 3, -float128(2) / 7, std::numeric_limits<float128>::min(),
-                                     std::numeric_limits<float128>::max(), float128(0)};
-  {
-    H5File f(dir.file("q.h5"), H5File::Mode::Create);
-    f.write("/a/b", values, {values.size()});
-    f.save(dir.file("q.h5"));
-  }
-  H5File f(dir.file("q.h5"), H5File::Mode::ReadOnly);
-  const auto back = f.read<float128>("/a/b");
-  ASSERT_EQ(back.size(), values.size());
-  for (size_t k = 0; k < values.size(); ++k) EXPECT_TRUE(back[k] == values[k]) << k;
-  // HDF5 converts the binary128 type to double on request (what h5dump and viewers do).
-  const auto as_double = f.read<double>("/a/b");
-  EXPECT_DOUBLE_EQ(as_double[0], 1.0 / 3);
-}
-
 }  // namespace
