@@ -6,7 +6,7 @@
 #include "io/provenance.hpp"
 #include "io/state_hash.hpp"
 #include "io/xdmf.hpp"
-#include "run/recording.hpp"
+#include "run/recorder.hpp"
 #include "run/runner.hpp"
 #include "run/scene_hash.hpp"
 #include "scene/derived.hpp"

@@ -7,7 +7,7 @@
 #include "io/progress.hpp"
 #include "run/engine.hpp"
 #include "run/interrupt.hpp"
-#include "run/recording.hpp"
+#include "run/recorder.hpp"
 #include "run/run_outputs.hpp"
 #include "run/runner.hpp"
 #include "scene/derived.hpp"

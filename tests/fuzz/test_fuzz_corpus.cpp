@@ -39,7 +39,7 @@ TEST(FuzzCorpus, EveryKeptInputIsHandled) {
 #include "core/summation.hpp"
 #include "io/checkpoint.hpp"
 #include "run/engine.hpp"
-#include "run/recording.hpp"
+#include "run/recorder.hpp"
 #include "scene/derived.hpp"
 
 #include <cstdlib>

@@ -4,7 +4,7 @@
 #include "discretization/stencil.hpp"
 #include "observers/mirror_probe.hpp"
 #include "run/engine.hpp"
-#include "run/recording.hpp"
+#include "run/recorder.hpp"
 #include "run/runner.hpp"
 #include "scene/derived.hpp"
 #include "support/test_support.hpp"

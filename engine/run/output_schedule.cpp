@@ -1,4 +1,4 @@
-#include "run/schedule.hpp"
+#include "run/output_schedule.hpp"
 
 #include <cmath>
 

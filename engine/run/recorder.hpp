@@ -2,8 +2,8 @@
 // The recorder: samples what the schedule asks for into a Recording (io/recording.hpp).
 #include "io/recording.hpp"
 #include "run/engine.hpp"
+#include "run/output_schedule.hpp"
 #include "run/run_series.hpp"
-#include "run/schedule.hpp"
 
 #include <string>
 #include <vector>
