@@ -40,9 +40,8 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   // The observers allocate field-sized vectors at every sample (damage as double, the crack
   // tracker's distances, ...). By default glibc hands blocks this large back to the kernel when
-  // they are freed, so every sample faults its pages in again, which under this VM's
-  // hypervisor made the serial sampling several times slower than its arithmetic (perf: page
-  // faults and zero fills in find_crack). Keep freed memory for reuse instead.
+  // they are freed, so every sample would fault its pages in again: keep freed memory for reuse
+  // instead (what the page faults cost: bench/notes.md, "Where the time goes").
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"brittle: deterministic bond-based peridynamics for the Ha & Bobaru crack-branching benchmark"};

@@ -29,7 +29,8 @@ template <class S> class ForceKernel {
   virtual void damage(std::vector<S>& out) const = 0;
   // D_i = 1 - intact / bonds at t = 0, never counting the pre-crack's bonds: the damage the run
   // itself has done, which the crack tracker reads (with precrack.counts_as_damage the two rows
-  // along the pre-crack start at D = 20/48 of damage(), above the tracker's 0.35). The same bits
+  // along the pre-crack start at D = 20/48 of damage(), which the tracker would count as crack at
+  // its default outputs.crack.damage_threshold, observers/crack_tracker.hpp). The same bits
   // as damage() unless precrack.counts_as_damage.
   virtual void damage_excluding_precrack(std::vector<S>& out) const = 0;
   // Family entries at t = 0 (each bond counted at both ends, like LAMMPS's partner entries).

@@ -6,7 +6,8 @@
 //               eps |xi| / | |r| - |xi| | = eps / |s|.
 //   stable:     s = (2 xi.eta + eta.eta) / (|xi| (|r| + |xi|)), the same real number
 //               (|r|^2 - |xi|^2 = 2 xi.eta + eta.eta), with no subtraction of nearly equal
-//               values: relative error a few eps (kernel/stable_stretch.hpp).
+//               values: relative error a few eps (kernel/bond_stretch.hpp computes both forms;
+//               tests/kernel/test_bond_stretch.cpp measures their errors).
 namespace brittle {
 
 enum class StretchForm { Difference, Stable };
