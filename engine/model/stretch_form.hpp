@@ -6,7 +6,8 @@
 //               eps |xi| / | |r| - |xi| | = eps / |s|.
 //   stable:     s = (2 xi.eta + eta.eta) / (|xi| (|r| + |xi|)), the same real number
 //               (|r|^2 - |xi|^2 = 2 xi.eta + eta.eta), with no subtraction of nearly equal
-//               values: relative error a few eps (model/bond_law.hpp).
+//               values: relative error a few eps (model/bond_law.hpp computes both forms;
+//               tests/model/test_bond_law.cpp measures their errors).
 #include "core/name_table.hpp"
 
 namespace brittle {
