@@ -68,8 +68,8 @@ TEST(PrecisionBound, DoubleAgreesWithFloat128ToTheRoundOffBound) {
 }
 
 // Double-double (about 106 bits) against float128 (113), both with the stable stretch, which
-// removes the difference form's 4 / s: per bond a few units of round-off (tests/kernel/
-// tests/model/test_bond_law.cpp derives ~11 u), so the bound above becomes N (11 + 3 + K) u with QD's
+// removes the difference form's 4 / s: per bond a few units of round-off
+// (tests/model/test_bond_law.cpp derives ~11 u), so the bound above becomes N (11 + 3 + K) u with QD's
 // u = 2^-104 (dd_real's epsilon, the bound its operations keep): about 6e-28 over 200 steps.
 // float128's own share of the difference is the same sum with 2^-113, 500 times smaller. A
 // double run (u = 2^-53) with the same stretch cannot pass it.
