@@ -59,10 +59,10 @@ template <class S> struct StencilGeometry {
   std::int64_t length_step_base(int f, int j) const { return length_base[length_row[f * ny + j]]; }
 };
 
-template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid, double horizon_factor, int lane_width) {
-  StencilGeometry<S> g;
-  g.nx = grid.shape.nx;
-  g.ny = grid.shape.ny;
+namespace stencil_geometry_parts {
+
+// The stencil, its two halves and the padded row layout of the packs.
+template <class S> void lay_out(StencilGeometry<S>& g, double horizon_factor, int lane_width) {
   g.radius = stencil_radius(horizon_factor);
   g.stencil = search_order_stencil(horizon_factor);
   g.slots = int(g.stencil.size());
@@ -76,7 +76,10 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
   g.blocks = (g.nx + lane_width - 1) / lane_width;
   g.lead = (g.radius + lane_width - 1) / lane_width * lane_width;
   g.pitch = g.lead + g.blocks * lane_width + g.lead;
+}
 
+// x per padded column (the padding repeats the edge columns) and y per row.
+template <class S> void place_columns_and_rows(StencilGeometry<S>& g, const Grid<S>& grid) {
   g.column_x.resize(g.pitch);
   for (int c = 0; c < g.pitch; ++c) {
     const int i = c - g.lead;
@@ -85,10 +88,13 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
   }
   g.row_y.resize(g.ny);
   for (int j = 0; j < g.ny; ++j) g.row_y[j] = grid.y[grid.shape.index(0, j)];
+}
 
-  // Distinct xi_y values per dj (exact comparison), then one row of |xi| per (slot, value).
+// Distinct xi_y values per dj (exact comparison), then one row of |xi| per (slot, value).
+// Returns the forward slot of each row of `lengths`.
+template <class S> std::vector<int> tabulate_lengths(StencilGeometry<S>& g) {
   g.length_row.assign(std::size_t(g.half) * g.ny, 0);
-  std::vector<int> row_slot;  // the forward slot of each row of `lengths`
+  std::vector<int> row_slot;
   for (int f = 0; f < g.half; ++f) {
     const Offset o = g.forward[f];
     std::vector<S> seen;
@@ -112,34 +118,50 @@ template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid,
       g.length_row[f * g.ny + j] = first_row[k];
     }
   }
-  if constexpr (std::is_same_v<S, float> || std::is_same_v<S, double>) {
-    using Bits = std::conditional_t<std::is_same_v<S, float>, std::int32_t, std::int64_t>;
-    auto bits = [](S x) {
-      Bits b;
-      std::memcpy(&b, &x, sizeof b);
-      return std::int64_t(b);
-    };
-    const std::size_t rows = row_slot.size();
-    g.length_steps.assign(g.lengths.size(), 0);  // padding and columns without a partner: the base
-    g.length_base.assign(rows, 0);
-    g.steps_exact = true;
-    for (std::size_t r = 0; r < rows; ++r) {
-      const int di = g.forward[row_slot[r]].di;
-      const int begin = std::max(0, -di), end = std::min(g.nx, g.nx - di);  // columns whose partner is on the grid
-      const S* row = g.lengths.data() + r * g.pitch + g.lead;
-      std::int16_t* steps = g.length_steps.data() + r * g.pitch + g.lead;
-      if (begin >= end) continue;
-      const std::int64_t base = bits(row[(begin + end) / 2]);
-      g.length_base[r] = base;
-      for (int i = begin; i < end; ++i) {
-        const std::int64_t step = bits(row[i]) - base;  // |xi| > 0: the patterns order as the values
-        if (step < std::numeric_limits<std::int16_t>::min() || step > std::numeric_limits<std::int16_t>::max())
-          g.steps_exact = false;
-        else
-          steps[i] = std::int16_t(step);
-      }
+  return row_slot;
+}
+
+// float and double: each |xi| row as 16-bit steps of its bit pattern from a base, if they fit.
+template <class S> void tabulate_length_steps(StencilGeometry<S>& g, const std::vector<int>& row_slot) {
+  using Bits = std::conditional_t<std::is_same_v<S, float>, std::int32_t, std::int64_t>;
+  auto bits = [](S x) {
+    Bits b;
+    std::memcpy(&b, &x, sizeof b);
+    return std::int64_t(b);
+  };
+  const std::size_t rows = row_slot.size();
+  g.length_steps.assign(g.lengths.size(), 0);  // padding and columns without a partner: the base
+  g.length_base.assign(rows, 0);
+  g.steps_exact = true;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const int di = g.forward[row_slot[r]].di;
+    const int begin = std::max(0, -di), end = std::min(g.nx, g.nx - di);  // columns whose partner is on the grid
+    const S* row = g.lengths.data() + r * g.pitch + g.lead;
+    std::int16_t* steps = g.length_steps.data() + r * g.pitch + g.lead;
+    if (begin >= end) continue;
+    const std::int64_t base = bits(row[(begin + end) / 2]);
+    g.length_base[r] = base;
+    for (int i = begin; i < end; ++i) {
+      const std::int64_t step = bits(row[i]) - base;  // |xi| > 0: the patterns order as the values
+      if (step < std::numeric_limits<std::int16_t>::min() || step > std::numeric_limits<std::int16_t>::max())
+        g.steps_exact = false;
+      else
+        steps[i] = std::int16_t(step);
     }
   }
+}
+
+}  // namespace stencil_geometry_parts
+
+template <class S> StencilGeometry<S> make_stencil_geometry(const Grid<S>& grid, double horizon_factor, int lane_width) {
+  namespace parts = stencil_geometry_parts;
+  StencilGeometry<S> g;
+  g.nx = grid.shape.nx;
+  g.ny = grid.shape.ny;
+  parts::lay_out(g, horizon_factor, lane_width);
+  parts::place_columns_and_rows(g, grid);
+  const std::vector<int> row_slot = parts::tabulate_lengths(g);
+  if constexpr (std::is_same_v<S, float> || std::is_same_v<S, double>) parts::tabulate_length_steps(g, row_slot);
   return g;
 }
 

@@ -17,7 +17,7 @@
 
 namespace brittle {
 
-template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx);
+template <class S> LawConstants<S> law_constants(const Scene& scene, const Grid<S>& grid);
 
 // What the kernels read of the scene (KernelSetup), with the run's thread count (0: OpenMP's default).
 inline KernelSetup kernel_setup(const Scene& scene, int threads = 0) {

@@ -15,10 +15,9 @@
 
 namespace brittle {
 
-template <class S> LawConstants<S> law_constants(const Scene& scene, const S& dx) {
+template <class S> LawConstants<S> law_constants(const Scene& scene, const Grid<S>& grid) {
   LawConstants<S> law;
-  // dy as make_grid computes it (a vertex grid's; otherwise dx, so the default bits are today's)
-  const S dy = scene.grid.vertex ? S(scene.grid.width) / S(scene.grid.ny - 1) : dx;
+  const S dx = grid.dx, dy = grid.dy;  // the grid's spacings (dy = dx but on a vertex grid)
   // numerics.single_precision_constants: a constant listed is rounded to float where it is made.
   const SingleConstants& single = scene.numerics.single_constants;
   auto made = [](bool in_float, const S& x) { return in_float ? stored_as_float(x) : x; };
@@ -43,7 +42,7 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
 
 template <class S, class Acc>
 Engine<S, Acc>::Engine(const Scene& scene, int threads)
-    : scene_(scene), grid_(make_grid<S>(scene.grid)), law_(law_constants<S>(scene, grid_.dx)), threads_(threads) {
+    : scene_(scene), grid_(make_grid<S>(scene.grid)), law_(law_constants<S>(scene, grid_)), threads_(threads) {
   perturb_coordinates(scene_, grid_);  // before the kernel takes its bond vectors from the grid
   store_coordinates(grid_, scene.grid.coordinate_decimals,
                     scene.numerics.single_precision_part == SinglePrecisionPart::Coordinates);

@@ -32,7 +32,7 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
 #define BRITTLE_INSTANTIATE(S)                   \
   template class Engine<S, PlainSum<S>>;         \
   template class Engine<S, KahanSum<S>>;         \
-  template LawConstants<S> law_constants<S>(const Scene&, const S&);
+  template LawConstants<S> law_constants<S>(const Scene&, const Grid<S>&);
 BRITTLE_FOR_EACH_SCALAR(BRITTLE_INSTANTIATE)
 #undef BRITTLE_INSTANTIATE
 

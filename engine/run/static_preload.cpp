@@ -76,7 +76,7 @@ PreloadedStart<dd_real> static_preload<dd_real>(const Scene& scene, const Grid<d
   for (const dd_real& x : grid.x) wide_grid.x.push_back(to_float128(x));
   for (const dd_real& y : grid.y) wide_grid.y.push_back(to_float128(y));
   const PreloadedStart<float128> wide =
-      static_preload<float128>(scene, wide_grid, law_constants<float128>(scene, wide_grid.dx), settings);
+      static_preload<float128>(scene, wide_grid, law_constants<float128>(scene, wide_grid), settings);
   auto narrow = [](const float128& x) {
     const double hi = static_cast<double>(x);
     return dd_real(hi, static_cast<double>(x - float128(hi)));

@@ -161,8 +161,8 @@ void check_name(const std::string& name) {
 }
 
 void check_on_plate(const std::string& key, const Point& p, const Scene& s) {
-  const double dx = s.grid.length / s.grid.nx;
-  const double half_x = 0.5 * s.grid.nx * dx, half_y = 0.5 * s.grid.ny * dx;
+  const GridShape g = grid_shape(s.grid);  // the grid's own spacings, cell-centred or vertex
+  const double half_x = g.half_length(), half_y = g.half_width();
   if (std::abs(p.x) > half_x || std::abs(p.y) > half_y) {
     std::ostringstream msg;
     msg << "point [" << p.x << ", " << p.y << "] is off the plate; allowed: |x| <= " << half_x

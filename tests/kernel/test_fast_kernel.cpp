@@ -287,7 +287,7 @@ TEST(FastKernel, KahanPathAddsTheTermsInFamilyOrder) {
     for (int k = 0; k < size.steps; ++k) engine.step();
     const State<S>& st = engine.state();
     const Grid<S> grid = make_grid<S>(scene.grid);
-    const LawConstants<S> law = law_constants<S>(scene, grid.dx);
+    const LawConstants<S> law = law_constants<S>(scene, grid);
     FastKernel<S, Acc> fast(kernel_setup(scene), grid, law);
     ReferenceKernel<S, Acc> reference(make_family<S>(grid, scene.grid.horizon_factor,
         scene.numerics.order, scene.precrack.enabled), law);

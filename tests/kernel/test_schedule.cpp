@@ -23,7 +23,7 @@ void expect_split_matches_whole(const std::string& model, const std::vector<int>
   const Scene scene = test::load(fig4a, {{"grid.nx", "60"}, {"grid.ny", "24"}, {"fracture.model", model}}).scene;
   Engine<S, Acc> engine(scene, 1);
   const Grid<S> grid = make_grid<S>(scene.grid);
-  const LawConstants<S> law = law_constants<S>(scene, grid.dx);
+  const LawConstants<S> law = law_constants<S>(scene, grid);
   const std::int64_t nx = grid.shape.nx, n = grid.shape.nodes();
   std::vector<std::unique_ptr<FastKernel<S, Acc>>> parts;
   for (size_t p = 0; p + 1 < starts.size(); ++p) {

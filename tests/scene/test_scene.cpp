@@ -153,6 +153,22 @@ TEST(Scene, ProbeOffThePlateIsRefused) {
   EXPECT_NE(std::string(e.what()).find("off the plate"), std::string::npos);
 }
 
+// On a vertex grid the plate is grid.width wide whatever nx and ny (the authors' node placement,
+// model/conventions.hpp): nodes on its edges at y = +-width / 2. Here 41 x 16 over L = 0.1 m with
+// width 0.02 m: a probe on the edge row (y = 0.01 m) is on the plate, one just beyond it is not,
+// though it lies within the cell-centred extent ny L / nx / 2 = 16 x 0.1 / 41 / 2 = 0.0195 m.
+TEST(Scene, ProbeOnAVertexGridIsCheckedAgainstItsWidth) {
+  const std::vector<std::pair<std::string, std::string>> vertex = {{"conventions.node_placement", "vertex"},
+                                                                   {"grid.width", "0.02"}};
+  auto with_probe = [&](const std::string& point) {
+    auto set = vertex;
+    set.push_back({"outputs.mirror_pair.a", point});
+    return set;
+  };
+  EXPECT_NO_THROW(test::load(test::small_scene(), with_probe("[0.03, 0.01]")));
+  EXPECT_EQ(error_of(test::small_scene(), with_probe("[0.03, 0.0101]")).key(), "outputs.mirror_pair.a");
+}
+
 TEST(Scene, UnstableTimeStepIsRefusedUnlessAllowed) {
   // 41 x 16 grid: bound ~ 6.6e-7 s; 1e-6 s is above it.
   const auto e = error_of(test::small_scene(), {{"numerics.time_step", "1e-6"}, {"time.end", "1e-5"}});

@@ -25,7 +25,7 @@ template <class S> struct Plate {
   LawConstants<S> law;
   Family<S> family;
   explicit Plate(const Scene& s)
-      : scene(s), grid(make_grid<S>(s.grid)), law(law_constants<S>(s, grid.dx)),
+      : scene(s), grid(make_grid<S>(s.grid)), law(law_constants<S>(s, grid)),
         family(make_family<S>(grid, s.grid.horizon_factor, s.numerics.order, s.precrack.enabled)) {}
 };
 
