@@ -20,12 +20,11 @@ enum class SinglePrecisionPart {
   Stretch,        // each bond's stretch s before the break test and the force
 };
 inline const NameTable<SinglePrecisionPart>& single_precision_part_names() {
-  static const NameTable<SinglePrecisionPart> table = {
-      {SinglePrecisionPart::None, "none"},
-      {SinglePrecisionPart::Coordinates, "coordinates"},
-      {SinglePrecisionPart::Displacements, "displacements"},
-      {SinglePrecisionPart::ForceSums, "force_sums"},
-      {SinglePrecisionPart::Stretch, "stretch"}};
+  static const NameTable<SinglePrecisionPart> table = {{SinglePrecisionPart::None, "none"},
+                                                       {SinglePrecisionPart::Coordinates, "coordinates"},
+                                                       {SinglePrecisionPart::Displacements, "displacements"},
+                                                       {SinglePrecisionPart::ForceSums, "force_sums"},
+                                                       {SinglePrecisionPart::Stretch, "stretch"}};
   return table;
 }
 

@@ -14,9 +14,7 @@ namespace brittle {
 // exactly opposite y) or biased, with the origin at a corner.
 enum class Frame { Symmetric, Biased };
 inline const NameTable<Frame>& frame_names() {
-  static const NameTable<Frame> table = {
-      {Frame::Symmetric, "symmetric"},
-      {Frame::Biased, "biased"}};
+  static const NameTable<Frame> table = {{Frame::Symmetric, "symmetric"}, {Frame::Biased, "biased"}};
   return table;
 }
 

@@ -12,9 +12,7 @@ namespace brittle {
 // same bonds), or the authors' segment test on the run's coordinates (precrack_segment.hpp).
 enum class PrecrackTest { Lattice, Segment };
 inline const NameTable<PrecrackTest>& precrack_test_names() {
-  static const NameTable<PrecrackTest> table = {
-      {PrecrackTest::Lattice, "lattice"},
-      {PrecrackTest::Segment, "segment"}};
+  static const NameTable<PrecrackTest> table = {{PrecrackTest::Lattice, "lattice"}, {PrecrackTest::Segment, "segment"}};
   return table;
 }
 

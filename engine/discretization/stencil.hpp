@@ -11,9 +11,7 @@ namespace brittle {
 // mirrored order (below) at the nodes below the crack line.
 enum class FamilyOrder { Search, Mirrored };
 inline const NameTable<FamilyOrder>& family_order_names() {
-  static const NameTable<FamilyOrder> table = {
-      {FamilyOrder::Search, "search"},
-      {FamilyOrder::Mirrored, "mirrored"}};
+  static const NameTable<FamilyOrder> table = {{FamilyOrder::Search, "search"}, {FamilyOrder::Mirrored, "mirrored"}};
   return table;
 }
 

@@ -20,9 +20,8 @@ namespace brittle {
 
 enum class Integrator { VelocityVerlet, PositionVerlet };
 inline const NameTable<Integrator>& integrator_names() {
-  static const NameTable<Integrator> table = {
-      {Integrator::VelocityVerlet, "velocity_verlet"},
-      {Integrator::PositionVerlet, "position_verlet"}};
+  static const NameTable<Integrator> table = {{Integrator::VelocityVerlet, "velocity_verlet"},
+                                              {Integrator::PositionVerlet, "position_verlet"}};
   return table;
 }
 

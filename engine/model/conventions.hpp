@@ -11,58 +11,53 @@ namespace brittle {
 
 enum class ConventionPreset { Paper, AuthorsCode };
 inline const NameTable<ConventionPreset>& convention_preset_names() {
-  static const NameTable<ConventionPreset> table = {
-      {ConventionPreset::Paper, "paper"},
-      {ConventionPreset::AuthorsCode, "authors_code"}};
+  static const NameTable<ConventionPreset> table = {{ConventionPreset::Paper, "paper"},
+                                                    {ConventionPreset::AuthorsCode, "authors_code"}};
   return table;
 }
+
 enum class NodePlacement { CellCentred, Vertex };      // 1: dx = L/nx, or nodes on the vertices
 inline const NameTable<NodePlacement>& node_placement_names() {
-  static const NameTable<NodePlacement> table = {
-      {NodePlacement::CellCentred, "cell_centred"},
-      {NodePlacement::Vertex, "vertex"}};
+  static const NameTable<NodePlacement> table = {{NodePlacement::CellCentred, "cell_centred"},
+                                                 {NodePlacement::Vertex, "vertex"}};
   return table;
 }
+
 enum class PartialVolume { None, Linear };             // 2: the (delta + r - |xi|) / (2 r) factor
 inline const NameTable<PartialVolume>& partial_volume_names() {
-  static const NameTable<PartialVolume> table = {
-      {PartialVolume::None, "none"},
-      {PartialVolume::Linear, "linear"}};
+  static const NameTable<PartialVolume> table = {{PartialVolume::None, "none"}, {PartialVolume::Linear, "linear"}};
   return table;
 }
+
 enum class MicromodulusForm { Eq8, Authors };          // 3: 9E or 13.5E / (pi delta^3)
 inline const NameTable<MicromodulusForm>& micromodulus_form_names() {
-  static const NameTable<MicromodulusForm> table = {
-      {MicromodulusForm::Eq8, "eq8"},
-      {MicromodulusForm::Authors, "authors"}};
+  static const NameTable<MicromodulusForm> table = {{MicromodulusForm::Eq8, "eq8"},
+                                                    {MicromodulusForm::Authors, "authors"}};
   return table;
 }
+
 enum class EdgeRows { Breakable, Unbreakable };        // 4: bonds with an end on a loaded row never fail
 inline const NameTable<EdgeRows>& edge_rows_names() {
-  static const NameTable<EdgeRows> table = {
-      {EdgeRows::Breakable, "breakable"},
-      {EdgeRows::Unbreakable, "unbreakable"}};
+  static const NameTable<EdgeRows> table = {{EdgeRows::Breakable, "breakable"}, {EdgeRows::Unbreakable, "unbreakable"}};
   return table;
 }
+
 enum class DamagePair { MinCritical, MaxDamage };      // 5: eq. 11 of which end's damage
 inline const NameTable<DamagePair>& damage_pair_names() {
-  static const NameTable<DamagePair> table = {
-      {DamagePair::MinCritical, "min_scrit"},
-      {DamagePair::MaxDamage, "max_damage"}};
+  static const NameTable<DamagePair> table = {{DamagePair::MinCritical, "min_scrit"},
+                                              {DamagePair::MaxDamage, "max_damage"}};
   return table;
 }
+
 enum class DamageUpdate { Lagged, InLoop };            // 6: damage refreshed as the node loop reaches it
 inline const NameTable<DamageUpdate>& damage_update_names() {
-  static const NameTable<DamageUpdate> table = {
-      {DamageUpdate::Lagged, "lagged"},
-      {DamageUpdate::InLoop, "in_loop"}};
+  static const NameTable<DamageUpdate> table = {{DamageUpdate::Lagged, "lagged"}, {DamageUpdate::InLoop, "in_loop"}};
   return table;
 }
+
 enum class HorizonRule { Uniform, PerNode };           // delta = m max(dx, dy), or m h_i of each node's element edges
 inline const NameTable<HorizonRule>& horizon_rule_names() {
-  static const NameTable<HorizonRule> table = {
-      {HorizonRule::Uniform, "uniform"},
-      {HorizonRule::PerNode, "per_node"}};
+  static const NameTable<HorizonRule> table = {{HorizonRule::Uniform, "uniform"}, {HorizonRule::PerNode, "per_node"}};
   return table;
 }
 

@@ -12,10 +12,8 @@ namespace brittle {
 // Which critical stretch a scene asks for (fracture.model): none, s0, or eq. 11's s_crit(D).
 enum class FractureModel { None, Constant, DamageDependent };
 inline const NameTable<FractureModel>& fracture_model_names() {
-  static const NameTable<FractureModel> table = {
-      {FractureModel::None, "none"},
-      {FractureModel::Constant, "constant"},
-      {FractureModel::DamageDependent, "damage_dependent"}};
+  static const NameTable<FractureModel> table = {{FractureModel::None, "none"}, {FractureModel::Constant, "constant"},
+                                                 {FractureModel::DamageDependent, "damage_dependent"}};
   return table;
 }
 

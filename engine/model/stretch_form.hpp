@@ -14,9 +14,8 @@ namespace brittle {
 
 enum class StretchForm { Difference, Stable };
 inline const NameTable<StretchForm>& stretch_form_names() {
-  static const NameTable<StretchForm> table = {
-      {StretchForm::Difference, "difference"},
-      {StretchForm::Stable, "stable"}};
+  static const NameTable<StretchForm> table = {{StretchForm::Difference, "difference"},
+                                               {StretchForm::Stable, "stable"}};
   return table;
 }
 

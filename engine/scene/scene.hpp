@@ -23,35 +23,30 @@ namespace brittle {
 
 enum class KernelKind { Reference, Fast };
 inline const NameTable<KernelKind>& kernel_names() {
-  static const NameTable<KernelKind> table = {
-      {KernelKind::Fast, "fast"},
-      {KernelKind::Reference, "reference"}};
+  static const NameTable<KernelKind> table = {{KernelKind::Fast, "fast"}, {KernelKind::Reference, "reference"}};
   return table;
 }
+
 enum class Field { Damage, Displacement, Velocity, EnergyDensity };
 inline const NameTable<Field>& field_names() {
-  static const NameTable<Field> table = {
-      {Field::Damage, "damage"},
-      {Field::Displacement, "displacement"},
-      {Field::Velocity, "velocity"},
-      {Field::EnergyDensity, "energy_density"}};
+  static const NameTable<Field> table = {{Field::Damage, "damage"}, {Field::Displacement, "displacement"},
+                                         {Field::Velocity, "velocity"}, {Field::EnergyDensity, "energy_density"}};
   return table;
 }
+
 enum class PerturbationKind { None, Coordinates, Traction, Velocity, RandomGrid };
 inline const NameTable<PerturbationKind>& perturbation_kind_names() {
-  static const NameTable<PerturbationKind> table = {
-      {PerturbationKind::None, "none"},
-      {PerturbationKind::Coordinates, "coordinates"},
-      {PerturbationKind::Traction, "traction"},
-      {PerturbationKind::Velocity, "velocity"},
-      {PerturbationKind::RandomGrid, "random_grid"}};
+  static const NameTable<PerturbationKind> table = {{PerturbationKind::None, "none"},
+                                                    {PerturbationKind::Coordinates, "coordinates"},
+                                                    {PerturbationKind::Traction, "traction"},
+                                                    {PerturbationKind::Velocity, "velocity"},
+                                                    {PerturbationKind::RandomGrid, "random_grid"}};
   return table;
 }
+
 enum class LoadingMode { Sudden, Preloaded };
 inline const NameTable<LoadingMode>& loading_mode_names() {
-  static const NameTable<LoadingMode> table = {
-      {LoadingMode::Sudden, "sudden"},
-      {LoadingMode::Preloaded, "preloaded"}};
+  static const NameTable<LoadingMode> table = {{LoadingMode::Sudden, "sudden"}, {LoadingMode::Preloaded, "preloaded"}};
   return table;
 }
 
