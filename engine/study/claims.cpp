@@ -317,113 +317,188 @@ std::string claim_csv(const Claim& c, const std::vector<double>& v, const std::v
   return out;
 }
 
+// The values one list of operands reads, and their texts for the verdict line.
+struct ReadOperands {
+  std::vector<double> values;  // NaN where an operand has no value
+  std::vector<OperandText> texts;
+  bool missing = false;        // some operand has no finite value
+};
+
+ReadOperands read_operands(const std::vector<Operand>& operands, const OperandValue& value_of, const OperandName& describe) {
+  ReadOperands out;
+  for (const auto& op : operands) {
+    const auto x = value_of(op);
+    out.texts.push_back(describe(op, x));
+    if (!x || !std::isfinite(*x)) out.missing = true;
+    out.values.push_back(x.value_or(NAN));
+  }
+  return out;
+}
+
+// A verdict line shows at most three values (`complete` says whether that is all): of more,
+// the smallest and the largest.
+std::string smallest_largest(const std::vector<double>& x, const std::vector<OperandText>& texts) {
+  const auto [lo, hi] = extremes(x);
+  return "smallest: " + full(texts[lo]) + "; largest: " + full(texts[hi]);
+}
+
+bool within_bound(const Claim& c, double x) {
+  switch (c.test) {
+    case ClaimTest::Equals: return close(x, c.value);
+    case ClaimTest::AtLeast: return x >= c.value;
+    case ClaimTest::AtMost: return x <= c.value;
+    default: return x >= c.range[0] && x <= c.range[1];
+  }
+}
+
+std::string bound_words(const Claim& c, const ThresholdText& show) {
+  switch (c.test) {
+    case ClaimTest::Equals: return "equals " + show(c.value);
+    case ClaimTest::AtLeast: return ">= " + show(c.value);
+    case ClaimTest::AtMost: return "<= " + show(c.value);
+    default: return "in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
+  }
+}
+
+// equals, at_least, at_most, between: every value against the claim's bound. Each of these
+// fills the verdict's test, numbers and completeness, and returns whether the claim holds.
+bool bound_test(const Claim& c, const ReadOperands& values, const ThresholdText& show, Verdict& out) {
+  bool holds = true;
+  for (double x : values.values) holds = holds && within_bound(c, x);
+  const size_t n = values.values.size();
+  out.test = (n > 1 ? "each " : "") + bound_words(c, show);
+  out.complete = n <= 3;
+  out.numbers = out.complete ? grouped(values.texts) : smallest_largest(values.values, values.texts);
+  return holds;
+}
+
+// increasing, decreasing: each value against the one before it.
+bool trend_test(const Claim& c, const ReadOperands& values, Verdict& out) {
+  const std::vector<double>& v = values.values;
+  const std::vector<OperandText>& shown = values.texts;
+  const bool up = c.test == ClaimTest::Increasing;
+  out.test = std::string("strictly ") + (up ? "increasing" : "decreasing") + " in this order";
+  bool holds = true;
+  size_t against = 0;  // first step against the trend (0: none)
+  for (size_t k = 1; k < v.size(); ++k) {
+    const bool step = up ? v[k] > v[k - 1] : v[k] < v[k - 1];
+    if (!step && against == 0) against = k;
+    holds = holds && step;
+  }
+  out.complete = v.size() <= 3;
+  // An exploratory claim's numbers say nothing of its test: the first and the last value.
+  if (out.complete) out.numbers = grouped(shown);
+  else if (against && !c.exploratory()) out.numbers = "first step against the trend: " + grouped({shown[against - 1], shown[against]});
+  else out.numbers = "first: " + full(shown.front()) + "; last: " + full(shown.back());
+  return holds;
+}
+
+bool pair_below(const Claim& c, double value, double than) {
+  bool ok = value < than;
+  if (c.factor > 1) ok = ok && than > c.factor * value;
+  if (c.margin > 0) ok = ok && than - value > c.margin;
+  if (c.than_at_least) ok = ok && than >= *c.than_at_least;
+  return ok;
+}
+
+std::string less_than_words(const Claim& c, size_t n, const ThresholdText& show) {
+  std::string out = std::string(n > 1 ? "each " : "") + "first below the second";
+  if (c.factor > 1) out += ", the second above " + display_number(c.factor) + " x the first";
+  if (c.margin > 0) out += ", by more than " + show(c.margin);
+  if (c.than_at_least) out += ", the second >= " + show(*c.than_at_least);
+  return out;
+}
+
+// less_than: each value below its partner in `than`; the numbers show the pair closest to failing.
+bool less_than_test(const Claim& c, const ReadOperands& values, const ReadOperands& than, const ThresholdText& show,
+                    Verdict& out) {
+  const std::vector<double>& v = values.values;
+  const std::vector<double>& t = than.values;
+  const size_t n = v.size();
+  std::vector<double> closeness(n);  // than / values (all positive) or than - values: smallest = closest to failing
+  bool positive = true;
+  for (size_t k = 0; k < n; ++k) positive = positive && v[k] > 0 && t[k] > 0;
+  bool holds = true;
+  int in_order = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const bool ok = pair_below(c, v[k], t[k]);
+    in_order += ok;
+    holds = holds && ok;
+    closeness[k] = positive ? t[k] / v[k] : t[k] - v[k];
+  }
+  out.test = less_than_words(c, n, show);
+  out.complete = n == 1;
+  if (out.complete) {
+    out.numbers = full(values.texts[0]) + "; " + full(than.texts[0]);
+  } else {
+    const size_t k = extremes(closeness).first;
+    out.numbers = "closest pair: " + full(values.texts[k]) + "; " + full(than.texts[k]);
+    if (!c.exploratory()) out.numbers += " (" + std::to_string(in_order) + " of " + std::to_string(n) + " pairs pass)";
+  }
+  return holds;
+}
+
+// within_factor: each value over the paper's number, within [1/factor, factor].
+bool within_factor_test(const Claim& c, const ReadOperands& values, Verdict& out) {
+  const std::vector<OperandText>& shown = values.texts;
+  const size_t n = values.values.size();
+  std::vector<double> ratios(n);
+  std::vector<OperandText> ratio_texts;
+  bool holds = true;
+  for (size_t k = 0; k < n; ++k) {
+    ratios[k] = values.values[k] / c.paper[k];
+    holds = holds && ratios[k] >= 1 / c.factor && ratios[k] <= c.factor;
+    ratio_texts.push_back({shown[k].subject + " / paper", shown[k].at, std::isfinite(ratios[k]) ? display_number(ratios[k]) : "n/a"});
+  }
+  out.test = std::string(n > 1 ? "each " : "") + "ours / paper within [1/" + display_number(c.factor) + ", " +
+             display_number(c.factor) + "]";
+  out.complete = n == 1;
+  if (n == 1) out.numbers = full(shown[0]) + "; ours / paper = " + ratio_texts[0].value;
+  else if (n <= 3) out.numbers = grouped(ratio_texts);
+  else out.numbers = smallest_largest(ratios, ratio_texts);
+  return holds;
+}
+
+// relative_spread_at_most: (max - min) / |mean| of the values against the claim's value.
+bool spread_test(const Claim& c, const ReadOperands& values, Verdict& out) {
+  const std::vector<double>& v = values.values;
+  const auto [lo, hi] = extremes(v);
+  double mean = 0;
+  for (double x : v) mean += x / double(v.size());
+  const double spread = (v[hi] - v[lo]) / std::abs(mean);
+  out.test = "relative spread (max - min) / mean <= " + display_number(c.value);
+  out.complete = v.size() <= 2;
+  out.numbers = (out.complete ? grouped(values.texts) : smallest_largest(v, values.texts)) +
+                "; relative spread = " + display_number(spread);
+  return spread <= c.value;
+}
+
+// Runs the claim's test on the values read; returns whether it holds.
+bool run_test(const Claim& c, const ReadOperands& values, const ReadOperands& than, const ThresholdText& show, Verdict& out) {
+  switch (c.test) {
+    case ClaimTest::Equals:
+    case ClaimTest::AtLeast:
+    case ClaimTest::AtMost:
+    case ClaimTest::Between: return bound_test(c, values, show, out);
+    case ClaimTest::Increasing:
+    case ClaimTest::Decreasing: return trend_test(c, values, out);
+    case ClaimTest::LessThan: return less_than_test(c, values, than, show, out);
+    case ClaimTest::WithinFactor: return within_factor_test(c, values, out);
+    case ClaimTest::RelativeSpreadAtMost: return spread_test(c, values, out);
+    default: return true;
+  }
+}
+
 }  // namespace
 
 Verdict evaluate(const Claim& c, const OperandValue& value_of, const OperandName& describe, const ThresholdText& show_in) {
   const ThresholdText show = show_in ? show_in : ThresholdText(display_number);
-  std::vector<double> v, than;
-  std::vector<OperandText> shown, shown_than;
-  bool missing = false;
-  for (const auto& op : c.values) {
-    const auto x = value_of(op);
-    shown.push_back(describe(op, x));
-    if (!x || !std::isfinite(*x)) missing = true;
-    v.push_back(x.value_or(NAN));
-  }
-  for (const auto& op : c.than) {
-    const auto x = value_of(op);
-    shown_than.push_back(describe(op, x));
-    if (!x || !std::isfinite(*x)) missing = true;
-    than.push_back(x.value_or(NAN));
-  }
+  const ReadOperands values = read_operands(c.values, value_of, describe);
+  const ReadOperands than = read_operands(c.than, value_of, describe);
   Verdict out;
-  out.csv = claim_csv(c, v, than);
-  bool holds = true;
-  const size_t n = v.size();
-  // The one-line summaries below show at most three values; `complete` says whether that is all.
-  auto smallest_largest = [&](const std::vector<double>& x, const std::vector<OperandText>& texts) {
-    const auto [lo, hi] = extremes(x);
-    return "smallest: " + full(texts[lo]) + "; largest: " + full(texts[hi]);
-  };
-  using T = ClaimTest;
-  if (c.test == T::Equals || c.test == T::AtLeast || c.test == T::AtMost || c.test == T::Between) {
-    for (double x : v) {
-      if (c.test == T::Equals) holds = holds && close(x, c.value);
-      if (c.test == T::AtLeast) holds = holds && x >= c.value;
-      if (c.test == T::AtMost) holds = holds && x <= c.value;
-      if (c.test == T::Between) holds = holds && x >= c.range[0] && x <= c.range[1];
-    }
-    out.test = c.test == T::Equals    ? "equals " + show(c.value)
-               : c.test == T::AtLeast ? ">= " + show(c.value)
-               : c.test == T::AtMost  ? "<= " + show(c.value)
-                                      : "in [" + show(c.range[0]) + ", " + show(c.range[1]) + "]";
-    if (n > 1) out.test = "each " + out.test;
-    out.complete = n <= 3;
-    out.numbers = out.complete ? grouped(shown) : smallest_largest(v, shown);
-  } else if (c.test == T::Increasing || c.test == T::Decreasing) {
-    const bool up = c.test == T::Increasing;
-    out.test = std::string("strictly ") + (up ? "increasing" : "decreasing") + " in this order";
-    size_t against = 0;  // first step against the trend (0: none)
-    for (size_t k = 1; k < n; ++k) {
-      const bool step = up ? v[k] > v[k - 1] : v[k] < v[k - 1];
-      if (!step && against == 0) against = k;
-      holds = holds && step;
-    }
-    out.complete = n <= 3;
-    // An exploratory claim's numbers say nothing of its test: the first and the last value.
-    if (out.complete) out.numbers = grouped(shown);
-    else if (against && !c.exploratory()) out.numbers = "first step against the trend: " + grouped({shown[against - 1], shown[against]});
-    else out.numbers = "first: " + full(shown.front()) + "; last: " + full(shown.back());
-  } else if (c.test == T::LessThan) {
-    std::vector<double> closeness(n);  // than / values (all positive) or than - values: smallest = closest to failing
-    bool positive = true;
-    for (size_t k = 0; k < n; ++k) positive = positive && v[k] > 0 && than[k] > 0;
-    int in_order = 0;
-    for (size_t k = 0; k < n; ++k) {
-      bool ok = v[k] < than[k];
-      if (c.factor > 1) ok = ok && than[k] > c.factor * v[k];
-      if (c.margin > 0) ok = ok && than[k] - v[k] > c.margin;
-      if (c.than_at_least) ok = ok && than[k] >= *c.than_at_least;
-      in_order += ok;
-      holds = holds && ok;
-      closeness[k] = positive ? than[k] / v[k] : than[k] - v[k];
-    }
-    out.test = std::string(n > 1 ? "each " : "") + "first below the second";
-    if (c.factor > 1) out.test += ", the second above " + display_number(c.factor) + " x the first";
-    if (c.margin > 0) out.test += ", by more than " + show(c.margin);
-    if (c.than_at_least) out.test += ", the second >= " + show(*c.than_at_least);
-    out.complete = n == 1;
-    if (out.complete) {
-      out.numbers = full(shown[0]) + "; " + full(shown_than[0]);
-    } else {
-      const size_t k = extremes(closeness).first;
-      out.numbers = "closest pair: " + full(shown[k]) + "; " + full(shown_than[k]);
-      if (!c.exploratory()) out.numbers += " (" + std::to_string(in_order) + " of " + std::to_string(n) + " pairs pass)";
-    }
-  } else if (c.test == T::WithinFactor) {
-    std::vector<double> ratios(n);
-    std::vector<OperandText> ratio_texts;
-    for (size_t k = 0; k < n; ++k) {
-      ratios[k] = v[k] / c.paper[k];
-      holds = holds && ratios[k] >= 1 / c.factor && ratios[k] <= c.factor;
-      ratio_texts.push_back({shown[k].subject + " / paper", shown[k].at, std::isfinite(ratios[k]) ? display_number(ratios[k]) : "n/a"});
-    }
-    out.test = std::string(n > 1 ? "each " : "") + "ours / paper within [1/" + display_number(c.factor) + ", " +
-               display_number(c.factor) + "]";
-    out.complete = n == 1;
-    if (n == 1) out.numbers = full(shown[0]) + "; ours / paper = " + ratio_texts[0].value;
-    else if (n <= 3) out.numbers = grouped(ratio_texts);
-    else out.numbers = smallest_largest(ratios, ratio_texts);
-  } else if (c.test == T::RelativeSpreadAtMost) {
-    const auto [lo, hi] = extremes(v);
-    double mean = 0;
-    for (double x : v) mean += x / double(n);
-    const double spread = (v[hi] - v[lo]) / std::abs(mean);
-    holds = spread <= c.value;
-    out.test = "relative spread (max - min) / mean <= " + display_number(c.value);
-    out.complete = n <= 2;
-    out.numbers = (out.complete ? grouped(shown) : smallest_largest(v, shown)) + "; relative spread = " + display_number(spread);
-  }
+  out.csv = claim_csv(c, values.values, than.values);
+  const bool holds = run_test(c, values, than, show, out);
+  const bool missing = values.missing || than.missing;
   out.outcome = c.exploratory() ? Outcome::Exploratory : missing ? Outcome::NotMeasured : holds ? Outcome::Agrees : Outcome::Differs;
   return out;
 }
