@@ -132,42 +132,53 @@ std::string claim_reference(const std::string& reference, const std::vector<Ledg
   return "[" + reference + "](" + page_prefix + e->page + ")" + (runs.empty() ? "" : " on " + runs) + ": " + e->verdict;
 }
 
-std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const std::string& figure) {
+namespace {
+
+// The headline's counts: each statement by the verdict of its own claim in the paper's configuration.
+struct StatementCounts {
   int reproduced = 0, measured = 0, unexplained = 0, uncaused = 0, exploratory = 0, unmeasured = 0, elsewhere = 0;
+};
+
+StatementCounts count_statements(const Ledger& ledger, const Causes& causes) {
+  StatementCounts n;
   for (const auto& row : ledger.rows) {
     if (!row.has_own_claim) {
-      ++elsewhere;
+      ++n.elsewhere;
       continue;
     }
     const LedgerEvaluation& e = row.first();
-    if (e.verdict == "agrees") ++reproduced;
-    else if (e.verdict == "exploratory") ++exploratory;
-    else if (e.verdict != "differs") ++unmeasured;
-    else if (const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid)) (c->unexplained ? unexplained : measured) += 1;
-    else ++uncaused;
+    if (e.verdict == "agrees") ++n.reproduced;
+    else if (e.verdict == "exploratory") ++n.exploratory;
+    else if (e.verdict != "differs") ++n.unmeasured;
+    else if (const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid)) (c->unexplained ? n.unexplained : n.measured) += 1;
+    else ++n.uncaused;
   }
-  std::ostringstream md;
-  if (ledger.rows.empty()) {
-    md << "## The ledger: which of the paper's statements hold here\n\nNo claim of the paper is judged in these reports yet.\n\n";
-    return md.str();
-  }
-  md << "## The ledger: which of the paper's statements hold here\n\n"
-     << "**" << ledger.rows.size() << " statements of the paper: " << reproduced << " reproduced, " << measured
-     << " differ with a measured cause, " << unexplained << " differ unexplained";
-  if (uncaused) md << ", " << uncaused << " differ with no cause recorded";
-  md << ", " << exploratory << " exploratory (numbers, no verdict)";
-  if (unmeasured) md << ", " << unmeasured << " not measured";
-  if (elsewhere) md << ", " << elsewhere << " tested only in other configurations";
+  return n;
+}
+
+void write_headline(std::ostringstream& md, size_t statements, const StatementCounts& n) {
+  md << "**" << statements << " statements of the paper: " << n.reproduced << " reproduced, " << n.measured
+     << " differ with a measured cause, " << n.unexplained << " differ unexplained";
+  if (n.uncaused) md << ", " << n.uncaused << " differ with no cause recorded";
+  md << ", " << n.exploratory << " exploratory (numbers, no verdict)";
+  if (n.unmeasured) md << ", " << n.unmeasured << " not measured";
+  if (n.elsewhere) md << ", " << n.elsewhere << " tested only in other configurations";
   md << ".**\n\n";
+}
+
+// Pages of an older results format may give verdicts of tests their claims no longer record.
+void write_stale_pages(std::ostringstream& md, const std::vector<LedgerEvaluation>& evaluations) {
   std::vector<std::string> stale_pages;
-  for (const auto& e : ledger.evaluations)
+  for (const auto& e : evaluations)
     if (e.stale && std::find(stale_pages.begin(), stale_pages.end(), e.page) == stale_pages.end()) stale_pages.push_back(e.page);
   if (!stale_pages.empty())
     md << "Out of date: " << join(stale_pages, ", ")
        << " were written before their claims recorded their present tests; their verdicts here are as those pages give "
           "them (exploratory claims excepted) until the studies are run again.\n\n";
-  md
-     << "Each verdict is a claim of `reference/paper.json` judged on a study's runs; each cause is an entry of "
+}
+
+void write_legend(std::ostringstream& md, const std::string& figure) {
+  md << "Each verdict is a claim of `reference/paper.json` judged on a study's runs; each cause is an entry of "
         "`reference/causes.json` naming the claims that measure it. *paper*: the paper as written, in double precision, "
         "with the conventions as brittle reads them; *float*: the same in single precision; *authors_code*: with the "
         "conventions of the authors' code (`docs/authors-code-conventions.md`). "
@@ -177,49 +188,88 @@ std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const st
      << "*Colour: the verdict of every claim of the cell (purple where one agrees and another differs). Filled circle: "
         "the difference has a measured cause; open circle: unexplained (causes ruled out); cross: no cause recorded; "
         "pale: not tested in that configuration.*\n\n";
+}
+
+// One statement's row: the first evaluation of each shown configuration in its column (the
+// paper's column only for the statement's own claim), every other one under "other configurations".
+void write_statement_row(std::ostringstream& md, const LedgerRow& row) {
+  const LedgerEvaluation& head = row.first();
+  std::map<std::string, std::vector<std::string>> shown;
+  std::vector<std::string> others;
+  for (const auto& e : row.evaluations) {
+    const std::string column = column_of(e, row);
+    const std::string link = "[" + e.verdict + "](" + e.page + ")" + (e.stale ? " (page out of date)" : "");
+    const bool own = row.has_own_claim && &e == &row.first();
+    if (is_shown(column) && (own || column != "paper") && shown[column].empty())
+      shown[column].push_back(e.verdict == "agrees" || e.verdict == "differs" ? "**" + link + "**" : link);
+    else
+      others.push_back(column + " (`" + e.key + "`): " + link);
+  }
+  md << "| " << cell(row.statement_id + ": " + head.statement) << (row.has_own_claim ? "" : " (its own claim is in no study here)")
+     << " | " << cell(head.source) << " | " << (head.grid.empty() ? "none" : head.grid) << " |";
+  for (const char* c : kConfigurationsShown) md << " " << join(shown[c], ", ") << " |";
+  md << " " << cell(join(others, "; ")) << " |\n";
+}
+
+void write_statement_table(std::ostringstream& md, const Ledger& ledger) {
   md << "| statement | source | grid | paper (double) | float | authors_code | other configurations |\n"
      << "|---|---|---|---|---|---|---|\n";
-  for (const auto& row : ledger.rows) {
-    const LedgerEvaluation& head = row.first();
-    std::map<std::string, std::vector<std::string>> shown;
-    std::vector<std::string> others;
-    for (const auto& e : row.evaluations) {
-      const std::string column = column_of(e, row);
-      const std::string link = "[" + e.verdict + "](" + e.page + ")" + (e.stale ? " (page out of date)" : "");
-      const bool own = row.has_own_claim && &e == &row.first();
-      if (is_shown(column) && (own || column != "paper") && shown[column].empty())
-        shown[column].push_back(e.verdict == "agrees" || e.verdict == "differs" ? "**" + link + "**" : link);
-      else
-        others.push_back(column + " (`" + e.key + "`): " + link);
-    }
-    md << "| " << cell(row.statement_id + ": " + head.statement) << (row.has_own_claim ? "" : " (its own claim is in no study here)")
-       << " | " << cell(head.source) << " | " << (head.grid.empty() ? "none" : head.grid) << " |";
-    for (const char* c : kConfigurationsShown) md << " " << join(shown[c], ", ") << " |";
-    md << " " << cell(join(others, "; ")) << " |\n";
-  }
-  md << "\n## The differences and their causes\n\n";
-  std::vector<const CauseEntry*> used;
-  std::vector<std::string> missing;
+  for (const auto& row : ledger.rows) write_statement_row(md, row);
+}
+
+// The causes of the differing evaluations, each once in the order first met, and the
+// differences no cause names.
+struct Differences {
+  std::vector<const CauseEntry*> causes;
+  std::vector<std::string> uncaused;
+};
+
+Differences collect_differences(const Ledger& ledger, const Causes& causes) {
+  Differences out;
   for (const auto& row : ledger.rows)
     for (const auto& e : row.evaluations) {
       if (e.verdict != "differs") continue;
       const CauseEntry* c = causes.find(row.statement_id, e.configuration, e.grid);
-      if (!c) missing.push_back(row.statement_id + " (" + e.configuration + ", `" + e.key + "`)");
-      else if (std::find(used.begin(), used.end(), c) == used.end()) used.push_back(c);
+      if (!c) out.uncaused.push_back(row.statement_id + " (" + e.configuration + ", `" + e.key + "`)");
+      else if (std::find(out.causes.begin(), out.causes.end(), c) == out.causes.end()) out.causes.push_back(c);
     }
-  if (used.empty() && missing.empty()) md << "No claim differs.\n\n";
-  if (!used.empty()) {
+  return out;
+}
+
+void write_cause_row(std::ostringstream& md, const CauseEntry& c, const std::vector<LedgerEvaluation>& evaluations) {
+  std::vector<std::string> refs;
+  for (const auto& r : c.claims) refs.push_back(claim_reference(r, evaluations));
+  md << "| " << c.statement << " | " << join(c.configurations, ", ") << (c.grid.empty() ? "" : " (" + c.grid + ")") << " | "
+     << (c.unexplained ? "unexplained: " : "") << cell(c.text) << " | " << (c.unexplained ? "ruled out: " : "")
+     << cell(refs.empty() ? std::string("none yet") : join(refs, "; ")) << " |\n";
+}
+
+void write_differences(std::ostringstream& md, const Ledger& ledger, const Causes& causes) {
+  md << "\n## The differences and their causes\n\n";
+  const Differences d = collect_differences(ledger, causes);
+  if (d.causes.empty() && d.uncaused.empty()) md << "No claim differs.\n\n";
+  if (!d.causes.empty()) {
     md << "| statement | configurations | cause | measured by (or ruled out) |\n|---|---|---|---|\n";
-    for (const CauseEntry* c : used) {
-      std::vector<std::string> refs;
-      for (const auto& r : c->claims) refs.push_back(claim_reference(r, ledger.evaluations));
-      md << "| " << c->statement << " | " << join(c->configurations, ", ") << (c->grid.empty() ? "" : " (" + c->grid + ")") << " | "
-         << (c->unexplained ? "unexplained: " : "") << cell(c->text) << " | " << (c->unexplained ? "ruled out: " : "")
-         << cell(refs.empty() ? std::string("none yet") : join(refs, "; ")) << " |\n";
-    }
+    for (const CauseEntry* c : d.causes) write_cause_row(md, *c, ledger.evaluations);
     md << "\n";
   }
-  if (!missing.empty()) md << "No cause recorded for: " << join(missing, ", ") << ".\n\n";
+  if (!d.uncaused.empty()) md << "No cause recorded for: " << join(d.uncaused, ", ") << ".\n\n";
+}
+
+}  // namespace
+
+std::string ledger_markdown(const Ledger& ledger, const Causes& causes, const std::string& figure) {
+  std::ostringstream md;
+  md << "## The ledger: which of the paper's statements hold here\n\n";
+  if (ledger.rows.empty()) {
+    md << "No claim of the paper is judged in these reports yet.\n\n";
+    return md.str();
+  }
+  write_headline(md, ledger.rows.size(), count_statements(ledger, causes));
+  write_stale_pages(md, ledger.evaluations);
+  write_legend(md, figure);
+  write_statement_table(md, ledger);
+  write_differences(md, ledger, causes);
   return md.str();
 }
 
