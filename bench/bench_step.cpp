@@ -182,13 +182,22 @@ void paired(benchmark::State& state, const std::function<Stepper()>& make_a, con
   state.counters["pairs"] = double(ratio.size());
 }
 
+// A scalar's part of a benchmark's name: the engine's name (core/scalar.cpp), spaces as _.
+template <class S> std::string bench_name() {
+  std::string name = scalar_name<S>();
+  for (char& c : name)
+    if (c == ' ') c = '_';
+  return name;
+}
+
 void register_paired(const std::string& name, std::function<Stepper()> a, std::function<Stepper()> b) {
   benchmark::RegisterBenchmark(name.c_str(), [a, b](benchmark::State& st) { paired(st, a, b); })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
 }
 
-template <class S> void register_pairs(const std::string& scalar) {
+template <class S> void register_pairs() {
+  const std::string scalar = bench_name<S>();
   const auto reg = register_paired;
   auto scene = [](const char* fracture, const char* order) {
     return Overrides{{"fracture.model", fracture}, {"numerics.order", order}};
@@ -217,7 +226,8 @@ template <class S> void register_pairs(const std::string& scalar) {
 
 // numerics.stretch = stable over difference ("fewer divisions"): one division per
 // bond instead of two and a division-free break test, against a few more multiplications.
-template <class S> void register_stretch_pair(const std::string& scalar) {
+template <class S> void register_stretch_pair() {
+  const std::string scalar = bench_name<S>();
   using Plain = PlainSum<S>;
   register_paired("paired/stable_over_difference/" + scalar + "/plain/search/constant/threads:1",
                   [] { return make_stepper<S, Plain>({{"numerics.stretch", "difference"}}, 1); },
@@ -251,7 +261,8 @@ template <class S> void divider_floor(benchmark::State& state) {
   set_counters(state, std::int64_t(kRounds) * kBonds * 2 * P::width, 1);
 }
 
-template <class S, class Acc> void register_scalar(const std::string& scalar) {
+template <class S, class Acc> void register_scalar() {
+  const std::string scalar = bench_name<S>();
   const std::string acc = accumulator_name(Acc::kind);
   for (const char* order : {"search", "mirrored"})
     for (const char* fracture : {"constant", "none"})
@@ -269,20 +280,20 @@ template <class S, class Acc> void register_scalar(const std::string& scalar) {
 }
 
 void register_all() {
-  register_scalar<float, PlainSum<float>>("float");
-  register_scalar<float, KahanSum<float>>("float");
-  register_scalar<double, PlainSum<double>>("double");
-  register_scalar<double, KahanSum<double>>("double");
-  register_scalar<long double, PlainSum<long double>>("long_double");
-  register_scalar<long double, KahanSum<long double>>("long_double");
-  register_scalar<float128, PlainSum<float128>>("float128");
-  register_scalar<float128, KahanSum<float128>>("float128");
-  register_pairs<float>("float");
-  register_pairs<double>("double");
-  register_stretch_pair<float>("float");
-  register_stretch_pair<double>("double");
-  register_stretch_pair<long double>("long_double");
-  register_stretch_pair<float128>("float128");
+  register_scalar<float, PlainSum<float>>();
+  register_scalar<float, KahanSum<float>>();
+  register_scalar<double, PlainSum<double>>();
+  register_scalar<double, KahanSum<double>>();
+  register_scalar<long double, PlainSum<long double>>();
+  register_scalar<long double, KahanSum<long double>>();
+  register_scalar<float128, PlainSum<float128>>();
+  register_scalar<float128, KahanSum<float128>>();
+  register_pairs<float>();
+  register_pairs<double>();
+  register_stretch_pair<float>();
+  register_stretch_pair<double>();
+  register_stretch_pair<long double>();
+  register_stretch_pair<float128>();
   benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/float/threads:1", divider_floor<float>)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/double/threads:1", divider_floor<double>)->Apply(timed);
