@@ -67,7 +67,7 @@ template <class S> class BondState {
     initial_backward_bits_ = backward_bits_;
     for (std::int32_t b : initial_bonds_) entries_ += b;
     broken_energy_.assign(nodes_, S(0));
-    if (law_.model == FractureModel::DamageDependent) {
+    if (law_.fracture.model == FractureModel::DamageDependent) {
       node_critical_.resize(nodes_);
       refresh_all_critical();
     }
@@ -94,7 +94,7 @@ template <class S> class BondState {
     return c;
   }
   S node_damage(std::int64_t n) const {
-    return damage_of(n, initial_bonds_[n] + (law_.precrack_counts_as_damage ? precrack_bonds_[n] : 0));
+    return damage_of(n, initial_bonds_[n] + (law_.precrack.counts_as_damage ? precrack_bonds_[n] : 0));
   }
   S damage_of(std::int64_t n, std::int32_t total) const {
     if (total == 0) return S(0);
@@ -143,7 +143,7 @@ template <class S> class BondState {
     if (events_.empty()) return;
     std::sort(events_.begin(), events_.end());
     for (const BreakEvent<S>& e : events_) broken_energy_[e.node] += e.energy;
-    if (law_.model == FractureModel::DamageDependent)
+    if (law_.fracture.model == FractureModel::DamageDependent)
       for (const BreakEvent<S>& e : events_) node_critical_[e.node] = law_.damage_dependent(node_damage(e.node));
     events_.clear();
   }
@@ -199,7 +199,7 @@ template <class S> class BondState {
     forward_bits_ = std::move(forward);
     backward_bits_ = std::move(backward);
     broken_energy_ = broken_energy;
-    if (law_.model == FractureModel::DamageDependent) refresh_all_critical();
+    if (law_.fracture.model == FractureModel::DamageDependent) refresh_all_critical();
   }
 
  private:

@@ -41,7 +41,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   FastKernel& operator=(const FastKernel&) = delete;
 
   void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
-    if (law_.stretch == StretchForm::Stable) accelerations_in<StretchForm::Stable>(ux, uy, by, ax, ay);
+    if (law_.numerics.stretch == StretchForm::Stable) accelerations_in<StretchForm::Stable>(ux, uy, by, ax, ay);
     else accelerations_in<StretchForm::Difference>(ux, uy, by, ax, ay);
   }
 
@@ -50,7 +50,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   std::int64_t bond_entries() const override { return bonds_.entries(); }
   std::int64_t broken_bonds() const override { return bonds_.broken_bonds(); }
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
-    energy_density_(geo_, bonds_, planner_, schedule_, law_.c_volume, law_.stretch, threads_, ux, uy, out);
+    energy_density_(geo_, bonds_, planner_, schedule_, law_.c_volume, law_.numerics.stretch, threads_, ux, uy, out);
   }
   Wide<S> broken_bond_energy() const override { return bonds_.broken_bond_energy(); }
   void append_bond_state(std::vector<std::uint8_t>& bytes) const override { bonds_.append_canonical(bytes); }
@@ -82,14 +82,14 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   }
 
   template <StretchForm F> void accelerations_in(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    switch (law_.model) {
+    switch (law_.fracture.model) {
       case FractureModel::None: run<NoFracture, false, F>(ux, uy, by, ax, ay); break;
       case FractureModel::Constant:
-        if (law_.break_before_force) run<ConstantCritical, true, F>(ux, uy, by, ax, ay);
+        if (law_.fracture.break_before_force) run<ConstantCritical, true, F>(ux, uy, by, ax, ay);
         else run<ConstantCritical, false, F>(ux, uy, by, ax, ay);
         break;
       case FractureModel::DamageDependent:
-        if (law_.break_before_force) run<DamageDependentCritical, true, F>(ux, uy, by, ax, ay);
+        if (law_.fracture.break_before_force) run<DamageDependentCritical, true, F>(ux, uy, by, ax, ay);
         else run<DamageDependentCritical, false, F>(ux, uy, by, ax, ay);
         break;
     }

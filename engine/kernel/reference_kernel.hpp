@@ -30,11 +30,11 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     intact_.assign(family_.entries(), 1);
     intact_count_ = family_.initial_bonds;
     broken_energy_.assign(family_.initial_bonds.size(), S(0));
-    if (law_.model == FractureModel::DamageDependent) node_critical_.assign(family_.initial_bonds.size(), law_.s0);
+    if (law_.fracture.model == FractureModel::DamageDependent) node_critical_.assign(family_.initial_bonds.size(), law_.s0);
   }
 
   void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
-    if (law_.stretch == StretchForm::Stable) accelerations_in<StretchForm::Stable>(ux, uy, by, ax, ay);
+    if (law_.numerics.stretch == StretchForm::Stable) accelerations_in<StretchForm::Stable>(ux, uy, by, ax, ay);
     else accelerations_in<StretchForm::Difference>(ux, uy, by, ax, ay);
   }
 
@@ -65,7 +65,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
         if (!intact_[e]) continue;
-        const S s = law_.stretch == StretchForm::Stable ? entry<StretchForm::Stable>(e, n, ux, uy).bond.value()
+        const S s = law_.numerics.stretch == StretchForm::Stable ? entry<StretchForm::Stable>(e, n, ux, uy).bond.value()
                                                         : entry<StretchForm::Difference>(e, n, ux, uy).bond.value();
         w += Wide<S>(doubled_bond_energy(c_volume_of(e), s, family_.xi_length[e]) / S(2));
       }
@@ -123,7 +123,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   S node_damage(int n) const {
-    return damage_of(n, family_.initial_bonds[n] + (law_.precrack_counts_as_damage ? family_.precrack_bonds[n] : 0));
+    return damage_of(n, family_.initial_bonds[n] + (law_.precrack.counts_as_damage ? family_.precrack_bonds[n] : 0));
   }
   S damage_of(int n, std::int32_t total) const {
     if (total == 0) return S(0);
@@ -139,7 +139,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   template <StretchForm F> void accelerations_in(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    switch (law_.model) {
+    switch (law_.fracture.model) {
       case FractureModel::None: loop<NoFracture, F>(ux, uy, by, ax, ay); break;
       case FractureModel::Constant: loop<ConstantCritical, F>(ux, uy, by, ax, ay); break;
       case FractureModel::DamageDependent:
@@ -182,7 +182,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   void loop(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     const S density = law_.density, s0 = law_.s0;
-    const bool break_before_force = law_.break_before_force;
+    const bool break_before_force = law_.fracture.break_before_force;
     // In-loop damage (the authors' code's convention 6): node n's s_crit is refreshed as soon as its loop ends, so later
     // nodes see it; that order is the loop's, so the loop runs on one thread (same bits for any
     // thread count). Bond state is per entry, so a bond can break at one end only.

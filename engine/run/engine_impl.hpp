@@ -29,10 +29,10 @@ template <class S> LawConstants<S> law_constants(const Scene& scene, const Grid<
   law.density = S(scene.material.density);
   law.s0 = made(single.critical_stretch, critical_stretch_of<S>(form, S(scene.material.fracture_energy), youngs, delta));
   law.damage_dependent = {law.s0, S(scene.fracture.alpha), S(scene.fracture.beta), S(scene.fracture.gamma)};
-  law.model = scene.fracture.model;
-  law.stretch = scene.numerics.stretch;
-  law.break_before_force = scene.fracture.break_before_force;
-  law.precrack_counts_as_damage = scene.precrack.counts_as_damage;
+  // The choices the loops read, whole (model/law_constants.hpp).
+  law.fracture = scene.fracture;
+  law.numerics = scene.numerics;
+  law.precrack = scene.precrack;
   return law;
 }
 

@@ -11,6 +11,7 @@
 #include "integrator/position_verlet.hpp"
 #include "model/conventions.hpp"
 #include "model/fracture_effects.hpp"  // FractureModel
+#include "model/law_constants.hpp"     // the sections' choices the kernels read
 #include "model/stretch_form.hpp"
 
 #include <nlohmann/json.hpp>
@@ -65,9 +66,8 @@ struct Scene {
     int coordinate_decimals = 0; // > 0: coordinates printed with this many decimals and read back
   } grid;
 
-  struct Precrack {
+  struct Precrack : PrecrackChoices {  // and counts_as_damage
     bool enabled = true;
-    bool counts_as_damage = false;  // count the never-created pre-crack bonds in D's denominator
     PrecrackTest test = PrecrackTest::Lattice;
   } precrack;
 
@@ -80,20 +80,17 @@ struct Scene {
     double rise_time = 0;         // s
   } loading;
 
-  struct Fracture {
-    FractureModel model = FractureModel::Constant;
-    bool break_before_force = false;
+  struct Fracture : FractureChoices {  // and model, break_before_force
     double alpha = 0, beta = 0, gamma = 1;  // eq. 11 of the paper
   } fracture;
 
   Conventions conventions;  // the authors' code's unstated choices (model/conventions.hpp)
 
-  struct Numerics {
+  struct Numerics : NumericsChoices {  // and stretch
     ScalarKind scalar = ScalarKind::Double;
     FamilyOrder order = FamilyOrder::Search;
     AccumulatorKind accumulator = AccumulatorKind::Plain;
     KernelKind kernel = KernelKind::Fast;
-    StretchForm stretch = StretchForm::Difference;
     double time_step = 0;                   // s
     bool allow_unstable_time_step = false;  // explicit override of the stability check
     // Controlled tests of single precision inside a double run (core/single_precision.hpp).

@@ -136,7 +136,7 @@ std::vector<double> damage_after_one_evaluation(DamagePair pair) {
   LawConstants<double> law;
   law.c_volume = 1, law.volume = 1, law.density = 1, law.s0 = 1e-3;
   law.damage_dependent = {law.s0, 0.2, 0.2, 1.4};  // the paper's eq. 11 parameters
-  law.model = FractureModel::DamageDependent;
+  law.fracture.model = FractureModel::DamageDependent;
   BondConventions<double> conventions;
   conventions.pair = pair;
   ReferenceKernel<double, PlainSum<double>> kernel(f, law, 1, conventions);
