@@ -11,13 +11,17 @@ import argparse
 import csv
 import json
 import os
+import re
 import shutil
 import statistics
 import subprocess
 import sys
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCALARS = ["float", "double", "long_double", "float128"]
+# The scalars in the engine's order, from its one name table (engine/core/scalar.cpp), spaces as _
+# as in bench_step.cpp's benchmark names.
+with open(os.path.join(REPO, "engine", "core", "scalar.cpp")) as _table:
+    SCALARS = [name.replace(" ", "_") for name in re.findall(r'\{ScalarKind::\w+, "([^"]+)"\}', _table.read())]
 
 
 def load_micro(path):
