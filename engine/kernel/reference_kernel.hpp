@@ -60,13 +60,14 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
     const std::int64_t n_nodes = std::int64_t(intact_count_.size());
     out.assign(n_nodes, Wide<S>(0));
+    const bool stable = law_.numerics.stretch == StretchForm::Stable, float_stretch = stretch_in_float();
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
         if (!intact_[e]) continue;
-        const S s = law_.numerics.stretch == StretchForm::Stable ? entry<StretchForm::Stable>(e, n, ux, uy).bond.value()
-                                                        : entry<StretchForm::Difference>(e, n, ux, uy).bond.value();
+        const S s = stable ? entry<StretchForm::Stable>(e, n, ux, uy, float_stretch).bond.value()
+                           : entry<StretchForm::Difference>(e, n, ux, uy, float_stretch).bond.value();
         w += Wide<S>(doubled_bond_energy(c_volume_of(e), s, family_.xi_length[e]) / S(2));
       }
       out[n] = w / Wide<S>(2);
@@ -155,7 +156,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     S rx, ry, length;
     BondStretch<ScalarLanes<S>, F> bond;
   };
-  template <StretchForm F> Entry<F> entry(std::int64_t e, std::int64_t n, const S* ux, const S* uy) const {
+  // `float_stretch`: numerics.single_precision_part = stretch, read once by the caller's loop.
+  template <StretchForm F>
+  Entry<F> entry(std::int64_t e, std::int64_t n, const S* ux, const S* uy, bool float_stretch) const {
     const std::int32_t m = family_.partner[e];
     const S ex = ux[m] - ux[n];
     const S ey = uy[m] - uy[n];
@@ -164,9 +167,10 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     b.ry = family_.xi_y[e] + ey;
     b.length = sqrt(b.rx * b.rx + b.ry * b.ry);
     b.bond = bond_stretch<F, ScalarLanes<S>>(family_.xi_x[e], family_.xi_y[e], family_.xi_length[e], ex, ey, b.length);
-    if (conventions_.single_part == SinglePrecisionPart::Stretch) store_as_float(b.bond);
+    if (float_stretch) store_as_float(b.bond);
     return b;
   }
+  bool stretch_in_float() const { return conventions_.single_part == SinglePrecisionPart::Stretch; }
   // numerics.single_precision_part = stretch: s is a float variable (the difference form; the
   // stable form's parts stay in S).
   static void store_as_float(BondStretch<ScalarLanes<S>, StretchForm::Difference>& b) { b.s = stored_as_float(b.s); }
@@ -187,7 +191,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     // nodes see it; that order is the loop's, so the loop runs on one thread (same bits for any
     // thread count). Bond state is per entry, so a bond can break at one end only.
     const bool in_loop = Effect::reads_node_critical && conventions_.update == DamageUpdate::InLoop;
-    const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums;
+    const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums, float_stretch = stretch_in_float();
     const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
@@ -198,7 +202,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
           if (!intact_[e]) continue;
         }
         const std::int32_t m = family_.partner[e];
-        const Entry<F> b = entry<F>(e, n, ux, uy);
+        const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
         if constexpr (Effect::breaks) {
           S critical = Effect::template critical<ScalarLanes<S>>(
               s0, [&] { return std::pair{node_critical_[n], node_critical_[m]}; }, conventions_.pair);

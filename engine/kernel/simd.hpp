@@ -9,6 +9,7 @@
 // results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
 #include "core/scalar.hpp"
 #include "core/summation.hpp"
+#include "model/bond_law.hpp"  // ScalarLanes
 
 #include <cstdint>
 
@@ -26,10 +27,10 @@
 namespace brittle::simd {
 
 // One lane (the generic case). Operators +, -, *, / of V are the scalar's own.
-template <class S> struct Pack {
+template <class S> struct Pack : ScalarLanes<S> {  // V = S, M = bool; minimum, greater, select
+  using typename ScalarLanes<S>::V;
+  using typename ScalarLanes<S>::M;
   static constexpr int width = 1;
-  using V = S;
-  using M = bool;                 // a predicate per lane
   using Words = std::uint32_t;    // 32 bond bits per lane
   static constexpr const char* isa = "scalar";
   static constexpr bool has_length_steps = false;  // reads |xi| as S (stencil_geometry.hpp)
@@ -44,13 +45,10 @@ template <class S> struct Pack {
     if (count > 0) *p = v;
   }
   static V square_root(const V& x) { return sqrt(x); }
-  static V minimum(const V& a, const V& b) { return a < b ? a : b; }
-  static M greater(const V& a, const V& b) { return a > b; }
   // The rounding error a + b - t of t = a + b, exactly (see LaneSum<P, Kahan>): KahanSum's rule.
   static V addition_error(const V& a, const V& b, const V& t) { return abs(a) >= abs(b) ? (a - t) + b : (b - t) + a; }
   // The rounding error a - b - t of t = a - b (LaneSum<P, Kahan>::add_negated).
   static V subtraction_error(const V& a, const V& b, const V& t) { return addition_error(a, -b, t); }
-  static V select(M m, const V& a, const V& b) { return m ? a : b; }
   static M none() { return false; }
   static M both(M a, M b) { return a && b; }
   static M either(M a, M b) { return a || b; }

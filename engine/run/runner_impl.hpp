@@ -185,10 +185,8 @@ RunTiming run_timing(const Engine<S, Acc>& engine, int threads, int ranks, doubl
   timing.loop_seconds = loop_seconds;
   timing.threads = team_size(threads);
   timing.ranks = ranks;
-  timing.halo_seconds = engine.communication().halo_seconds;
-  timing.gather_seconds = engine.communication().gather_seconds;
-  timing.row_moves = engine.communication().row_moves;
-  timing.rank_rows = engine.rank_rows();
+  const auto& c = engine.communication();
+  timing.communication = {c.halo_seconds, c.gather_seconds, c.row_moves, engine.rank_rows()};
   return timing;
 }
 

@@ -22,11 +22,9 @@ struct RunTiming {
   int threads = 0;
   int ranks = 1;  // processes (MPI ranks), each with `threads` threads
   // ranks > 1: rank 0's wall time in the halo exchanges (waits for the other ranks included) and
-  // in the gathers to rank 0 (Engine::Communication)
-  double halo_seconds = 0, gather_seconds = 0;
-  // ranks > 1: how often the ranks' rows moved toward the faster ranks, and the last split
-  std::int64_t row_moves = 0;
-  std::vector<int> rank_rows;
+  // in the gathers to rank 0 (Engine::Communication), how often the ranks' rows moved toward the
+  // faster ranks, and the last split
+  RunSummary::Communication communication;
 };
 
 template <class S, class Acc>
@@ -57,7 +55,7 @@ RunSummary run_summary(const LoadedScene& loaded, const Derived& derived, const 
   s.loop_seconds = timing.loop_seconds;
   s.wall_seconds = timing.wall_seconds;
   if (timing.ranks > 1)
-    s.communication = RunSummary::Communication{timing.halo_seconds, timing.gather_seconds, timing.row_moves, timing.rank_rows};
+    s.communication = timing.communication;
   s.ns_per_bond_update = steps > 0 && bonds > 0 ? timing.loop_seconds * 1e9 / (double(steps) * double(bonds)) : 0.0;
   s.state_sha256 = state_sha256(engine.state(), engine.kernel());
   s.derived = derived_json(derived);

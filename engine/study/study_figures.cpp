@@ -155,7 +155,7 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
     const RunSummary& typed = run.typed_summary();
     const int colour = index_of(panel.colours, typed.scalar.value_or("?") + ", " + typed.accumulator.value_or("?") +
                                                    (kind == "none" ? "" : ", " + kind + " perturbation"));
-    const int shape = index_of(panel.shapes, sum.value("order", "?") + " order, " + sum.value("frame", "?") + " frame");
+    const int shape = index_of(panel.shapes, typed.order.value_or("?") + " order, " + typed.frame.value_or("?") + " frame");
     char row[200];
     std::snprintf(row, sizeof row, "%s,%.9g,%.9g,%d,%d\n", name.c_str(), *x * qx.display_scale, *y * qy.display_scale, colour,
                   shape);
