@@ -58,7 +58,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0 REQUIRED)
-find_library(QD_LIBRARY NAMES qd REQUIRED)  # double-double (Debian libqd-dev)
+find_library(QD_LIBRARY NAMES qd REQUIRED)  # QD's double-double: the tests' independent check (Debian libqd-dev)
 # clang (fuzz builds) does not search GCC's private include dir, where quadmath.h lives; copy
 # just that header (the dir also holds GCC's own intrinsics headers, which clang must not see).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -25,7 +25,7 @@ target_include_directories(brittle_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(brittle_engine SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(brittle_engine PUBLIC
   OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} nlohmann_json::nlohmann_json
-  OpenSSL::Crypto Boost::headers PNG::PNG Eigen3::Eigen ${QUADMATH_LIBRARY} ${QD_LIBRARY} MPI::MPI_C brittle_build_info)
+  OpenSSL::Crypto Boost::headers PNG::PNG Eigen3::Eigen ${QUADMATH_LIBRARY} MPI::MPI_C brittle_build_info)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(brittle ${CLI_SOURCES})

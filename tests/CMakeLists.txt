@@ -5,7 +5,8 @@ file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/t
 add_executable(brittle_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
 target_include_directories(brittle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brittle_tests PRIVATE brittle_engine GTest::gtest GTest::gtest_main)
+# QD (Debian libqd-dev) only here: an independent double-double the engine's own is checked against.
+target_link_libraries(brittle_tests PRIVATE brittle_engine GTest::gtest GTest::gtest_main ${QD_LIBRARY})
 target_compile_definitions(brittle_tests PRIVATE
   BRITTLE_BIN="$<TARGET_FILE:brittle>"
   BRITTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 #pragma once
 // The five arithmetics a run can use, and what the rest of the code needs to know about each.
 #include <boost/multiprecision/float128.hpp>
-#include <qd/dd_real.h>
 
+#include "core/double_double.hpp"
 #include "core/name_table.hpp"
 
 #include <cmath>
@@ -41,14 +41,12 @@ template <> struct ScalarTraits<float128> {
   static constexpr int significant_bytes = 16;
 };
 
-// Double-double (the QD library's dd_real, Debian's libqd-dev): a value is an unevaluated sum
-// hi + lo of two doubles with |lo| <= ulp(hi) / 2, about 106 bits; its operations are built from
-// correctly rounded double operations (no FMA in this build of QD: QD_FMA is undefined), so its
-// results are as deterministic as double's. QD's own functions (sqrt, to_double, abs, the
-// operators) are found by argument-dependent lookup in the global namespace.
-template <> struct ScalarTraits<dd_real> {
+// Double-double (core/double_double.hpp): a value is an unevaluated sum hi + lo of two doubles
+// with |lo| <= ulp(hi) / 2, about 106 bits, whose operations are fixed sequences of correctly
+// rounded double operations, so its results are as deterministic as double's.
+template <> struct ScalarTraits<DoubleDouble> {
   static constexpr ScalarKind kind = ScalarKind::DoubleDouble;
-  static constexpr int mantissa_bits = 106;   // 53 + 53; QD's epsilon is 2^-104 (its operations' bound)
+  static constexpr int mantissa_bits = 106;     // 53 + 53; the operations' bounds are 3 to 15 u^2, u = 2^-53
   static constexpr int significant_bytes = 16;  // hi and lo, both hashed: the full bits
 };
 
@@ -56,7 +54,7 @@ template <> struct ScalarTraits<dd_real> {
 template <class S> struct WideOf { using type = long double; };
 template <> struct WideOf<long double> { using type = float128; };
 template <> struct WideOf<float128> { using type = float128; };
-template <> struct WideOf<dd_real> { using type = dd_real; };  // its own 106 bits: wider than long double
+template <> struct WideOf<DoubleDouble> { using type = DoubleDouble; };  // its own 106 bits: wider than long double
 template <class S> using Wide = typename WideOf<S>::type;
 
 // numerics.scalar's names, the ones summaries, reports and bench/ use.
@@ -78,17 +76,17 @@ template <class F> decltype(auto) visit_scalar(ScalarKind kind, F&& f) {
     case ScalarKind::Double: return f(ScalarType<double>{});
     case ScalarKind::LongDouble: return f(ScalarType<long double>{});
     case ScalarKind::Float128: return f(ScalarType<float128>{});
-    case ScalarKind::DoubleDouble: return f(ScalarType<dd_real>{});
+    case ScalarKind::DoubleDouble: return f(ScalarType<DoubleDouble>{});
   }
   throw std::logic_error("a scalar kind missing from visit_scalar");
 }
 
-template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // dd_real: QD's ::to_double
+template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // DoubleDouble: its own
 
 // A value in float128, exactly for float, double and long double; a double-double's hi + lo
 // rounded once to 113 bits (exact unless lo lies more than 60 bits below hi).
 template <class S> float128 to_float128(const S& x) { return float128(x); }
-inline float128 to_float128(const dd_real& x) { return float128(x.x[0]) + float128(x.x[1]); }
+inline float128 to_float128(const DoubleDouble& x) { return float128(x.hi) + float128(x.lo); }
 
 // Raw little-endian bytes that carry the value (no padding), for hashing state.
 template <class S> void append_value_bytes(std::vector<std::uint8_t>& out, const S& x) {
@@ -99,7 +97,7 @@ template <class S> void append_value_bytes(std::vector<std::uint8_t>& out, const
 
 // Calls X(S) for every scalar the engine is compiled for: the one list that the explicit
 // instantiations (run/, io/) expand, so a new scalar is added here once.
-#define BRITTLE_FOR_EACH_SCALAR(X) X(float) X(double) X(long double) X(float128) X(dd_real)
+#define BRITTLE_FOR_EACH_SCALAR(X) X(float) X(double) X(long double) X(float128) X(DoubleDouble)
 
 // sqrt, abs and friends for every scalar (std:: for the built-ins, Boost for float128).
 using std::abs;

@@ -24,10 +24,10 @@ hid_t make_float128_type() {
   return t;
 }
 
-// A double-double as its two doubles, a compound {hi, lo} (readers without QD take hi, or
+// A double-double as its two doubles, a compound {hi, lo} (readers take hi, or
 // hi + lo in a wider type; runs also write a `_f64` copy for viewers).
 hid_t make_double_double_type() {
-  hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(dd_real));
+  hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DoubleDouble));
   H5Tinsert(t, "hi", 0, H5T_NATIVE_DOUBLE);
   H5Tinsert(t, "lo", sizeof(double), H5T_NATIVE_DOUBLE);
   H5Tlock(t);
@@ -53,7 +53,7 @@ template <> hid_t hdf5_type<float128>() {
   static const hid_t t = make_float128_type();
   return t;
 }
-template <> hid_t hdf5_type<dd_real>() {
+template <> hid_t hdf5_type<DoubleDouble>() {
   static const hid_t t = make_double_double_type();
   return t;
 }

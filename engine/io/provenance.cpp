@@ -32,7 +32,8 @@ std::string cpu_model() {
 std::string pack_description() {
   if (simd::Pack<double>::width == 1) return "scalar: one node at a time";
   return std::string(simd::Pack<double>::isa) + ": " + std::to_string(simd::Pack<double>::width) + " doubles, " +
-         std::to_string(simd::Pack<float>::width) + " floats";
+         std::to_string(simd::Pack<float>::width) + " floats, " + std::to_string(simd::Pack<DoubleDouble>::width) +
+         " double-doubles";
 }
 
 int online_cores() { return int(::sysconf(_SC_NPROCESSORS_ONLN)); }

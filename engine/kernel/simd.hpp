@@ -1,9 +1,11 @@
 #pragma once
 // Lanes for the fast kernel: a pack of W neighbouring nodes of one grid row, computed together.
 // With AVX-512 a pack is 8 doubles or 16 floats, with AVX2 (and no AVX-512) 4 doubles or 8
-// floats; otherwise (long double, float128, or a build for neither) it is one scalar. Only
+// floats; double-doubles take the double pack's width (as a pack of his and one of los);
+// otherwise (long double, float128, or a build for neither) it is one scalar. Only
 // correctly rounded IEEE operations are used (add, sub, mul, div, sqrt, compare, select, negate,
-// abs, min as `a < b ? a : b`): no fused multiply-add, no reciprocal or square-root
+// abs, min as `a < b ? a : b`, and for double-double the explicit fused a b - p whose result
+// is exact): no contracted multiply-add, no reciprocal or square-root
 // approximations. (The packs rebuild |xi| from integer steps of its bit pattern, exactly:
 // stencil_geometry.hpp.) Every lane therefore computes exactly what the scalar code computes, and
 // results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
@@ -102,6 +104,19 @@ template <> struct Pack<double> {
   static V square_root(V x) { return _mm512_mask_sqrt_pd(x, M(0xFF), x); }
   static V minimum(V a, V b) { return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+  static M equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
+  // a b - c rounded once: the error-free product of double-double (core/double_double.hpp).
+  static V multiply_subtract(V a, V b, V c) { return _mm512_fmsub_pd(a, b, c); }
+  // Eight pairs p[2k], p[2k + 1] as two packs (a double-double array's hi and lo), and back.
+  static void load_pairs(const double* p, V& even, V& odd) {
+    const V a = _mm512_loadu_pd(p), b = _mm512_loadu_pd(p + 8);
+    even = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), b);
+    odd = _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), b);
+  }
+  static void store_pairs(double* p, V even, V odd) {
+    _mm512_storeu_pd(p, _mm512_permutex2var_pd(even, _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), odd));
+    _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(even, _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), odd));
+  }
   // VRANGEPD, "max absolute value" with the chosen operand's own sign (imm 0b0111): an exact
   // selection, no arithmetic.
   static V larger_magnitude(V a, V b) { return _mm512_range_pd(a, b, 7); }
@@ -227,6 +242,22 @@ template <> struct Pack<double> {
   static V square_root(V x) { return _mm256_sqrt_pd(x); }
   static V minimum(V a, V b) { return _mm256_blendv_pd(b, a, _mm256_cmp_pd(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+  static M equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+#ifdef __FMA__
+  // a b - c rounded once: the error-free product of double-double (core/double_double.hpp).
+  static V multiply_subtract(V a, V b, V c) { return _mm256_fmsub_pd(a, b, c); }
+#endif
+  // Four pairs p[2k], p[2k + 1] as two packs (a double-double array's hi and lo), and back.
+  static void load_pairs(const double* p, V& even, V& odd) {
+    const V a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4);     // e0 o0 e1 o1, e2 o2 e3 o3
+    even = _mm256_permute4x64_pd(_mm256_unpacklo_pd(a, b), 0xD8);  // e0 e2 e1 e3 -> e0 e1 e2 e3
+    odd = _mm256_permute4x64_pd(_mm256_unpackhi_pd(a, b), 0xD8);
+  }
+  static void store_pairs(double* p, V even, V odd) {
+    const V e = _mm256_permute4x64_pd(even, 0xD8), o = _mm256_permute4x64_pd(odd, 0xD8);  // e0 e2 e1 e3
+    _mm256_storeu_pd(p, _mm256_unpacklo_pd(e, o));      // e0 o0 e1 o1
+    _mm256_storeu_pd(p + 4, _mm256_unpackhi_pd(e, o));  // e2 o2 e3 o3
+  }
   // TwoSum (Knuth): five operations, none of them a selection. Without VRANGEPD and VPTERNLOGQ,
   // Fast2Sum takes seven: two magnitudes, a compare, two blends, its subtraction and addition
   // (LaneSum<P, Kahan>).
@@ -308,6 +339,87 @@ template <> struct Pack<float> {
     return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(w, m), m));
   }
 };
+#endif
+
+#if defined(BRITTLE_SIMD_AVX512) || (defined(BRITTLE_SIMD_AVX2) && defined(__FMA__))
+#define BRITTLE_SIMD_DOUBLE_DOUBLE 1
+// Double-double lanes: a pack of his and a pack of los, on which core/double_double.hpp's
+// algorithms run with the double pack's operations, so every lane computes the scalar's bits.
+template <class PD> struct DoubleDoubleLanes {
+  using D = typename PD::V;
+  using A = DoubleWordArithmetic<PD>;
+  D hi, lo;
+  static DoubleDoubleLanes from(const DoubleWord<D>& w) { return {w.hi, w.lo}; }
+  DoubleWord<D> word() const { return {hi, lo}; }
+  friend DoubleDoubleLanes operator-(const DoubleDoubleLanes& x) { return {-x.hi, -x.lo}; }
+  friend DoubleDoubleLanes operator+(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
+    return from(A::add(x.word(), y.word()));
+  }
+  friend DoubleDoubleLanes operator-(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
+    return from(A::subtract(x.word(), y.word()));
+  }
+  friend DoubleDoubleLanes operator*(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
+    return from(A::multiply(x.word(), y.word()));
+  }
+  friend DoubleDoubleLanes operator/(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
+    return from(A::divide(x.word(), y.word()));
+  }
+};
+
+// The pack of double-doubles over the double pack PD. Arrays of DoubleDouble are pairs hi, lo in
+// memory, split into the two packs on load and joined on store.
+template <class PD> struct DoubleDoublePack {
+  static constexpr int width = PD::width;
+  using V = DoubleDoubleLanes<PD>;
+  using M = typename PD::M;
+  using Words = typename PD::Words;
+  static constexpr const char* isa = PD::isa;
+  static constexpr bool has_length_steps = false;  // reads |xi| as DoubleDouble
+  static_assert(sizeof(DoubleDouble) == 2 * sizeof(double), "a DoubleDouble is its two doubles");
+
+  static V zero() { return {PD::zero(), PD::zero()}; }
+  static V broadcast(const DoubleDouble& x) { return {PD::broadcast(x.hi), PD::broadcast(x.lo)}; }
+  static V load(const DoubleDouble* p) {
+    V v;
+    PD::load_pairs(reinterpret_cast<const double*>(p), v.hi, v.lo);
+    return v;
+  }
+  static V load_lanes(const DoubleDouble* p, int lo, int hi) {  // only lanes [lo, hi) are read
+    if (lo <= 0 && hi >= width) return load(p);
+    DoubleDouble part[width];
+    for (int l = lo < 0 ? 0 : lo; l < (hi > width ? width : hi); ++l) part[l] = p[l];
+    return load(part);
+  }
+  static void store(DoubleDouble* p, const V& v) { PD::store_pairs(reinterpret_cast<double*>(p), v.hi, v.lo); }
+  static void store_lanes(DoubleDouble* p, const V& v, int count) {
+    if (count >= width) return store(p, v);
+    DoubleDouble part[width];
+    store(part, v);
+    for (int l = 0; l < count; ++l) p[l] = part[l];
+  }
+  static V square_root(const V& x) { return V::from(V::A::square_root(x.word())); }
+  // DoubleDouble's order: by hi, then lo.
+  static M greater(const V& a, const V& b) {
+    return PD::either(PD::greater(a.hi, b.hi), PD::both(PD::equal(a.hi, b.hi), PD::greater(a.lo, b.lo)));
+  }
+  static V select(M m, const V& a, const V& b) { return {PD::select(m, a.hi, b.hi), PD::select(m, a.lo, b.lo)}; }
+  static V minimum(const V& a, const V& b) { return select(greater(b, a), a, b); }  // a < b ? a : b
+  static V magnitude(const V& a) { return select(PD::greater(PD::zero(), a.hi), -a, a); }  // abs(DoubleDouble)
+  // KahanSum's increment, its branch as a selection: |a| >= |b| ? (a - t) + b : (b - t) + a.
+  static V addition_error(const V& a, const V& b, const V& t) {
+    return select(greater(magnitude(b), magnitude(a)), (b - t) + a, (a - t) + b);
+  }
+  static V subtraction_error(const V& a, const V& b, const V& t) { return addition_error(a, -b, t); }
+  static M none() { return PD::none(); }
+  static M both(M a, M b) { return PD::both(a, b); }
+  static M either(M a, M b) { return PD::either(a, b); }
+  static M but_not(M a, M b) { return PD::but_not(a, b); }
+  static bool any(M m) { return PD::any(m); }
+  static unsigned lane_bits(M m) { return PD::lane_bits(m); }
+  static Words load_words(const std::uint32_t* p, int count) { return PD::load_words(p, count); }
+  static M test_mask(const Words& w, std::uint32_t mask) { return PD::test_mask(w, mask); }
+};
+template <> struct Pack<DoubleDouble> : DoubleDoublePack<Pack<double>> {};
 #endif
 
 // A node's force sum over a pack: the lane-wise twin of PlainSum / KahanSum (core/summation.hpp),

@@ -8,6 +8,8 @@
 namespace brittle {
 
 template <class S> S pi_of() { return boost::math::constants::pi<S>(); }
+// pi rounded to 53 bits, and the rest to 53 more (the double-double nearest pi; QD's as well).
+template <> inline DoubleDouble pi_of<DoubleDouble>() { return {0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53}; }
 
 // Eq. 8 with the bond-based plane-stress Poisson ratio 1/3: c = 6E / (pi delta^3 (1 - 1/3)).
 template <class S> S micromodulus(const S& youngs_modulus, const S& delta) {

@@ -63,25 +63,24 @@ PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const 
   return out;
 }
 
-// Eigen has no NumTraits for QD's dd_real (assigning 0 to it is ambiguous there), so a
-// double-double run takes the static field solved in float128 (113 bits, more than its 106) on
+// Eigen has no NumTraits for DoubleDouble (core/double_double.hpp), so a double-double run takes the static field solved in float128 (113 bits, more than its 106) on
 // the same coordinates, rounded to double-double (hi, then the rest).
 template <>
-PreloadedStart<dd_real> static_preload<dd_real>(const Scene& scene, const Grid<dd_real>& grid,
-                                                const LawConstants<dd_real>&, const StaticSettings& settings) {
+PreloadedStart<DoubleDouble> static_preload<DoubleDouble>(const Scene& scene, const Grid<DoubleDouble>& grid,
+                                                const LawConstants<DoubleDouble>&, const StaticSettings& settings) {
   Grid<float128> wide_grid;
   wide_grid.shape = grid.shape;
   wide_grid.frame = grid.frame;
   wide_grid.dx = to_float128(grid.dx);
-  for (const dd_real& x : grid.x) wide_grid.x.push_back(to_float128(x));
-  for (const dd_real& y : grid.y) wide_grid.y.push_back(to_float128(y));
+  for (const DoubleDouble& x : grid.x) wide_grid.x.push_back(to_float128(x));
+  for (const DoubleDouble& y : grid.y) wide_grid.y.push_back(to_float128(y));
   const PreloadedStart<float128> wide =
       static_preload<float128>(scene, wide_grid, law_constants<float128>(scene, wide_grid), settings);
   auto narrow = [](const float128& x) {
     const double hi = static_cast<double>(x);
-    return dd_real(hi, static_cast<double>(x - float128(hi)));
+    return DoubleDouble(hi, static_cast<double>(x - float128(hi)));
   };
-  PreloadedStart<dd_real> out;
+  PreloadedStart<DoubleDouble> out;
   out.summary = wide.summary;
   for (const float128& u : wide.ux) out.ux.push_back(narrow(u));
   for (const float128& u : wide.uy) out.uy.push_back(narrow(u));

@@ -44,7 +44,7 @@ PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const 
                                  const StaticSettings& settings);
 // Double-double: solved in float128 and rounded (static_preload.cpp says why).
 template <>
-PreloadedStart<dd_real> static_preload<dd_real>(const Scene& scene, const Grid<dd_real>& grid,
-                                                const LawConstants<dd_real>& law, const StaticSettings& settings);
+PreloadedStart<DoubleDouble> static_preload<DoubleDouble>(const Scene& scene, const Grid<DoubleDouble>& grid,
+                                                const LawConstants<DoubleDouble>& law, const StaticSettings& settings);
 
 }  // namespace brittle

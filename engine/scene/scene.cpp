@@ -385,11 +385,6 @@ std::string kernel_reason(const Scene& s) {
     return std::string("perturbation.kind = ") + perturbation_kind_name(s.perturbation.kind) + " moves nodes off the uniform grid the fast kernel assumes";
   const std::string reference_only = reference_only_keys(s);
   if (!reference_only.empty()) return "the fast kernel's stencil cannot serve " + reference_only;
-  // QD's double-double subtraction is not exactly antisymmetric (a - b adds a.lo, then subtracts
-  // b.lo), so a bond's terms from its two ends differ in their low bits, and the fast kernel's
-  // one evaluation per bond would not give the reference's bits.
-  if (s.numerics.scalar == ScalarKind::DoubleDouble)
-    return "double-double subtraction is not antisymmetric, which the fast kernel's one evaluation per bond needs";
   return "";
 }
 

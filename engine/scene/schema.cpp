@@ -226,7 +226,7 @@ std::vector<KeySpec> build_schema() {
                      [](Scene& s, HorizonRule v) { s.conventions.horizon = v; }));
 
   t.push_back(choice("numerics.scalar", scalar_names(), ScalarKind::Double,
-                     "arithmetic of the whole run (double-double: QD's dd_real, about 106 bits)",
+                     "arithmetic of the whole run (double-double: two doubles, about 106 bits)",
                      [](Scene& s, ScalarKind v) { s.numerics.scalar = v; }));
   t.push_back(choice("numerics.order", family_order_names(), FamilyOrder::Search,
                      "family order: search (paper Fig. 3) or mirrored below the crack line",

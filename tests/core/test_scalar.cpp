@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+using brittle::DoubleDouble;
 using brittle::float128;
 
 TEST(Scalar, MantissaBits) {
@@ -60,19 +61,18 @@ TEST(Scalar, ValueBytesExcludeLongDoublePadding) {
 
 TEST(Scalar, DoubleDoubleHasAbout106BitsAndHashesBoth) {
   // 1 + 2^-100 needs 101 bits: double-double holds it (in lo), double does not.
-  const dd_real x = dd_real(1.0) + dd_real(std::ldexp(1.0, -100));
-  EXPECT_GT(x, dd_real(1.0));
-  EXPECT_EQ(x.x[1], std::ldexp(1.0, -100));
+  const DoubleDouble x = DoubleDouble(1.0) + DoubleDouble(std::ldexp(1.0, -100));
+  EXPECT_GT(x, DoubleDouble(1.0));
+  EXPECT_EQ(x.lo, std::ldexp(1.0, -100));
   EXPECT_EQ(brittle::to_float128(x) - float128(1), float128(std::ldexp(1.0, -100)));
   // The hash takes both doubles: values that differ only in lo give different bytes.
   std::vector<std::uint8_t> a, b;
   brittle::append_value_bytes(a, x);
-  brittle::append_value_bytes(b, dd_real(1.0));
+  brittle::append_value_bytes(b, DoubleDouble(1.0));
   EXPECT_EQ(a.size(), 16u);
   EXPECT_NE(a, b);
-  // QD's epsilon, the bound its operations keep: 2^-104, which dd_real.cpp writes as the
-  // decimal 4.93038065763132e-32 (so equal to 14 digits, not to the bit).
-  EXPECT_NEAR(std::numeric_limits<dd_real>::epsilon() / std::ldexp(1.0, -104), 1.0, 1e-14);
+  // Its epsilon is 2^-104 (core/double_double.hpp), as QD's is.
+  EXPECT_EQ(double(std::numeric_limits<DoubleDouble>::epsilon()), std::ldexp(1.0, -104));
   brittle::ScalarKind kind;
   ASSERT_TRUE(brittle::parse_scalar("double-double", kind));
   EXPECT_EQ(kind, brittle::ScalarKind::DoubleDouble);

@@ -178,9 +178,9 @@ TEST(Hdf5File, Float128IsReadByAnotherReaderAsTheSameNumbers) {
 TEST(Hdf5File, DoubleDoubleIsACompoundOfItsTwoDoubles) {
   // hi + lo with lo far below hi's last bit (2^-60 < 2^-52 = 1's ulp): both must be kept.
   test::TempDir dir;
-  const std::vector<dd_real> values = {dd_real(1.0, std::ldexp(1.0, -60)), dd_real(-3.0, -std::ldexp(1.0, -70))};
+  const std::vector<DoubleDouble> values = {DoubleDouble(1.0, std::ldexp(1.0, -60)), DoubleDouble(-3.0, -std::ldexp(1.0, -70))};
   expect_same_bits(saved_and_read(dir, values, {2}), values);
-  // A reader without QD asks for the member "hi" alone (io/hdf5_file.cpp) and gets the leading doubles.
+  // A reader that knows only doubles asks for the member "hi" alone (io/hdf5_file.cpp) and gets the leading doubles.
   const StoredType stored(dir.file("values.h5"), "/group/values");
   ASSERT_EQ(H5Tget_class(stored.type), H5T_COMPOUND);
   ASSERT_EQ(H5Tget_nmembers(stored.type), 2);

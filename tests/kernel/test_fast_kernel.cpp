@@ -104,8 +104,9 @@ RunSize run_size(ScalarKind scalar) {
     // break within 40 steps (1 us). Breaks come too fast there for the paper's alpha = 0.2 to
     // matter, so alpha = 0, beta = 1: any damage raises s_crit (the final state then differs
     // from the constant model's).
-    case ScalarKind::Float128: return {41, 16, 60e6, 40, 0.0, 1.0};
-    case ScalarKind::DoubleDouble: break;  // reference kernel only (scene.cpp)
+    // Double-double is software too (its reference kernel ~60x double): the same run.
+    case ScalarKind::Float128:
+    case ScalarKind::DoubleDouble: return {41, 16, 60e6, 40, 0.0, 1.0};
   }
   return {};
 }
@@ -170,7 +171,7 @@ TEST_P(FastKernelMatchesReference, InEveryOrderFrameAndBreakConvention) {
     case ScalarKind::Double: dispatch(double{}); break;
     case ScalarKind::LongDouble: dispatch(static_cast<long double>(0)); break;
     case ScalarKind::Float128: dispatch(float128{}); break;
-    case ScalarKind::DoubleDouble: break;  // runs on the reference kernel only (scene.cpp)
+    case ScalarKind::DoubleDouble: dispatch(DoubleDouble{}); break;
   }
 }
 
@@ -184,7 +185,7 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(AllCombinations, FastKernelMatchesReference,
                          ::testing::Combine(::testing::Values(ScalarKind::Float, ScalarKind::Double, ScalarKind::LongDouble,
-                                                              ScalarKind::Float128),
+                                                              ScalarKind::Float128, ScalarKind::DoubleDouble),
                                             ::testing::Values(AccumulatorKind::Plain, AccumulatorKind::Kahan),
                                             ::testing::Values(FractureModel::None, FractureModel::Constant,
                                                               FractureModel::DamageDependent)),
@@ -205,13 +206,15 @@ TEST_P(StableStretchMatchesReference, InEveryOrderFrameAndBreakConvention) {
       compare_all_configurations<long double, PlainSum<long double>>(model, StretchForm::Stable);
       break;
     case ScalarKind::Float128: compare_all_configurations<float128, PlainSum<float128>>(model, StretchForm::Stable); break;
-    case ScalarKind::DoubleDouble: break;  // runs on the reference kernel only (scene.cpp)
+    case ScalarKind::DoubleDouble:
+      compare_all_configurations<DoubleDouble, PlainSum<DoubleDouble>>(model, StretchForm::Stable);
+      break;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScalars, StableStretchMatchesReference,
                          ::testing::Combine(::testing::Values(ScalarKind::Float, ScalarKind::Double, ScalarKind::LongDouble,
-                                                              ScalarKind::Float128),
+                                                              ScalarKind::Float128, ScalarKind::DoubleDouble),
                                             ::testing::Values(FractureModel::None, FractureModel::Constant,
                                                               FractureModel::DamageDependent)),
                          [](const ::testing::TestParamInfo<StableCase>& info) {

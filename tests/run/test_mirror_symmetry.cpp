@@ -1,9 +1,9 @@
 // The paper's claim turned into a test: with the mirrored family order in the symmetric frame
 // every mirror pair stays mirrored to the bit, at every step, through branching; with the
-// search order (the paper's Fig. 3) round-off breaks the symmetry. Double-double too: QD's
-// a - b is not exactly -(b - a), but every operation of a dd_real is made of IEEE operations
-// rounded to nearest, which commute with negation, so the mirror node's terms, computed from
-// negated y components in the same order, are the exact negatives of the node's.
+// search order (the paper's Fig. 3) round-off breaks the symmetry. Double-double too: every
+// operation of core/double_double.hpp is made of IEEE operations rounded to nearest, which
+// commute with negation, so the mirror node's terms, computed from negated y components in the
+// same order, are the exact negatives of the node's.
 #include "run/engine.hpp"
 #include "support/test_support.hpp"
 
@@ -14,19 +14,16 @@ namespace {
 using namespace brittle;
 
 template <class S> class MirrorSymmetry : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double, float128, dd_real>;
+using Scalars = ::testing::Types<float, double, long double, float128, DoubleDouble>;
 TYPED_TEST_SUITE(MirrorSymmetry, Scalars);
 
-// float128 and double-double compute in software (~100x and ~115x double per bond update) and
-// double-double only on the reference kernel (scene.cpp says why).
-template <class S> constexpr bool in_software = std::is_same_v<S, float128> || std::is_same_v<S, dd_real>;
-template <class S> Overrides with_kernel(Overrides o) {
-  if (std::is_same_v<S, dd_real>) o.push_back({"numerics.kernel", "reference"});
-  return o;
-}
+// float128 and double-double compute in software (~100x and ~10x double per bond update on
+// the fast kernel, bench/notes.md).
+template <class S> constexpr bool in_software = std::is_same_v<S, float128> || std::is_same_v<S, DoubleDouble>;
+template <class S> Overrides with_kernel(Overrides o) { return o; }
 
 // Number of mirror pairs (n, m) with u_x(n) != u_x(m) or u_y(n) != -u_y(m), bit for bit (for
-// double-double: both doubles of each value, QD's operator==).
+// double-double: both doubles of each value, DoubleDouble's operator==).
 template <class S> int asymmetric_pairs(const GridShape& g, const State<S>& st) {
   int count = 0;
   for (int n = 0; n < g.nodes(); ++n) {
@@ -60,7 +57,7 @@ TYPED_TEST(MirrorSymmetry, MirroredOrderIsExactThroughBranching) {
 
 TYPED_TEST(MirrorSymmetry, MirroredOrderIsExactWithKahanAndDamageDependentToo) {
   using S = TypeParam;
-  // float128 stops at 7.5 us, before the crack starts; double-double (about 6 times faster
+  // float128 stops at 7.5 us, before the crack starts; double-double (about 10 times faster
   // than float128 here) goes on to 30 us, through branching, so that its damage-dependent
   // critical stretch is exercised.
   const bool quad = std::is_same_v<S, float128>;

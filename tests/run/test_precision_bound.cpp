@@ -69,8 +69,9 @@ TEST(PrecisionBound, DoubleAgreesWithFloat128ToTheRoundOffBound) {
 
 // Double-double (about 106 bits) against float128 (113), both with the stable stretch, which
 // removes the difference form's 4 / s: per bond a few units of round-off
-// (tests/model/test_bond_law.cpp derives ~11 u), so the bound above becomes N (11 + 3 + K) u with QD's
-// u = 2^-104 (dd_real's epsilon, the bound its operations keep): about 6e-28 over 200 steps.
+// (tests/model/test_bond_law.cpp derives ~11 u), so the bound above becomes N (11 + 3 + K) u with
+// u = 2^-104 (DoubleDouble's epsilon; its operations keep 3 to 15 u^2 = 0.75 to 3.75 2^-104,
+// core/double_double.hpp): about 6e-28 over 200 steps.
 // float128's own share of the difference is the same sum with 2^-113, 500 times smaller. A
 // double run (u = 2^-53) with the same stretch cannot pass it.
 double stable_bound(double unit_roundoff, int steps) {
@@ -82,10 +83,10 @@ TEST(PrecisionBound, DoubleDoubleAgreesWithFloat128ToItsRoundOffBound) {
   const int steps = 200;
   const auto scene = test::load(test::small_scene(41, 16),
                                 {{"fracture.model", "none"}, {"time.end", "5e-6"}, {"numerics.stretch", "stable"},
-                                 {"numerics.kernel", "reference"}});  // double-double's kernel (scene.cpp); same bits for the others
+                                 {"numerics.kernel", "reference"}});  // the same bits on the fast kernel
   const auto reference = displacement_after<float128>(scene, steps);
-  const double error = relative_l2(displacement_after<dd_real>(scene, steps), reference);
-  const double bound = stable_bound(std::numeric_limits<dd_real>::epsilon(), steps);
+  const double error = relative_l2(displacement_after<DoubleDouble>(scene, steps), reference);
+  const double bound = stable_bound(double(std::numeric_limits<DoubleDouble>::epsilon()), steps);
   EXPECT_LE(error, bound);
   EXPECT_GT(error, 0.0) << "106 and 113 bits cannot agree to the bit over 200 steps";
   const double double_error = relative_l2(displacement_after<double>(scene, steps), reference);

@@ -130,27 +130,28 @@ TEST(Runner, SnapshotsHoldTheRunsOwnScalarType) {
 TEST(Runner, DoubleDoubleSnapshotsKeepBothHalves) {
   test::TempDir dir;
   const H5File file = run_with_snapshot(dir, "dd", "double-double");
-  const auto dd = file.read<dd_real>("/snapshots/0/displacement");
+  const auto dd = file.read<DoubleDouble>("/snapshots/0/displacement");
   const auto view = file.read<double>("/snapshots/0/displacement_f64");
   ASSERT_EQ(dd.size(), view.size());
   bool wider = false;
   for (size_t k = 0; k < dd.size(); ++k) {
-    EXPECT_EQ(dd[k].x[0], view[k]);
-    wider |= dd[k].x[1] != 0.0;
+    EXPECT_EQ(dd[k].hi, view[k]);
+    wider |= dd[k].lo != 0.0;
   }
   EXPECT_TRUE(wider);
   EXPECT_EQ(file.string_attribute("/", "scalar"), "double-double");
 }
 
-// Double-double runs on the reference kernel whatever the scene asks (scene.cpp says why), and
-// brittle check says so; the fast kernel refuses it rather than give other bits.
-TEST(Runner, DoubleDoubleRunsOnTheReferenceKernel) {
+// Double-double runs on the fast kernel, as every scalar does (its subtraction is exactly
+// antisymmetric: core/double_double.hpp; the kernels' bits are compared in
+// tests/kernel/test_fast_kernel.cpp).
+TEST(Runner, DoubleDoubleRunsOnTheFastKernel) {
   auto scene = test::small_scene(41, 16, "dd");
   scene["numerics"]["scalar"] = "double-double";
   scene["numerics"]["kernel"] = "fast";
   const LoadedScene loaded = test::load(scene);
-  EXPECT_EQ(loaded.scene.numerics.kernel, KernelKind::Reference);
-  EXPECT_NE(kernel_reason(loaded.scene).find("double-double"), std::string::npos);
+  EXPECT_EQ(loaded.scene.numerics.kernel, KernelKind::Fast);
+  EXPECT_EQ(kernel_reason(loaded.scene), "");
 }
 
 }  // namespace
