@@ -234,6 +234,14 @@ template <class S> void register_stretch_pair() {
                   [] { return make_stepper<S, Plain>({{"numerics.stretch", "stable"}}, 1); });
 }
 
+// Double-double over double on the fast kernel: what 106 bits cost per bond update (A double,
+// B double-double; both plain, search order, constant s0, 1 thread).
+void register_double_double_pair() {
+  register_paired("paired/double_double_over_double/double-double/plain/search/constant/threads:1",
+                  [] { return make_stepper<double, PlainSum<double>>({{"fracture.model", "constant"}}, 1); },
+                  [] { return make_stepper<DoubleDouble, PlainSum<DoubleDouble>>({{"fracture.model", "constant"}}, 1); });
+}
+
 // The divide/square-root unit's floor for the bond loop: per bond, the reference's one square
 // root and two divisions (|r|, s = (|r| - |xi|) / |xi|, c s / |r|) for a pack of lanes, eight
 // independent bonds at a time and nothing else. Each evaluation serves 2 x width bond updates
@@ -288,12 +296,16 @@ void register_all() {
   register_scalar<long double, KahanSum<long double>>();
   register_scalar<float128, PlainSum<float128>>();
   register_scalar<float128, KahanSum<float128>>();
+  register_scalar<DoubleDouble, PlainSum<DoubleDouble>>();
+  register_scalar<DoubleDouble, KahanSum<DoubleDouble>>();
   register_pairs<float>();
   register_pairs<double>();
   register_stretch_pair<float>();
   register_stretch_pair<double>();
   register_stretch_pair<long double>();
   register_stretch_pair<float128>();
+  register_stretch_pair<DoubleDouble>();
+  register_double_double_pair();
   benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/float/threads:1", divider_floor<float>)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/double/threads:1", divider_floor<double>)->Apply(timed);

@@ -59,6 +59,7 @@ PAIRED = {
     "elastic_over_fracture": ("elastic / fracture", "fracture (constant s0)", "elastic (fracture none)"),
     "two_threads_over_one": ("2 threads / 1 thread (time)", "1 thread", "2 threads"),
     "stable_over_difference": ("stable / difference stretch", "difference", "stable"),
+    "double_double_over_double": ("double-double / double", "double", "double-double"),
 }
 
 
@@ -382,6 +383,10 @@ def targets_lines(micro, runs, peer, paired):
              f"{fmt(speedup, 2)} (median of back-to-back pairs; ratio of the medians {fmt(medians_ratio, 2)}; the "
              f"machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})" + step_speedup_text(paired),
              speedup >= 1.8)]
+    dd = paired_values(paired, "double_double_over_double")
+    if dd:
+        rows.append(("double-double / double, fast kernel (plain, search, constant; 1 thread)", "≤ 15",
+                     f"{fmt(dd[0], 2)} (paired batches)", dd[0] <= 15))
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
             full, lean = m["brittle"]["loop_ratio"], m["brittle-lean"]["loop_ratio"]

@@ -92,7 +92,7 @@ template <class O> struct DoubleWordArithmetic {
     const D cross = x.hi * y.lo + x.lo * y.hi;  // commutative: x y and y x are the same bits
     return fast_two_sum(c.hi, c.lo + cross);
   }
-  // x y for a double y (DWTimesFP1, Alg. 7 of Joldes et al.: 3/2 u^2 + 4 u^3).
+  // x y for a double y, the division's step: the his' exact product plus x.lo y, rounded.
   BRITTLE_DW_INLINE W multiply(const W& x, D y) {
     const W c = two_product(x.hi, y);
     return fast_two_sum(c.hi, c.lo + x.lo * y);
