@@ -71,8 +71,8 @@ reproduce: $(STUDIES)
 $(OWN_TARGETS): build
 	$(BRITTLE) study studies/$@.json $(STUDY_FLAGS)
 
-# The precision audit: 76 runs, float128 and double-double among them (about 25 minutes
-# on 2 idle cores, a third of it the 404 x 162 double-double reference), so it is its own target.
+# The precision audit: 72 runs, float128 and double-double among them (the runs' wall times sum
+# to about 10 minutes on 2 idle cores, README.md), so it is its own target.
 audit: build
 	$(BRITTLE) study studies/audit.json $(STUDY_FLAGS)
 

@@ -22,7 +22,7 @@ set grid lc rgb '#dddddd'
 set tics out nomirror
 set key outside right top vertical
 set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
-set title 'The price of accuracy (203 x 82): time per bond update against the error vs float128 at 10 us'
+set title 'The price of accuracy (203 x 82): time per bond update against the error vs the double-double reference at 10 us'
 set xlabel 'error vs reference at 10 µs'
 set ylabel 'ns per bond update (ns)'
 set logscale x

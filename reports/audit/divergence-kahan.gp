@@ -34,7 +34,6 @@ plot 'divergence-kahan.csv' using ($1*1000000):($2*1) skip 1 with lines title 'm
      'divergence-kahan.csv' using ($1*1000000):($4*1) skip 1 with lines title 'm-double-search-kahan-sym: double, search, kahan, symmetric', \
      'divergence-kahan.csv' using ($1*1000000):($5*1) skip 1 with lines title 'm-double-search-kahan-biased: double, search, kahan, biased', \
      'divergence-kahan.csv' using ($1*1000000):($6*1) skip 1 with lines title 'm-ldouble-search-kahan-sym: long double, search, kahan, symmetric', \
-     'divergence-kahan.csv' using ($1*1000000):($7*1) skip 1 with lines title 'm-ldouble-search-kahan-biased: long double, search, kahan, biased', \
      'divergence-kahan-paper.csv' using ($1*1000000):($2*1) skip 1 with points pt 7 ps 1.5 title 'paper, symmetric', \
      'divergence-kahan-paper.csv' using ($1*1000000):($3*1) skip 1 with points pt 7 ps 1.5 title 'paper, biased'
 unset multiplot

@@ -34,7 +34,6 @@ plot 'divergence-search.csv' using ($1*1000000):($2*1) skip 1 with lines title '
      'divergence-search.csv' using ($1*1000000):($4*1) skip 1 with lines title 'm-double-search-plain-sym: double, search, plain, symmetric', \
      'divergence-search.csv' using ($1*1000000):($5*1) skip 1 with lines title 'm-double-search-plain-biased: double, search, plain, biased', \
      'divergence-search.csv' using ($1*1000000):($6*1) skip 1 with lines title 'm-ldouble-search-plain-sym: long double, search, plain, symmetric', \
-     'divergence-search.csv' using ($1*1000000):($7*1) skip 1 with lines title 'm-ldouble-search-plain-biased: long double, search, plain, biased', \
      'divergence-search-paper.csv' using ($1*1000000):($2*1) skip 1 with points pt 7 ps 1.5 title 'paper, symmetric', \
      'divergence-search-paper.csv' using ($1*1000000):($3*1) skip 1 with points pt 7 ps 1.5 title 'paper, biased'
 unset multiplot

@@ -32,7 +32,5 @@ set yrange [*:*]
 plot 'whole-field-mirrored-biased.csv' using ($1*1000000):($2*1) skip 1 with lines title 'm-float-mirrored-plain-biased: float, mirrored, plain, biased', \
      'whole-field-mirrored-biased.csv' using ($1*1000000):($3*1) skip 1 with lines title 'm-float-mirrored-kahan-biased: float, mirrored, kahan, biased', \
      'whole-field-mirrored-biased.csv' using ($1*1000000):($4*1) skip 1 with lines title 'm-double-mirrored-plain-biased: double, mirrored, plain, biased', \
-     'whole-field-mirrored-biased.csv' using ($1*1000000):($5*1) skip 1 with lines title 'm-double-mirrored-kahan-biased: double, mirrored, kahan, biased', \
-     'whole-field-mirrored-biased.csv' using ($1*1000000):($6*1) skip 1 with lines title 'm-ldouble-mirrored-plain-biased: long double, mirrored, plain, biased', \
-     'whole-field-mirrored-biased.csv' using ($1*1000000):($7*1) skip 1 with lines title 'm-ldouble-mirrored-kahan-biased: long double, mirrored, kahan, biased'
+     'whole-field-mirrored-biased.csv' using ($1*1000000):($5*1) skip 1 with lines title 'm-double-mirrored-kahan-biased: double, mirrored, kahan, biased'
 unset multiplot

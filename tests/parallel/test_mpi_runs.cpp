@@ -135,10 +135,11 @@ TEST(MpiRun, RowsMovingBetweenRanksAtEveryStepKeepTheBits) {
 }
 
 // The wide scalars travel as their bytes (MPI_BYTE): long double (x87: 10 of 16 bytes carry the
-// value; the files hold zeros in the other 6) and float128 give the serial run's bits and
-// datasets too; 4 us (160 steps) on 60x24 keeps float128's software arithmetic short.
-TEST(MpiRun, LongDoubleAndFloat128SameBits) {
-  for (const char* scalar : {"'long double'", "float128"})
+// value; the files hold zeros in the other 6), float128 and double-double (its hi and lo; on the
+// fast kernel like the others) give the serial run's bits and datasets too; 4 us (160 steps) on
+// 60x24 keeps float128's software arithmetic short.
+TEST(MpiRun, WideScalarsSameBits) {
+  for (const char* scalar : {"'long double'", "float128", "double-double"})
     expect_same_bits(scene_file("fig4a"),
                      kSmall + " --set numerics.scalar=" + scalar +
                          " --set time.end=4e-6 --set outputs.snapshots=[4e-6] --set numerics.accumulator=kahan",
