@@ -40,13 +40,15 @@ TEST(Provenance, HasTheBuildTheArithmeticAndTheMachine) {
 
 TEST(Provenance, PacksNameTheIsaAndItsWidths) {
   // A float is half a double's 64 bits, so a SIMD register holds twice as many floats as doubles
-  // (AVX-512: 512 / 64 = 8 doubles, 512 / 32 = 16 floats).
+  // (AVX-512: 512 / 64 = 8 doubles, 512 / 32 = 16 floats); a double-double pack is a pack of his
+  // and a pack of los, as many lanes as doubles.
   const int doubles = simd::Pack<double>::width;
   if (doubles == 1) {
     EXPECT_EQ(pack_description(), "scalar: one node at a time");
   } else {
     EXPECT_EQ(pack_description(), std::string(simd::Pack<double>::isa) + ": " + std::to_string(doubles) + " doubles, " +
-                                      std::to_string(2 * doubles) + " floats");
+                                      std::to_string(2 * doubles) + " floats, " + std::to_string(doubles) +
+                                      " double-doubles");
   }
 }
 
