@@ -180,7 +180,8 @@ template <> class std::numeric_limits<brittle::DoubleDouble> {
   // 2^-104, four units of the last of 106 bits: QD's epsilon, and about the operations' bound
   // (3 to 15 u^2, u = 2^-53; see above).
   static constexpr brittle::DoubleDouble epsilon() { return {0x1p-104, 0.0}; }
-  static constexpr brittle::DoubleDouble max() { return {std::numeric_limits<double>::max(), 0x1p+970}; }
+  // lo below half of hi's ulp (2^971): hi + lo must round to hi.
+  static constexpr brittle::DoubleDouble max() { return {std::numeric_limits<double>::max(), 0x1p+969}; }
   static constexpr brittle::DoubleDouble min() { return {std::numeric_limits<double>::min(), 0.0}; }
   static constexpr brittle::DoubleDouble infinity() { return {std::numeric_limits<double>::infinity(), 0.0}; }
   static constexpr brittle::DoubleDouble quiet_NaN() { return {std::numeric_limits<double>::quiet_NaN(), 0.0}; }

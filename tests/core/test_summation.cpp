@@ -15,6 +15,8 @@ using brittle::KahanSum;
 using brittle::PlainSum;
 
 template <class S> class Summation : public ::testing::Test {};
+// Not double-double: the cancelling constructions below need a fixed precision, and a
+// double-double holds 1 + eps / 4 exactly (its lo is any double below hi's last bit).
 using Scalars = ::testing::Types<float, double, long double, float128>;
 TYPED_TEST_SUITE(Summation, Scalars);
 

@@ -29,7 +29,7 @@ namespace {
 using namespace brittle;
 
 template <class S> class EnergyConservation : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double, float128>;
+using Scalars = ::testing::Types<float, double, long double, float128, DoubleDouble>;
 TYPED_TEST_SUITE(EnergyConservation, Scalars);
 
 TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {

@@ -66,7 +66,7 @@ TEST(ReferenceKernel, ForceEqualsBruteForceDoubleLoop) {
 }
 
 template <class S> class KernelTyped : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double, float128>;
+using Scalars = ::testing::Types<float, double, long double, float128, DoubleDouble>;
 TYPED_TEST_SUITE(KernelTyped, Scalars);
 
 TYPED_TEST(KernelTyped, InternalForcesSumToZero) {

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Grid and length per scalar: long enough that a kill lands mid-run, short enough for the suite
-// (float128 is software arithmetic, ~100x slower than double).
+// (float128 is software arithmetic, ~100x slower than double; double-double about 13x).
 json checkpoint_scene(const std::string& scalar) {
   const bool quad = scalar == "float128";
   json s = test::small_scene(quad ? 14 : 61, quad ? 10 : 24, "cp");
@@ -78,8 +78,13 @@ TEST_P(Checkpoint, KilledAtARandomStepAndResumedGivesTheSameBits) {
   FAIL() << "the run always finished before it could be killed";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryScalar, Checkpoint, ::testing::Values("float", "double", "long double", "float128"),
-                         [](const auto& info) { return info.param == "long double" ? std::string("long_double") : info.param; });
+INSTANTIATE_TEST_SUITE_P(EveryScalar, Checkpoint, ::testing::Values("float", "double", "long double", "float128", "double-double"),
+                         [](const auto& info) {
+                           std::string name = info.param;  // test names take no ' ' or '-'
+                           std::replace(name.begin(), name.end(), ' ', '_');
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 // Starts a double run, stops it with SIGINT once a checkpoint exists; returns the out dir.
 std::string interrupted_run(const test::TempDir& dir, const json& scene, int* status, std::string* log) {

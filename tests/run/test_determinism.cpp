@@ -12,7 +12,7 @@ namespace {
 using namespace brittle;
 
 template <class S> class Determinism : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double, float128>;
+using Scalars = ::testing::Types<float, double, long double, float128, DoubleDouble>;
 TYPED_TEST_SUITE(Determinism, Scalars);
 
 template <class S, class Acc> std::string hash_after(const LoadedScene& scene, int threads, int steps) {
