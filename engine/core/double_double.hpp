@@ -119,12 +119,22 @@ template <class O> struct DoubleWordArithmetic {
   }
 };
 
+// The operators of a value made of a hi and a lo: the scalar below and kernel/simd.hpp's packs.
+// T gives from(DoubleWord) and word(); O is its lanes' operations.
+template <class T, class O> struct DoubleWordOperators {
+  using Arithmetic = DoubleWordArithmetic<O>;
+  friend T operator-(const T& x) { return T::from(Arithmetic::negate(x.word())); }
+  friend T operator+(const T& x, const T& y) { return T::from(Arithmetic::add(x.word(), y.word())); }
+  friend T operator-(const T& x, const T& y) { return T::from(Arithmetic::subtract(x.word(), y.word())); }
+  friend T operator*(const T& x, const T& y) { return T::from(Arithmetic::multiply(x.word(), y.word())); }
+  friend T operator/(const T& x, const T& y) { return T::from(Arithmetic::divide(x.word(), y.word())); }
+};
+
 #undef BRITTLE_DW_INLINE
 #pragma GCC diagnostic pop
 
 // The scalar: numerics.scalar = double-double.
-struct DoubleDouble {
-  using Arithmetic = DoubleWordArithmetic<DoubleLane>;
+struct DoubleDouble : DoubleWordOperators<DoubleDouble, DoubleLane> {
   double hi = 0, lo = 0;
 
   constexpr DoubleDouble() = default;
@@ -138,17 +148,6 @@ struct DoubleDouble {
   explicit operator float() const { return float(hi + lo); }
   explicit operator long double() const { return static_cast<long double>(hi) + static_cast<long double>(lo); }
 
-  friend DoubleDouble operator-(const DoubleDouble& x) { return {-x.hi, -x.lo}; }
-  friend DoubleDouble operator+(const DoubleDouble& x, const DoubleDouble& y) { return from(Arithmetic::add(x.word(), y.word())); }
-  friend DoubleDouble operator-(const DoubleDouble& x, const DoubleDouble& y) {
-    return from(Arithmetic::subtract(x.word(), y.word()));
-  }
-  friend DoubleDouble operator*(const DoubleDouble& x, const DoubleDouble& y) {
-    return from(Arithmetic::multiply(x.word(), y.word()));
-  }
-  friend DoubleDouble operator/(const DoubleDouble& x, const DoubleDouble& y) {
-    return from(Arithmetic::divide(x.word(), y.word()));
-  }
   DoubleDouble& operator+=(const DoubleDouble& y) { return *this = *this + y; }
   DoubleDouble& operator-=(const DoubleDouble& y) { return *this = *this - y; }
   DoubleDouble& operator*=(const DoubleDouble& y) { return *this = *this * y; }
@@ -166,7 +165,6 @@ struct DoubleDouble {
 inline DoubleDouble sqrt(const DoubleDouble& x) { return DoubleDouble::from(DoubleDouble::Arithmetic::square_root(x.word())); }
 inline DoubleDouble abs(const DoubleDouble& x) { return x.hi < 0 ? -x : x; }
 inline bool isfinite(const DoubleDouble& x) { return std::isfinite(x.hi) && std::isfinite(x.lo); }
-inline double to_double(const DoubleDouble& x) { return x.hi + x.lo; }
 
 }  // namespace brittle
 

@@ -81,7 +81,7 @@ template <class F> decltype(auto) visit_scalar(ScalarKind kind, F&& f) {
   throw std::logic_error("a scalar kind missing from visit_scalar");
 }
 
-template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // DoubleDouble: its own
+template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // DoubleDouble: hi + lo
 
 // A value in float128, exactly for float, double and long double; a double-double's hi + lo
 // rounded once to 113 bits (exact unless lo lies more than 60 bits below hi).

@@ -345,25 +345,13 @@ template <> struct Pack<float> {
 #define BRITTLE_SIMD_DOUBLE_DOUBLE 1
 // Double-double lanes: a pack of his and a pack of los, on which core/double_double.hpp's
 // algorithms run with the double pack's operations, so every lane computes the scalar's bits.
-template <class PD> struct DoubleDoubleLanes {
+template <class PD> struct DoubleDoubleLanes : DoubleWordOperators<DoubleDoubleLanes<PD>, PD> {
   using D = typename PD::V;
-  using A = DoubleWordArithmetic<PD>;
   D hi, lo;
+  DoubleDoubleLanes() = default;
+  DoubleDoubleLanes(D h, D l) : hi(h), lo(l) {}
   static DoubleDoubleLanes from(const DoubleWord<D>& w) { return {w.hi, w.lo}; }
   DoubleWord<D> word() const { return {hi, lo}; }
-  friend DoubleDoubleLanes operator-(const DoubleDoubleLanes& x) { return {-x.hi, -x.lo}; }
-  friend DoubleDoubleLanes operator+(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
-    return from(A::add(x.word(), y.word()));
-  }
-  friend DoubleDoubleLanes operator-(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
-    return from(A::subtract(x.word(), y.word()));
-  }
-  friend DoubleDoubleLanes operator*(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
-    return from(A::multiply(x.word(), y.word()));
-  }
-  friend DoubleDoubleLanes operator/(const DoubleDoubleLanes& x, const DoubleDoubleLanes& y) {
-    return from(A::divide(x.word(), y.word()));
-  }
 };
 
 // The pack of double-doubles over the double pack PD. Arrays of DoubleDouble are pairs hi, lo in
@@ -397,7 +385,7 @@ template <class PD> struct DoubleDoublePack {
     store(part, v);
     for (int l = 0; l < count; ++l) p[l] = part[l];
   }
-  static V square_root(const V& x) { return V::from(V::A::square_root(x.word())); }
+  static V square_root(const V& x) { return V::from(V::Arithmetic::square_root(x.word())); }
   // DoubleDouble's order: by hi, then lo.
   static M greater(const V& a, const V& b) {
     return PD::either(PD::greater(a.hi, b.hi), PD::both(PD::equal(a.hi, b.hi), PD::greater(a.lo, b.lo)));
