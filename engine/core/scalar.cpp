@@ -11,6 +11,11 @@ const NameTable<ScalarKind>& scalar_names() {
   return table;
 }
 
+const NameTable<RoundingMode>& rounding_names() {
+  static const NameTable<RoundingMode> table = {{RoundingMode::Nearest, "nearest"}, {RoundingMode::Stochastic, "stochastic"}};
+  return table;
+}
+
 const char* scalar_name(ScalarKind kind) { return name_of(scalar_names(), kind).c_str(); }
 
 int mantissa_bits(ScalarKind kind) {

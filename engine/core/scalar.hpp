@@ -4,6 +4,7 @@
 
 #include "core/double_double.hpp"
 #include "core/name_table.hpp"
+#include "core/stochastic_rounding.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -50,6 +51,10 @@ template <> struct ScalarTraits<DoubleDouble> {
   static constexpr int significant_bytes = 16;  // hi and lo, both hashed: the full bits
 };
 
+// numerics.rounding = stochastic (core/stochastic_rounding.hpp): the same kind, bits and names
+// as T; only the rounding of the bond law's and the integrator's operations differs.
+template <class T> struct ScalarTraits<Stochastic<T>> : ScalarTraits<T> {};
+
 // The type every diagnostic (energies, divergences) of a run is computed in: its own or wider.
 template <class S> struct WideOf { using type = long double; };
 template <> struct WideOf<long double> { using type = float128; };
@@ -81,12 +86,28 @@ template <class F> decltype(auto) visit_scalar(ScalarKind kind, F&& f) {
   throw std::logic_error("a scalar kind missing from visit_scalar");
 }
 
+// numerics.rounding: every operation rounded to nearest (IEEE 754's default), or the bond law's
+// and the integrator's at random (core/stochastic_rounding.hpp; float and double).
+enum class RoundingMode { Nearest, Stochastic };
+const NameTable<RoundingMode>& rounding_names();
+
+// f(ScalarType<S>{}) for the run's arithmetic: the kind's type, or its stochastic twin.
+template <class F> decltype(auto) visit_arithmetic(ScalarKind kind, RoundingMode rounding, F&& f) {
+  if (rounding == RoundingMode::Stochastic) {
+    if (kind == ScalarKind::Float) return f(ScalarType<Stochastic<float>>{});
+    if (kind == ScalarKind::Double) return f(ScalarType<Stochastic<double>>{});
+    throw std::logic_error("stochastic rounding is compiled for float and double only");
+  }
+  return visit_scalar(kind, std::forward<F>(f));
+}
+
 template <class S> double to_double(const S& x) { return static_cast<double>(x); }  // DoubleDouble: hi + lo
 
 // A value in float128, exactly for float, double and long double; a double-double's hi + lo
 // rounded once to 113 bits (exact unless lo lies more than 60 bits below hi).
 template <class S> float128 to_float128(const S& x) { return float128(x); }
 inline float128 to_float128(const DoubleDouble& x) { return float128(x.hi) + float128(x.lo); }
+template <class T> float128 to_float128(const Stochastic<T>& x) { return float128(x.v); }
 
 // Raw little-endian bytes that carry the value (no padding), for hashing state.
 template <class S> void append_value_bytes(std::vector<std::uint8_t>& out, const S& x) {
@@ -97,7 +118,8 @@ template <class S> void append_value_bytes(std::vector<std::uint8_t>& out, const
 
 // Calls X(S) for every scalar the engine is compiled for: the one list that the explicit
 // instantiations (run/, io/) expand, so a new scalar is added here once.
-#define BRITTLE_FOR_EACH_SCALAR(X) X(float) X(double) X(long double) X(float128) X(DoubleDouble)
+#define BRITTLE_FOR_EACH_SCALAR(X) \
+  X(float) X(double) X(long double) X(float128) X(DoubleDouble) X(Stochastic<float>) X(Stochastic<double>)
 
 // sqrt, abs and friends for every scalar (std:: for the built-ins, Boost for float128).
 using std::abs;

@@ -29,8 +29,8 @@ inline const NameTable<Integrator>& integrator_names() {
 // is the forward-Euler one), u += dt w. The new accelerations are the caller's (and no second kick).
 template <class S>
 void position_verlet_kick_drift(State<S>& s, std::int64_t steps_done, const S& dt, int threads = 0,
-                                std::int64_t first = 0, std::int64_t end = -1) {
-  kick_drift(s, steps_done == 0 ? S(0) : dt, dt, threads, first, end);
+                                std::int64_t first = 0, std::int64_t end = -1, const RoundingClock& clock = {}) {
+  kick_drift(s, steps_done == 0 ? S(0) : dt, dt, threads, first, end, clock);
 }
 
 }  // namespace brittle

@@ -4,6 +4,7 @@
 //   v(n+1) = v(n+1/2) + dt/2 a(n+1).
 // Each node updates only itself, so the loops are parallel without any reduction.
 #include "core/parallel.hpp"
+#include "core/stochastic_rounding.hpp"
 #include "core/state.hpp"
 
 #include <cstdint>
@@ -14,9 +15,11 @@ namespace brittle {
 // the vectors the compiler must assume a store to vx may change ax or half_dt, and runs the
 // loop one scalar at a time, reloading everything (8 % of a step). Each element's operations
 // are the same either way, so the bits are too. Nodes [first, end) only (end < 0: all), for a
-// process that owns part of the plate (run/engine.hpp).
+// process that owns part of the plate (run/engine.hpp). `clock`: each node's operations are
+// one site of stochastic rounding (core/stochastic_rounding.hpp); nothing for other scalars.
 template <class S>
-void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1) {
+void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1,
+                const RoundingClock& clock = {}) {
   const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
   const S h = half_dt, d = dt;
   S* __restrict ux = s.ux.data();
@@ -27,6 +30,7 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
+    const RoundingSite<S> site(clock, std::uint64_t(n), std::uint64_t(n), RoundingSiteKind::KickDrift);
     const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
     vx[n] = wx;
     vy[n] = wy;
@@ -36,7 +40,9 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
 }
 
 // v += dt/2 a with the new accelerations (restrict pointers: see kick_drift).
-template <class S> void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1) {
+template <class S>
+void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1,
+          const RoundingClock& clock = {}) {
   const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
   const S h = half_dt;
   S* __restrict vx = s.vx.data();
@@ -45,6 +51,7 @@ template <class S> void kick(State<S>& s, const S& half_dt, int threads = 0, std
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
+    const RoundingSite<S> site(clock, std::uint64_t(n), std::uint64_t(n), RoundingSiteKind::Kick);
     vx[n] += h * ax[n];
     vy[n] += h * ay[n];
   }

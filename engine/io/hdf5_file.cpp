@@ -57,6 +57,8 @@ template <> hid_t hdf5_type<DoubleDouble>() {
   static const hid_t t = make_double_double_type();
   return t;
 }
+template <> hid_t hdf5_type<Stochastic<float>>() { return H5T_NATIVE_FLOAT; }  // the same bits as T
+template <> hid_t hdf5_type<Stochastic<double>>() { return H5T_NATIVE_DOUBLE; }
 template <> hid_t hdf5_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <> hid_t hdf5_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <> hid_t hdf5_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }

@@ -19,6 +19,8 @@ template <> hid_t hdf5_type<double>();
 template <> hid_t hdf5_type<long double>();
 template <> hid_t hdf5_type<float128>();
 template <> hid_t hdf5_type<DoubleDouble>();  // compound {hi, lo} of two doubles
+template <> hid_t hdf5_type<Stochastic<float>>();
+template <> hid_t hdf5_type<Stochastic<double>>();
 template <> hid_t hdf5_type<std::int32_t>();
 template <> hid_t hdf5_type<std::int64_t>();
 template <> hid_t hdf5_type<std::uint8_t>();

@@ -58,6 +58,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) override {
     bonds_.restore_canonical(bits, broken_energy);
   }
+  void set_rounding_clock(const RoundingClock& clock) override { clock_ = clock; }
   bool set_rows(int first, int end) override {
     schedule_.set_rows(first, end);
     return true;
@@ -121,7 +122,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   // Band [j0, j1): its rows bottom to top, once per column tile.
   template <class Effect, bool BreakFirst, StretchForm F>
   void run_band(ThreadScratch<S>& sc, int j0, int j1, const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    PackLoop<S, Acc, F> loop(geo_, bonds_, planner_, schedule_, law_);
+    PackLoop<S, Acc, F> loop(geo_, bonds_, planner_, schedule_, law_, clock_);
     const typename PackLoop<S, Acc, F>::Constants k = loop.constants();
     if (sc.plans_j0 != j0 || sc.plans_j1 != j1 || sc.plans_ux != ux || sc.plans_uy != uy || sc.plans_ring != sc.ring.data()) {
       sc.plans.resize(j1 - j0);
@@ -158,6 +159,7 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   RowPlanner<S> planner_;
   Schedule schedule_;
   std::vector<ThreadScratch<S>> scratch_;           // per thread
+  RoundingClock clock_;                             // this evaluation's (stochastic rounding only)
   mutable EnergyDensity<S> energy_density_;         // its per-thread buffers (energy_density is const)
 };
 

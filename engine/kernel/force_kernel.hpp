@@ -62,6 +62,10 @@ template <class S> class ForceKernel {
     std::size_t bytes;
   };
   virtual std::vector<NodeBytes> bond_arrays(bool /*partners_read*/) { return {}; }
+
+  // The seed and time index of the next evaluation's stochastic rounding
+  // (core/stochastic_rounding.hpp); kernels of round-to-nearest scalars ignore it.
+  virtual void set_rounding_clock(const RoundingClock& /*clock*/) {}
 };
 
 }  // namespace brittle

@@ -94,7 +94,10 @@ BRITTLE_ALWAYS_INLINE Reach<S, F> reach(const StencilGeometry<S>& geo, const Nod
   Reach<S, F> r;
   const auto ex = partner_lanes<Interior>(geo, t.ux, np.i0, t.column) - np.ux;
   const auto ey = partner_lanes<Interior>(geo, t.uy, np.i0, t.column) - np.uy;
-  const auto xi_x = P::load(t.x + np.i0) - np.x;
+  const auto xi_x = [&] {  // geometry: rounded to nearest, as the reference's stored xi (stochastic rounding)
+    const RoundToNearest<S> nearest;
+    return P::load(t.x + np.i0) - np.x;
+  }();
   r.rx = xi_x + ex;
   r.ry = P::broadcast(t.xi_y) + ey;
   r.length = P::square_root(r.rx * r.rx + r.ry * r.ry);
@@ -147,8 +150,8 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   using Constants = PackConstants<S>;
 
   PackLoop(const StencilGeometry<S>& geo, BondState<S>& bonds, const RowPlanner<S>& planner, const Schedule& schedule,
-           const LawConstants<S>& law)
-      : geo_(geo), bonds_(bonds), planner_(planner), schedule_(schedule), law_(law) {}
+           const LawConstants<S>& law, const RoundingClock& clock = {})
+      : geo_(geo), bonds_(bonds), planner_(planner), schedule_(schedule), law_(law), clock_(clock) {}
 
   Constants constants() const {
     return {P::broadcast(law_.c_volume), P::broadcast(law_.s0), P::broadcast(law_.density)};
@@ -197,7 +200,10 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     // The same-row slots are all in bond word 0 (RowPlanner::plan_row), which stays in a register.
     M broke = P::none();
     for (const Term& t : plan.same_row)
-      evaluate_owned<Effect, BreakFirst, Interior>(np, t, reach<Interior, Form>(geo_, np, t), np.forward[0], k, y_offset, broke);
+      in_bond_site(np, j, t, [&] {
+        return evaluate_owned<Effect, BreakFirst, Interior>(np, t, reach<Interior, Form>(geo_, np, t), np.forward[0], k,
+                                                            y_offset, broke);
+      });
     record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.same_row.data(),
                                                   plan.same_row.data() + plan.same_row.size(), np.forward[0], false, k);
   }
@@ -209,6 +215,10 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
                                       const Constants& k) {
     const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
+    // Stochastic rounding (core/stochastic_rounding.hpp, one lane): the node's sums are a site,
+    // the reference kernel's; nothing for other scalars.
+    const RoundingSite<S> node_site(clock_, std::uint64_t(std::int64_t(j) * geo_.nx + np.i0),
+                                    std::uint64_t(std::int64_t(j) * geo_.nx + np.i0), RoundingSiteKind::NodeSum);
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
     for (const TermRun& run : runs) {
@@ -234,21 +244,32 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
         case TermKind::OwnCompute:
         {
           const Words bits = np.forward[run.word];
-          // Eight square roots first, then their bonds' divisions and terms in order (the same
-          // order of additions): the divider gets independent work while each bond's chain of
-          // square root, division and division runs out (bench/notes.md). Scalar types one bond
-          // at a time: a long double Reach kept in memory would cost x87 stores and loads.
-          constexpr int kChunk = W == 1 ? 1 : 8;
-          Reach<S, Form> r[kChunk];
-          while (t != end) {
-            const int n = int(std::min<std::ptrdiff_t>(kChunk, end - t));
-            for (int q = 0; q < n; ++q) r[q] = reach<Interior, Form>(geo_, np, t[q]);
-            for (int q = 0; q < n; ++q) {
-              const Bond b = evaluate_owned<Effect, BreakFirst, Interior>(np, t[q], r[q], bits, k, y_offset, broke);
+          if constexpr (is_stochastic<S>) {  // one bond at a time, each its own site
+            for (; t != end; ++t) {
+              const Bond b = in_bond_site(np, j, *t, [&] {
+                return evaluate_owned<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k,
+                                                                    y_offset, broke);
+              });
               sx.add(b.fx);
               sy.add(b.fy);
             }
-            t += n;
+          } else {
+            // Eight square roots first, then their bonds' divisions and terms in order (the same
+            // order of additions): the divider gets independent work while each bond's chain of
+            // square root, division and division runs out (bench/notes.md). Scalar types one bond
+            // at a time: a long double Reach kept in memory would cost x87 stores and loads.
+            constexpr int kChunk = W == 1 ? 1 : 8;
+            Reach<S, Form> r[kChunk];
+            while (t != end) {
+              const int n = int(std::min<std::ptrdiff_t>(kChunk, end - t));
+              for (int q = 0; q < n; ++q) r[q] = reach<Interior, Form>(geo_, np, t[q]);
+              for (int q = 0; q < n; ++q) {
+                const Bond b = evaluate_owned<Effect, BreakFirst, Interior>(np, t[q], r[q], bits, k, y_offset, broke);
+                sx.add(b.fx);
+                sy.add(b.fy);
+              }
+              t += n;
+            }
           }
         }
           record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,
@@ -256,7 +277,9 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
           break;
         case TermKind::CrossCompute:
           for (const Words bits = np.backward[run.word]; t != end; ++t) {
-            const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k);
+            const Bond b = in_bond_site(np, j, *t, [&] {
+              return evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k);
+            });
             sx.add(b.fx);
             sy.add(b.fy);
             if constexpr (Effect::breaks) broke = P::either(broke, b.broke);
@@ -293,7 +316,9 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   __attribute__((noinline)) void record_run_breaks(ThreadScratch<S>& sc, int j, int j1, NodePack<S> np, const Term* t,
                                                    const Term* end, Words bits, bool cross, Constants k) {
     for (; t != end; ++t) {
-      const Bond b = evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k);
+      const Bond b = in_bond_site(np, j, *t, [&] {
+        return evaluate<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k);
+      });
       if (P::any(b.broke)) record_breaks(sc, j, j1, np.i0, *t, cross, b.broke, b.s, b.length);
     }
   }
@@ -303,6 +328,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   // values in memory, which costs 80-bit stores in every long double bond.)
   __attribute__((noinline)) void record_breaks(ThreadScratch<S>& sc, int j, int j1, int i0, const Term& t, bool cross,
                                                M broke, V s_lanes, V length_lanes) {
+    const RoundToNearest<S> nearest;  // the broken energies are diagnostics (stochastic rounding)
     const int nx = geo_.nx, F = geo_.half;
     S s[W], length[W];
     P::store(s, s_lanes);
@@ -327,11 +353,25 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     }
   }
 
+  // f() inside the site of t's bond for the pack's node (stochastic rounding: one lane); just
+  // f() for other scalars.
+  template <class F> BRITTLE_ALWAYS_INLINE auto in_bond_site(const NodePack<S>& np, int j, const Term& t, F&& f) const {
+    if constexpr (is_stochastic<S>) {
+      static_assert(W == 1, "stochastic rounding runs one lane at a time");
+      const std::int64_t n = std::int64_t(j) * geo_.nx + np.i0, m = std::int64_t(t.partner_row) * geo_.nx + np.i0 + t.column;
+      const RoundingSite<S> site = bond_rounding_site<S>(clock_, n, m);
+      return f();
+    } else {
+      return f();
+    }
+  }
+
   const StencilGeometry<S>& geo_;
   BondState<S>& bonds_;
   const RowPlanner<S>& planner_;
   const Schedule& schedule_;
   const LawConstants<S>& law_;
+  RoundingClock clock_;
 };
 
 }  // namespace brittle

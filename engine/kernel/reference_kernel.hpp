@@ -50,6 +50,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   std::int64_t bond_entries() const override { return family_.entries(); }
+  void set_rounding_clock(const RoundingClock& clock) override { clock_ = clock; }
 
   std::int64_t broken_bonds() const override {
     std::int64_t broken_ends = 0;
@@ -195,37 +196,52 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
-      Acc fx, fy;
       std::int32_t broke = 0;
-      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
-        if constexpr (Effect::breaks) {
-          if (!intact_[e]) continue;
-        }
-        const std::int32_t m = family_.partner[e];
-        const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
-        if constexpr (Effect::breaks) {
-          S critical = Effect::template critical<ScalarLanes<S>>(
-              s0, [&] { return std::pair{node_critical_[n], node_critical_[m]}; }, conventions_.pair);
-          // Per-node horizons: this end's own s0_i times the factor of eq. 11 (node_critical_ holds
-          // s0 times it), as the authors' code multiplies its node's critical strain.
-          if (s0_scale) critical = critical * s0_scale[n];
-          if (exceeds(b.bond, critical) && breakable(n, m)) {
-            // Irreversible. This end's half of the bond energy.
-            const S s_broken = b.bond.value();
-            intact_[e] = 0;
-            ++broke;
-            broken_energy_[n] += broken_end_energy(c_volume_of(e), law_.volume, s_broken, family_.xi_length[e]);
-            if (break_before_force) continue;
-            // Default: the bond still pulls in this evaluation and is gone from the next.
+      {
+        // Stochastic rounding (core/stochastic_rounding.hpp): a node's sums and its a = F / rho
+        // are one site, each bond's evaluation another, named by its two ends, so that both ends
+        // evaluate it with the same draws on negated operands and get negated terms.
+        const RoundingSite<S> node_site(clock_, std::uint64_t(n), std::uint64_t(n), RoundingSiteKind::NodeSum);
+        Acc fx, fy;
+        for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
+          if constexpr (Effect::breaks) {
+            if (!intact_[e]) continue;
           }
+          const std::int32_t m = family_.partner[e];
+          S tx, ty;
+          {
+            const RoundingSite<S> bond_site = bond_rounding_site<S>(clock_, n, m);
+            const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
+            if constexpr (Effect::breaks) {
+              S critical = Effect::template critical<ScalarLanes<S>>(
+                  s0, [&] { return std::pair{node_critical_[n], node_critical_[m]}; }, conventions_.pair);
+              // Per-node horizons: this end's own s0_i times the factor of eq. 11 (node_critical_ holds
+              // s0 times it), as the authors' code multiplies its node's critical strain.
+              if (s0_scale) critical = critical * s0_scale[n];
+              if (exceeds(b.bond, critical) && breakable(n, m)) {
+                // Irreversible. This end's half of the bond energy (a diagnostic: rounded to nearest).
+                const S s_broken = b.bond.value();
+                intact_[e] = 0;
+                ++broke;
+                {
+                  const RoundToNearest<S> nearest;
+                  broken_energy_[n] += broken_end_energy(c_volume_of(e), law_.volume, s_broken, family_.xi_length[e]);
+                }
+                if (break_before_force) continue;
+                // Default: the bond still pulls in this evaluation and is gone from the next.
+              }
+            }
+            const S coefficient = force_coefficient(b.bond, c_volume_of(e), b.length);
+            tx = coefficient * b.rx;
+            ty = coefficient * b.ry;
+          }
+          fx.add(tx);
+          fy.add(ty);
+          if (float_sums) store_sum_as_float(fx), store_sum_as_float(fy);
         }
-        const S coefficient = force_coefficient(b.bond, c_volume_of(e), b.length);
-        fx.add(coefficient * b.rx);
-        fy.add(coefficient * b.ry);
-        if (float_sums) store_sum_as_float(fx), store_sum_as_float(fy);
+        ax[n] = fx.value() / density;
+        ay[n] = (fy.value() + by[n]) / density;
       }
-      ax[n] = fx.value() / density;
-      ay[n] = (fy.value() + by[n]) / density;
       if constexpr (Effect::breaks) intact_count_[n] -= broke;
       if (in_loop) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
     }
@@ -234,6 +250,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   Family<S> family_;
   LawConstants<S> law_;
   int threads_;
+  RoundingClock clock_;                    // this evaluation's (stochastic rounding only)
   std::vector<std::uint8_t> intact_;       // per entry
   std::vector<std::int32_t> intact_count_; // per node
   std::vector<S> broken_energy_;           // per node, this end's share

@@ -84,16 +84,16 @@ template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   std::vector<S> uy_before;
   timed(seconds, [&] {
     if (load_changes) uy_before = state_.uy;
-    if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, first, end);
-    else position_verlet_kick_drift(state_, step_, dt_, threads_, first, end);
+    if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, first, end, rounding_clock(step_));
+    else position_verlet_kick_drift(state_, step_, dt_, threads_, first, end, rounding_clock(step_));
     if (scene_.numerics.single_precision_part == SinglePrecisionPart::Displacements)
       store_displacements_as_float(state_, first, end);
     if (load_changes) advance_load(uy_before, first, end);
   });
   timed(communication_.halo_seconds, [&] { exchange_halo(); });
   timed(seconds, [&] {
-    evaluate_accelerations();
-    if (velocity_verlet) kick(state_, half_dt_, threads_, first, end);
+    evaluate_accelerations(step_ + 1);
+    if (velocity_verlet) kick(state_, half_dt_, threads_, first, end, rounding_clock(step_ + 1));
   });
   ++step_;
   rebalance_ranks(seconds);

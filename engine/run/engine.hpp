@@ -57,7 +57,10 @@ template <class S, class Acc> class Engine {
   const PreloadSummary* preload() const { return preloaded_ ? &preload_ : nullptr; }
 
   // Recomputes a = F(u) / rho for the current u (tests use it after setting u by hand).
-  void evaluate_accelerations();
+  void evaluate_accelerations() { evaluate_accelerations(step_); }
+  // a(index) = F(u) / rho: the index keys the stochastic rounding's draws (core/stochastic_rounding.hpp).
+  void evaluate_accelerations(std::int64_t index);
+  RoundingClock rounding_clock(std::int64_t index) const { return {scene_.numerics.rounding_seed, index}; }
 
   // Continue from a checkpoint: the state (u, v and the accelerations a(u) of that step), the
   // step count and the complementary work; the bond state goes to kernel().restore_bond_state.

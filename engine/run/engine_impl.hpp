@@ -95,7 +95,8 @@ template <class S, class Acc> void Engine<S, Acc>::set_preloaded_body_force(std:
   if (traction != applied_traction_) set_body_force(traction);  // unchanged once the pulse has risen
 }
 
-template <class S, class Acc> void Engine<S, Acc>::evaluate_accelerations() {
+template <class S, class Acc> void Engine<S, Acc>::evaluate_accelerations(std::int64_t index) {
+  kernel_->set_rounding_clock(rounding_clock(index));
   kernel_->accelerations(state_.ux.data(), state_.uy.data(), body_force_y_.data(), state_.ax.data(), state_.ay.data());
 }
 
@@ -116,12 +117,12 @@ template <class S, class Acc> void Engine<S, Acc>::step() {
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
   const std::vector<S> uy_before = load_changes ? state_.uy : std::vector<S>();
   const bool velocity_verlet = scene_.numerics.integrator == Integrator::VelocityVerlet;
-  if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_);
-  else position_verlet_kick_drift(state_, step_, dt_, threads_);
+  if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, 0, -1, rounding_clock(step_));
+  else position_verlet_kick_drift(state_, step_, dt_, threads_, 0, -1, rounding_clock(step_));
   if (scene_.numerics.single_precision_part == SinglePrecisionPart::Displacements) store_displacements_as_float(state_);
   if (load_changes) advance_load(uy_before, 0, nodes);
-  evaluate_accelerations();
-  if (velocity_verlet) kick(state_, half_dt_, threads_);
+  evaluate_accelerations(step_ + 1);
+  if (velocity_verlet) kick(state_, half_dt_, threads_, 0, -1, rounding_clock(step_ + 1));
   ++step_;
 }
 

@@ -64,7 +64,7 @@ LoadedScene scene_of_checkpoint(const std::string& dir_and_name) {
 }
 
 nlohmann::json run_scene(const LoadedScene& scene, const RunOptions& options) {
-  return visit_scalar(scene.scene.numerics.scalar, [&](auto type) {
+  return visit_arithmetic(scene.scene.numerics.scalar, scene.scene.numerics.rounding, [&](auto type) {
     return run_with_accumulator<typename decltype(type)::type>(scene, options);
   });
 }

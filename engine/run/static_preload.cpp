@@ -63,17 +63,41 @@ PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const 
   return out;
 }
 
+namespace {
+// The same grid in another scalar, each coordinate through `convert`.
+template <class To, class From, class Convert> Grid<To> grid_in(const Grid<From>& grid, Convert convert) {
+  Grid<To> out;
+  out.shape = grid.shape;
+  out.frame = grid.frame;
+  out.dx = convert(grid.dx);
+  out.dy = convert(grid.dy);
+  out.vertex = grid.vertex;
+  for (const From& x : grid.x) out.x.push_back(convert(x));
+  for (const From& y : grid.y) out.y.push_back(convert(y));
+  return out;
+}
+
+// Stochastic rounding rounds the bond law's and the integrator's operations only
+// (core/stochastic_rounding.hpp): the start is T's round-to-nearest static field.
+template <class T>
+PreloadedStart<Stochastic<T>> preload_rounded_to_nearest(const Scene& scene, const Grid<Stochastic<T>>& grid,
+                                                         const StaticSettings& settings) {
+  const Grid<T> plain = grid_in<T>(grid, [](const Stochastic<T>& x) { return x.v; });
+  const PreloadedStart<T> start = static_preload<T>(scene, plain, law_constants<T>(scene, plain), settings);
+  PreloadedStart<Stochastic<T>> out;
+  out.summary = start.summary;
+  out.ux.assign(start.ux.begin(), start.ux.end());
+  out.uy.assign(start.uy.begin(), start.uy.end());
+  return out;
+}
+}  // namespace
+
 // Eigen has no NumTraits for DoubleDouble (core/double_double.hpp), so a double-double run takes the static field solved in float128 (113 bits, more than its 106) on
 // the same coordinates, rounded to double-double (hi, then the rest).
 template <>
 PreloadedStart<DoubleDouble> static_preload<DoubleDouble>(const Scene& scene, const Grid<DoubleDouble>& grid,
                                                 const LawConstants<DoubleDouble>&, const StaticSettings& settings) {
-  Grid<float128> wide_grid;
-  wide_grid.shape = grid.shape;
-  wide_grid.frame = grid.frame;
-  wide_grid.dx = to_float128(grid.dx);
-  for (const DoubleDouble& x : grid.x) wide_grid.x.push_back(to_float128(x));
-  for (const DoubleDouble& y : grid.y) wide_grid.y.push_back(to_float128(y));
+  const Grid<float128> wide_grid = grid_in<float128>(grid, [](const DoubleDouble& x) { return to_float128(x); });
   const PreloadedStart<float128> wide =
       static_preload<float128>(scene, wide_grid, law_constants<float128>(scene, wide_grid), settings);
   auto narrow = [](const float128& x) {
@@ -87,10 +111,26 @@ PreloadedStart<DoubleDouble> static_preload<DoubleDouble>(const Scene& scene, co
   return out;
 }
 
+template <>
+PreloadedStart<Stochastic<float>> static_preload<Stochastic<float>>(const Scene& scene, const Grid<Stochastic<float>>& grid,
+                                                                    const LawConstants<Stochastic<float>>&,
+                                                                    const StaticSettings& settings) {
+  return preload_rounded_to_nearest<float>(scene, grid, settings);
+}
+template <>
+PreloadedStart<Stochastic<double>> static_preload<Stochastic<double>>(const Scene& scene, const Grid<Stochastic<double>>& grid,
+                                                                      const LawConstants<Stochastic<double>>&,
+                                                                      const StaticSettings& settings) {
+  return preload_rounded_to_nearest<double>(scene, grid, settings);
+}
+
 #define BRITTLE_INSTANTIATE(S)                                                                   \
   template PreloadedStart<S> static_preload<S>(const Scene&, const Grid<S>&, const LawConstants<S>&, \
                                                const StaticSettings&);
-BRITTLE_FOR_EACH_SCALAR(BRITTLE_INSTANTIATE)
+BRITTLE_INSTANTIATE(float)
+BRITTLE_INSTANTIATE(double)
+BRITTLE_INSTANTIATE(long double)
+BRITTLE_INSTANTIATE(float128)  // double-double and the stochastic scalars: the specializations above
 #undef BRITTLE_INSTANTIATE
 
 }  // namespace brittle

@@ -46,5 +46,14 @@ PreloadedStart<S> static_preload(const Scene& scene, const Grid<S>& grid, const 
 template <>
 PreloadedStart<DoubleDouble> static_preload<DoubleDouble>(const Scene& scene, const Grid<DoubleDouble>& grid,
                                                 const LawConstants<DoubleDouble>& law, const StaticSettings& settings);
+// Stochastic rounding: the round-to-nearest field of its T (static_preload.cpp says why).
+template <>
+PreloadedStart<Stochastic<float>> static_preload<Stochastic<float>>(const Scene& scene, const Grid<Stochastic<float>>& grid,
+                                                                    const LawConstants<Stochastic<float>>& law,
+                                                                    const StaticSettings& settings);
+template <>
+PreloadedStart<Stochastic<double>> static_preload<Stochastic<double>>(const Scene& scene, const Grid<Stochastic<double>>& grid,
+                                                                      const LawConstants<Stochastic<double>>& law,
+                                                                      const StaticSettings& settings);
 
 }  // namespace brittle

@@ -181,6 +181,14 @@ void check_single_precision(const Scene& s) {
     if (n.single_constants.any())
       throw InputError("numerics.single_precision_constants", "applies to a double run (numerics.scalar = double); allowed here: []");
   }
+  if (n.rounding == RoundingMode::Stochastic) {
+    if (n.scalar != ScalarKind::Float && n.scalar != ScalarKind::Double)
+      throw InputError("numerics.rounding", std::string("stochastic rounding is for float and double; with numerics.scalar = ") +
+                                                scalar_name(n.scalar) + " allowed here: nearest");
+    if (n.single_precision_part != SinglePrecisionPart::None || n.single_constants.any())
+      throw InputError("numerics.rounding", "stochastic rounding applies to the whole run; with "
+                                            "numerics.single_precision_part or numerics.single_precision_constants set allowed here: nearest");
+  }
   if (n.single_precision_part == SinglePrecisionPart::ForceSums && n.accumulator != AccumulatorKind::Plain)
     throw InputError("numerics.single_precision_part", "force_sums stores a plain sum in float; with numerics.accumulator = "
                                                        "kahan allowed here: none|coordinates|displacements|stretch");
@@ -197,10 +205,11 @@ void check_single_precision(const Scene& s) {
 void resolve_conventions(Scene& s, const json& doc) {
   s.grid.vertex = s.conventions.node_placement == NodePlacement::Vertex;
   check_single_precision(s);
+  const json* kernel = lookup(doc, "numerics.kernel");
+  const bool fast_asked = kernel && kernel->is_string() && kernel->get<std::string>() == "fast";
   const std::string why = reference_only_keys(s);
   if (why.empty()) return;
-  const json* kernel = lookup(doc, "numerics.kernel");
-  if (kernel && kernel->is_string() && kernel->get<std::string>() == "fast")
+  if (fast_asked)
     throw InputError("numerics.kernel", "the fast kernel cannot serve " + why + "; allowed here: reference");
   if (s.loading.mode == LoadingMode::Preloaded)
     throw InputError("loading.mode", "the static preload is solved on the fast kernel's stencil, which cannot serve " +

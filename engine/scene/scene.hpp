@@ -88,6 +88,8 @@ struct Scene {
 
   struct Numerics : NumericsChoices {  // and stretch
     ScalarKind scalar = ScalarKind::Double;
+    RoundingMode rounding = RoundingMode::Nearest;
+    std::uint64_t rounding_seed = 0;  // the stochastic rounding's draws (core/stochastic_rounding.hpp)
     FamilyOrder order = FamilyOrder::Search;
     AccumulatorKind accumulator = AccumulatorKind::Plain;
     KernelKind kernel = KernelKind::Fast;

@@ -228,6 +228,14 @@ std::vector<KeySpec> build_schema() {
   t.push_back(choice("numerics.scalar", scalar_names(), ScalarKind::Double,
                      "arithmetic of the whole run (double-double: two doubles, about 106 bits)",
                      [](Scene& s, ScalarKind v) { s.numerics.scalar = v; }));
+  t.push_back(choice("numerics.rounding", rounding_names(), RoundingMode::Nearest,
+                     "nearest: every operation rounded to nearest; stochastic: each operation of the bond law and the "
+                     "integrator rounded to one of its two neighbours at random, the farther with probability "
+                     "distance / gap (float and double)",
+                     [](Scene& s, RoundingMode v) { s.numerics.rounding = v; }));
+  t.push_back(integer("numerics.rounding_seed", 0, 0, 2147483647L,
+                      "the stochastic rounding's seed: the run's bits depend on it alone (any threads, ranks, machine)",
+                      [](Scene& s, int v) { s.numerics.rounding_seed = std::uint64_t(v); }));
   t.push_back(choice("numerics.order", family_order_names(), FamilyOrder::Search,
                      "family order: search (paper Fig. 3) or mirrored below the crack line",
                      [](Scene& s, FamilyOrder v) { s.numerics.order = v; }));

@@ -111,8 +111,14 @@ RunSize run_size(ScalarKind scalar) {
   return {};
 }
 
-nlohmann::json scene_json(ScalarKind scalar, AccumulatorKind acc, FractureModel model) {
-  const RunSize size = run_size(scalar);
+// Stochastic rounding (one lane per kernel, ~100x the fast kernel's double): double-double's run.
+template <class S> RunSize run_size_of() {
+  return is_stochastic<S> ? RunSize{41, 16, 60e6, 40, 0.0, 1.0} : run_size(ScalarTraits<S>::kind);
+}
+
+// `size`: run_size(scalar) unless given.
+nlohmann::json scene_json(ScalarKind scalar, AccumulatorKind acc, FractureModel model, RunSize size = {}) {
+  if (size.nx == 0) size = run_size(scalar);
   nlohmann::json j = test::small_scene(size.nx, size.ny, "fast-vs-reference");
   j["loading"]["traction"] = size.traction;
   j["time"]["end"] = 1e-6;  // unused: the test steps the engine itself
@@ -126,8 +132,9 @@ nlohmann::json scene_json(ScalarKind scalar, AccumulatorKind acc, FractureModel 
 
 template <class S, class Acc> void compare_all_configurations(FractureModel model, StretchForm form = StretchForm::Difference) {
   const ScalarKind scalar = ScalarTraits<S>::kind;
-  const RunSize size = run_size(scalar);
-  const nlohmann::json base = scene_json(scalar, Acc::kind, model);
+  const RunSize size = run_size_of<S>();
+  nlohmann::json base = scene_json(scalar, Acc::kind, model, size);
+  if (is_stochastic<S>) base["numerics"]["rounding"] = "stochastic";
   const std::vector<bool> conventions = model == FractureModel::None ? std::vector<bool>{false} : std::vector<bool>{false, true};
   for (const char* order : {"search", "mirrored"})
     for (const char* frame : {"symmetric", "biased"})
@@ -137,7 +144,7 @@ template <class S, class Acc> void compare_all_configurations(FractureModel mode
                          {"fracture.break_before_force", break_first ? "true" : "false"}};
         if (form == StretchForm::Stable) set.push_back({"numerics.stretch", "stable"});
         std::ostringstream what;
-        what << scalar_name<S>() << " " << accumulator_name(Acc::kind) << " " << fracture_model_name(model)
+        what << (is_stochastic<S> ? "stochastic " : "") << scalar_name<S>() << " " << accumulator_name(Acc::kind) << " " << fracture_model_name(model)
              << " stretch=" << stretch_form_name(form) << " order=" << order
              << " frame=" << frame << " break_before_force=" << break_first;
         // One thread: ctest runs two tests at once on this 2-core machine, and more threads than
@@ -189,6 +196,33 @@ INSTANTIATE_TEST_SUITE_P(AllCombinations, FastKernelMatchesReference,
                                             ::testing::Values(AccumulatorKind::Plain, AccumulatorKind::Kahan),
                                             ::testing::Values(FractureModel::None, FractureModel::Constant,
                                                               FractureModel::DamageDependent)),
+                         case_name);
+
+// Stochastic rounding (core/stochastic_rounding.hpp) is defined on the reference kernel; the
+// fast kernel draws the same for every operation (a bond's site is named by its two ends, each
+// draw by the operation and its operands), so it gives the same bits (both stretch forms in double).
+using StochasticCase = std::tuple<ScalarKind, AccumulatorKind, FractureModel>;
+class StochasticRoundingMatchesReference : public ::testing::TestWithParam<StochasticCase> {};
+
+TEST_P(StochasticRoundingMatchesReference, InEveryOrderFrameAndBreakConvention) {
+  const auto [scalar, acc, model] = GetParam();
+  auto dispatch = [&](auto tag) {
+    using S = Stochastic<decltype(tag)>;
+    if (acc == AccumulatorKind::Plain) {
+      compare_all_configurations<S, PlainSum<S>>(model);
+      if (scalar == ScalarKind::Double) compare_all_configurations<S, PlainSum<S>>(model, StretchForm::Stable);
+    } else {
+      compare_all_configurations<S, KahanSum<S>>(model);
+    }
+  };
+  if (scalar == ScalarKind::Float) dispatch(float{});
+  else dispatch(double{});
+}
+
+INSTANTIATE_TEST_SUITE_P(FloatAndDouble, StochasticRoundingMatchesReference,
+                         ::testing::Combine(::testing::Values(ScalarKind::Float, ScalarKind::Double),
+                                            ::testing::Values(AccumulatorKind::Plain, AccumulatorKind::Kahan),
+                                            ::testing::Values(FractureModel::Constant, FractureModel::DamageDependent)),
                          case_name);
 
 // The stable stretch (numerics.stretch, model/bond_law.hpp) on the same runs: its own

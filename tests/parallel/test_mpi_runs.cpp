@@ -146,6 +146,21 @@ TEST(MpiRun, WideScalarsSameBits) {
                      {3});
 }
 
+// Stochastic rounding (core/stochastic_rounding.hpp) draws from the seed, the step and the nodes'
+// global numbers, never from a rank's: float and double, damage-dependent s_crit, both sums; 4 us
+// (160 steps) keeps the one-lane arithmetic short. Another seed is another state.
+TEST(MpiRun, StochasticRoundingSameBits) {
+  const std::string sets = kSmall + " --set numerics.rounding=stochastic --set numerics.rounding_seed=17 "
+                                    "--set fracture.model=damage_dependent --set time.end=4e-6 --set outputs.snapshots=[4e-6]";
+  const std::vector<json> split = expect_same_bits(scene_file("fig4a"), sets + " --set numerics.scalar=float", {3});
+  const std::vector<json> kahan = expect_same_bits(scene_file("fig4a"), sets + " --set numerics.accumulator=kahan", {3});
+  ASSERT_EQ(kahan.size(), 1u);
+  test::TempDir dir;
+  const Outputs other = run(BRITTLE_BIN, scene_file("fig4a"),
+                            sets + " --set numerics.accumulator=kahan --set numerics.rounding_seed=18", dir.file("other"));
+  EXPECT_NE(other.summary["state_sha256"], kahan[0]["state_sha256"]) << "another seed";
+}
+
 // Convention 7 (the pre-cut bonds count as damage, in eq. 11 and in the damage field): the crack
 // tracker and the snapshots read the damage without the pre-cut bonds, which rank 0 computes
 // from the gathered bond bits (damage_excluding_precrack).

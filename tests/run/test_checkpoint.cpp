@@ -23,11 +23,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Grid and length per scalar: long enough that a kill lands mid-run, short enough for the suite
-// (float128 is software arithmetic, ~100x slower than double; double-double about 13x).
+// (float128 is software arithmetic, ~100x slower than double; double-double about 13x; stochastic
+// rounding runs on the reference kernel, about 100x the fast kernel's double: bench/notes.md).
+// "stochastic T": numerics.scalar = T with numerics.rounding = stochastic.
 json checkpoint_scene(const std::string& scalar) {
-  const bool quad = scalar == "float128";
+  const bool stochastic = scalar.rfind("stochastic ", 0) == 0;
+  const bool quad = scalar == "float128" || stochastic;
   json s = test::small_scene(quad ? 14 : 61, quad ? 10 : 24, "cp");
-  s["numerics"]["scalar"] = scalar;
+  s["numerics"]["scalar"] = stochastic ? scalar.substr(11) : scalar;
+  if (stochastic) s["numerics"]["rounding"] = "stochastic", s["numerics"]["rounding_seed"] = 3;
   s["time"]["end"] = quad ? 1e-5 : 1e-4;  // 400 or 4000 steps
   s["outputs"]["snapshots"] = {quad ? 5e-6 : 5e-5, quad ? 1e-5 : 1e-4};
   s["outputs"]["energies"]["every"] = 1e-6;
@@ -78,7 +82,8 @@ TEST_P(Checkpoint, KilledAtARandomStepAndResumedGivesTheSameBits) {
   FAIL() << "the run always finished before it could be killed";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryScalar, Checkpoint, ::testing::Values("float", "double", "long double", "float128", "double-double"),
+INSTANTIATE_TEST_SUITE_P(EveryScalar, Checkpoint, ::testing::Values("float", "double", "long double", "float128", "double-double",
+                                                             "stochastic float", "stochastic double"),
                          [](const auto& info) {
                            std::string name = info.param;  // test names take no ' ' or '-'
                            std::replace(name.begin(), name.end(), ' ', '_');
