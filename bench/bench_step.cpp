@@ -242,6 +242,18 @@ void register_double_double_pair() {
                   [] { return make_stepper<DoubleDouble, PlainSum<DoubleDouble>>({{"fracture.model", "constant"}}, 1); });
 }
 
+// Stochastic rounding over round to nearest, double on the fast kernel: what random rounding of
+// every bond-law and integrator operation costs (A double, B numerics.rounding = stochastic, one
+// lane at a time; both plain, search order, constant s0, 1 thread).
+void register_stochastic_pair() {
+  register_paired("paired/stochastic_over_nearest/stochastic-double/plain/search/constant/threads:1",
+                  [] { return make_stepper<double, PlainSum<double>>({{"fracture.model", "constant"}}, 1); },
+                  [] {
+                    return make_stepper<Stochastic<double>, PlainSum<Stochastic<double>>>(
+                        {{"fracture.model", "constant"}, {"numerics.rounding", "stochastic"}}, 1);
+                  });
+}
+
 // The divide/square-root unit's floor for the bond loop: per bond, the reference's one square
 // root and two divisions (|r|, s = (|r| - |xi|) / |xi|, c s / |r|) for a pack of lanes, eight
 // independent bonds at a time and nothing else. Each evaluation serves 2 x width bond updates
@@ -306,6 +318,7 @@ void register_all() {
   register_stretch_pair<float128>();
   register_stretch_pair<DoubleDouble>();
   register_double_double_pair();
+  register_stochastic_pair();
   benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/float/threads:1", divider_floor<float>)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/double/threads:1", divider_floor<double>)->Apply(timed);

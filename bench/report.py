@@ -60,6 +60,7 @@ PAIRED = {
     "two_threads_over_one": ("2 threads / 1 thread (time)", "1 thread", "2 threads"),
     "stable_over_difference": ("stable / difference stretch", "difference", "stable"),
     "double_double_over_double": ("double-double / double", "double", "double-double"),
+    "stochastic_over_nearest": ("stochastic / nearest rounding, double", "round to nearest", "stochastic rounding"),
 }
 
 
@@ -387,6 +388,10 @@ def targets_lines(micro, runs, peer, paired):
     if dd:
         rows.append(("double-double / double, fast kernel (plain, search, constant; 1 thread)", "≤ 15",
                      f"{fmt(dd[0], 2)} (paired batches)", dd[0] <= 15))
+    sr = paired_values(paired, "stochastic_over_nearest")
+    if sr:
+        rows.append(("stochastic / nearest rounding in double, fast kernel (plain, search, constant; 1 thread)", "≤ 10",
+                     f"{fmt(sr[0], 2)} (paired batches)", sr[0] <= 10))
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
             full, lean = m["brittle"]["loop_ratio"], m["brittle-lean"]["loop_ratio"]
