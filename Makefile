@@ -28,7 +28,7 @@ RUNS    ?= runs
 REPORTS ?= reports
 THREADS ?=
 STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload statements
-OWN_TARGETS := symmetry-sources load-sweep m-convergence
+OWN_TARGETS := symmetry-sources load-sweep m-convergence roundoff
 QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))
@@ -67,7 +67,8 @@ $(STUDIES): build
 reproduce: $(STUDIES)
 
 # The statements' studies too heavy for reproduce (cost measured in reports/ on their pages): the
-# in-loop update runs sequentially on the reference kernel, the load sweep is nine 803 x 322 runs.
+# in-loop update runs sequentially on the reference kernel, the load sweep is nine 803 x 322 runs,
+# the round-off study twelve stochastic-rounding runs, one node at a time.
 $(OWN_TARGETS): build
 	$(BRITTLE) study studies/$@.json $(STUDY_FLAGS)
 
