@@ -184,6 +184,38 @@ void pivot_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs
   }
 }
 
+// One row per label: each quantity's smallest and largest value over the row's runs ("lo .. hi",
+// one value when they agree), and how many runs measured each (n, when not all did).
+void spread_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs) {
+  md << "| | runs |";
+  for (const auto& c : t.quantities) md << " " << cell(heading(*find_quantity(c.quantity), c.time, c.label)) << " |";
+  md << "\n|---|---|";
+  for (size_t k = 0; k < t.quantities.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& row : t.pivot_rows) {
+    md << "| " << cell(row.label) << " | " << row.runs.size() << " |";
+    for (const auto& c : t.quantities) {
+      const QuantityInfo& q = *find_quantity(c.quantity);
+      double lo = INFINITY, hi = -INFINITY;
+      size_t measured = 0;
+      for (const auto& name : row.runs) {
+        const RunOutputs* run = find_run(runs, name);
+        const auto v = run ? measure(*run, q.name, c.time) : std::nullopt;
+        if (!v || !std::isfinite(*v)) continue;
+        ++measured;
+        lo = std::min(lo, *v);
+        hi = std::max(hi, *v);
+      }
+      std::string text = measured == 0 ? "n/a"
+                         : lo == hi    ? display(q, lo, false)
+                                       : display(q, lo, false) + " .. " + display(q, hi, false);
+      if (measured > 0 && measured < row.runs.size()) text += " (n = " + std::to_string(measured) + ")";
+      md << " " << cell(text) << " |";
+    }
+    md << "\n";
+  }
+}
+
 // The study's tables [first, last).
 void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, size_t first, size_t last) {
   for (size_t index = first; index < last && index < s.tables.size(); ++index) {
@@ -193,6 +225,8 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, 
       versus_paper_table(md, s, t, runs);
     } else if (t.kind == TableKind::Pivot) {
       pivot_table(md, t, runs);
+    } else if (t.kind == TableKind::Spread) {
+      spread_table(md, t, runs);
     } else if (t.kind == TableKind::Runs) {
       const bool ratios = !t.baseline.empty();
       md << "| run |";

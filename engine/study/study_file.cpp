@@ -490,11 +490,14 @@ class Loader {
       if (t.kind != TableKind::VersusPaper)
         for (const char* k : {"quantity", "paper", "factor"})
           if (f.has(k)) f.fail(k, "only 'versus_paper' tables take this key");
-      if (t.kind != TableKind::Pivot && f.has("rows")) f.fail("rows", "only 'pivot' tables take this key");
+      if (t.kind != TableKind::Pivot && t.kind != TableKind::Spread && f.has("rows"))
+        f.fail("rows", "only 'pivot' and 'spread' tables take this key");
       if (t.kind == TableKind::VersusPaper) {
         load_versus_paper(f, t);
       } else if (t.kind == TableKind::Pivot) {
         load_pivot(f, t);
+      } else if (t.kind == TableKind::Spread) {
+        load_spread(f, t);
       } else if (t.kind == TableKind::Runs) {
         t.runs = run_list(f, "runs");
         if (t.runs.empty())
@@ -562,6 +565,23 @@ class Loader {
         if (pr.runs[c].empty()) continue;
         for (const auto& q : t.quantities) check_quantity(pr.runs[c], q.quantity, q.time, element_path(row.path("runs"), c));
       }
+      t.pivot_rows.push_back(std::move(pr));
+    }
+  }
+
+  void load_spread(const JsonFields& f, StudyTable& t) {
+    for (const char* k : {"runs", "times", "baseline", "columns"})
+      if (f.has(k)) f.fail(k, "a spread table names its runs in 'rows'");
+    t.quantities = quantity_columns(f);
+    if (t.quantities.empty()) f.fail("quantities", "expected at least one quantity");
+    const json& rows = f.array("rows");
+    if (rows.empty()) f.fail("rows", "expected at least one row");
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const JsonFields row(rows[r], element_path(f.path("rows"), r), {"label", "runs"}, where_);
+      StudyTable::PivotRow pr{row.text("label"), run_list(row, "runs")};
+      if (pr.runs.empty()) row.fail("runs", "expected at least one run or group");
+      for (const auto& run : pr.runs)
+        for (const auto& q : t.quantities) check_quantity(run, q.quantity, q.time, row.path("runs"));
       t.pivot_rows.push_back(std::move(pr));
     }
   }
@@ -724,7 +744,8 @@ std::vector<std::string> Study::runs_named(const std::vector<std::string>& names
 
 const NameTable<TableKind>& table_kinds() {
   static const NameTable<TableKind> table = {
-      {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}, {TableKind::Pivot, "pivot"}};
+      {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}, {TableKind::Pivot, "pivot"},
+      {TableKind::Spread, "spread"}};
   return table;
 }
 

@@ -28,7 +28,10 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   const std::string name = GetParam();
   test::TempDir dir;
   const std::string study = std::string(BRITTLE_SOURCE_DIR) + "/studies/" + name + ".json";
-  const std::string nx = name == "audit" ? "16" : "41", ny = name == "audit" ? "10" : "16";
+  // The audit (72 runs, float128 among them) and the round-off study (24 stochastic-rounding runs,
+  // one node at a time) on the smallest grid a family fits in (2 floor(4.01) + 2 = 10 nodes).
+  const bool heavy = name == "audit" || name == "roundoff";
+  const std::string nx = heavy ? "16" : "41", ny = heavy ? "10" : "16";
   const auto r = test::run_brittle("study " + study + " --set grid.nx=" + nx + " --set grid.ny=" + ny +
                                    " --threads 1 --quiet --out " + dir.file("runs") + " --reports " + dir.file("reports"));
   ASSERT_EQ(r.status, 0) << r.output;
@@ -39,8 +42,13 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   const json study_json = test::read_json(study);
   const size_t tables = study_json.contains("tables") ? study_json["tables"].size() : 0;
   const size_t paragraphs = study_json.contains("discussion") ? study_json["discussion"].size() : 0;
-  std::vector<std::string> sections{study_json.contains("paper") ? "| claim | the paper says | verdict | measured | test |"
-                                                                 : "No claim of the paper is judged on this page."};
+  // A study with a paper section but no claims in it (the round-off study reads only the paper's numbers) judges none.
+  const json paper_file = test::read_json(std::string(BRITTLE_SOURCE_DIR) + "/reference/paper.json");
+  const std::string own_section = study_json.contains("paper") ? study_json["paper"]["section"].get<std::string>() : name;
+  const bool judged = study_json.contains("paper") && paper_file.contains(own_section) &&
+                      !paper_file.at(own_section).at("claims").empty();
+  std::vector<std::string> sections{judged ? "| claim | the paper says | verdict | measured | test |"
+                                           : "No claim of the paper is judged on this page."};
   if (tables > 0) sections.push_back("## Findings");
   if (paragraphs > 1) sections.push_back("## What the runs show");
   for (const char* s : {"## What the paper reports", "## Our figures"}) sections.push_back(s);
@@ -80,7 +88,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
                          ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
                                            "conventions", "conventions-paper-grids", "convergence", "puzzle", "statements", "symmetry-sources",
-                                           "load-sweep", "m-convergence"),
+                                           "load-sweep", "m-convergence", "roundoff"),
                          [](const auto& info) {
                            std::string name = info.param;  // test names take no '-'
                            std::replace(name.begin(), name.end(), '-', '_');
@@ -94,7 +102,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
   EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
                                                     "conventions", "conventions-paper-grids", "convergence", "puzzle", "statements", "symmetry-sources",
-                                                    "load-sweep", "m-convergence"}));
+                                                    "load-sweep", "m-convergence", "roundoff"}));
 }
 
 }  // namespace

@@ -134,6 +134,38 @@ TEST(ReportPages, APivotTableHasARowPerLabelAndAColumnPerHeading) {
   EXPECT_NE(refused.output.find("has 1 runs for 2 columns"), std::string::npos) << refused.output;
 }
 
+TEST(ReportPages, ASpreadTableGivesTheRangeOverARowsRuns) {
+  // Two tiny runs (10 steps, no crack: 0 lasting branches in both) on 41 and 50 columns, so their
+  // horizons differ (delta = 4.01 L / nx: 9.78 mm and 8.02 mm); a group names both.
+  test::TempDir dir;
+  test::write_json(dir, "a.json", test::small_scene(41, 16));
+  test::write_json(dir, "b.json", test::small_scene(50, 16));
+  const json study = {{"name", "tiny"}, {"title", "a tiny study"},
+                      {"runs", {{{"name", "a"}, {"scene", "a.json"}}, {{"name", "b"}, {"scene", "b.json"}}}},
+                      {"groups", {{"both", {"a", "b"}}}},
+                      {"tables", {{{"kind", "spread"}, {"quantities", {"lasting_branches", "horizon"}},
+                                   {"rows", {{{"label", "pair"}, {"runs", {"both"}}}, {{"label", "one"}, {"runs", {"a"}}}}}}}}};
+  const auto r = test::run_brittle("study " + test::write_json(dir, "study.json", study) + " --out " + dir.file("runs") +
+                                   " --reports " + dir.file("reports") + " --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string page = test::read_file(dir.file("reports/tiny.md"));
+  EXPECT_NE(page.find("| | runs | lasting branches | horizon delta"), std::string::npos) << page;
+  const size_t pair = page.find("| pair | 2 | 0 | "), one = page.find("| one | 1 | 0 | ");
+  ASSERT_NE(pair, std::string::npos) << page;
+  ASSERT_NE(one, std::string::npos) << page;
+  const std::string pair_row = page.substr(pair, page.find('\n', pair) - pair);
+  const std::string one_row = page.substr(one, page.find('\n', one) - one);
+  EXPECT_NE(pair_row.find(" .. "), std::string::npos) << "two horizons: a range, " << pair_row;
+  EXPECT_EQ(one_row.find(" .. "), std::string::npos) << "one run: one value, " << one_row;
+  // A row without runs is refused before anything runs.
+  json bad = study;
+  bad["tables"][0]["rows"][0]["runs"] = json::array();
+  const auto refused = test::run_brittle("study " + test::write_json(dir, "bad.json", bad) + " --out " + dir.file("runs2") +
+                                         " --reports " + dir.file("reports2"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("expected at least one run or group"), std::string::npos) << refused.output;
+}
+
 TEST(ReportPages, APageOfManyClaimsOpensWithARowPerStatement) {
   // 21 claims (one more than report_page.cpp's first-screen limit of 20) of two statements on one
   // tiny run (41 x 16, 10 steps: no crack, 0 lasting branches): at most 9 agrees, at most -1 differs.
