@@ -39,7 +39,7 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 }
 constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ull;
 
-// What a site computes: its operations are drawn from a stream of their own.
+// What a site computes: its operations draw with a key of their own.
 enum class RoundingSiteKind : std::uint64_t { Bond = 1, NodeSum = 2, KickDrift = 3, Kick = 4 };
 
 // The run's seed and the time index of the state being computed (a(n) is computed at index n;
@@ -204,6 +204,11 @@ template <class T> struct RoundToNearest<Stochastic<T>> {
  private:
   RoundingStream saved_;
 };
+
+// A node's own operations (its sums and a = F / rho, or its kick and drift): the site of the node twice.
+template <class S> RoundingSite<S> node_rounding_site(const RoundingClock& clock, std::int64_t n, RoundingSiteKind kind) {
+  return RoundingSite<S>(clock, std::uint64_t(n), std::uint64_t(n), kind);
+}
 
 // A bond's evaluation is the site of its two ends, lower first, so that both ends (the
 // reference kernel evaluates it at each) draw the same and get negated terms.

@@ -217,8 +217,8 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     // Stochastic rounding (core/stochastic_rounding.hpp, one lane): the node's sums are a site,
     // the reference kernel's; nothing for other scalars.
-    const RoundingSite<S> node_site(clock_, std::uint64_t(std::int64_t(j) * geo_.nx + np.i0),
-                                    std::uint64_t(std::int64_t(j) * geo_.nx + np.i0), RoundingSiteKind::NodeSum);
+    const RoundingSite<S> node_site =
+        node_rounding_site<S>(clock_, std::int64_t(j) * geo_.nx + np.i0, RoundingSiteKind::NodeSum);
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
     for (const TermRun& run : runs) {
@@ -244,32 +244,25 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
         case TermKind::OwnCompute:
         {
           const Words bits = np.forward[run.word];
-          if constexpr (is_stochastic<S>) {  // one bond at a time, each its own site
-            for (; t != end; ++t) {
-              const Bond b = in_bond_site(np, j, *t, [&] {
-                return evaluate_owned<Effect, BreakFirst, Interior>(np, *t, reach<Interior, Form>(geo_, np, *t), bits, k,
-                                                                    y_offset, broke);
+          // Eight square roots first, then their bonds' divisions and terms in order (the same
+          // order of additions): the divider gets independent work while each bond's chain of
+          // square root, division and division runs out (bench/notes.md). Scalar types one bond
+          // at a time: a long double Reach kept in memory would cost x87 stores and loads. (A
+          // stochastic draw depends on its site and operands, not on what ran before, so the
+          // bond's two halves may each open its site.)
+          constexpr int kChunk = W == 1 ? 1 : 8;
+          Reach<S, Form> r[kChunk];
+          while (t != end) {
+            const int n = int(std::min<std::ptrdiff_t>(kChunk, end - t));
+            for (int q = 0; q < n; ++q) r[q] = in_bond_site(np, j, t[q], [&] { return reach<Interior, Form>(geo_, np, t[q]); });
+            for (int q = 0; q < n; ++q) {
+              const Bond b = in_bond_site(np, j, t[q], [&] {
+                return evaluate_owned<Effect, BreakFirst, Interior>(np, t[q], r[q], bits, k, y_offset, broke);
               });
               sx.add(b.fx);
               sy.add(b.fy);
             }
-          } else {
-            // Eight square roots first, then their bonds' divisions and terms in order (the same
-            // order of additions): the divider gets independent work while each bond's chain of
-            // square root, division and division runs out (bench/notes.md). Scalar types one bond
-            // at a time: a long double Reach kept in memory would cost x87 stores and loads.
-            constexpr int kChunk = W == 1 ? 1 : 8;
-            Reach<S, Form> r[kChunk];
-            while (t != end) {
-              const int n = int(std::min<std::ptrdiff_t>(kChunk, end - t));
-              for (int q = 0; q < n; ++q) r[q] = reach<Interior, Form>(geo_, np, t[q]);
-              for (int q = 0; q < n; ++q) {
-                const Bond b = evaluate_owned<Effect, BreakFirst, Interior>(np, t[q], r[q], bits, k, y_offset, broke);
-                sx.add(b.fx);
-                sy.add(b.fy);
-              }
-              t += n;
-            }
+            t += n;
           }
         }
           record_if_broke<Effect, BreakFirst, Interior>(broke, sc, j, j1, np, plan.terms.data() + run.begin, end,

@@ -201,7 +201,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         // Stochastic rounding (core/stochastic_rounding.hpp): a node's sums and its a = F / rho
         // are one site, each bond's evaluation another, named by its two ends, so that both ends
         // evaluate it with the same draws on negated operands and get negated terms.
-        const RoundingSite<S> node_site(clock_, std::uint64_t(n), std::uint64_t(n), RoundingSiteKind::NodeSum);
+        const RoundingSite<S> node_site = node_rounding_site<S>(clock_, n, RoundingSiteKind::NodeSum);
         Acc fx, fy;
         for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
           if constexpr (Effect::breaks) {

@@ -31,7 +31,6 @@ enum class TermKind : std::uint8_t {
 template <class S> struct RowTerm {
   TermKind kind = TermKind::Skip;
   int f = 0;                 // forward slot of the bond
-  int slot = 0;              // search-order slot of the term (its place in the canonical bond state)
   int column = 0;            // partner column - this column
   int partner_row = 0;
   unsigned word = 0;         // the bond's bit: word f / 32 of the node's bits, mask 1 << f % 32
@@ -112,7 +111,6 @@ template <class S> class RowPlanner {
       const int s = order[p];
       RowTerm<S>& t = plan.terms[p];
       const bool own = s >= F;
-      t.slot = s;
       t.f = own ? s - F : F - 1 - s;
       const Offset o = geo_.forward[t.f];
       t.column = own ? o.di : -o.di;

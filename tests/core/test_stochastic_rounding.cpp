@@ -17,20 +17,12 @@ template <class T> class StochasticRounding : public ::testing::Test {};
 using Types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(StochasticRounding, Types);
 
-// The exact value of an operation on T's operands, in float128 (113 bits: exact for the sum and
-// product of two doubles whose exponents differ by less than 60, as below; the quotient and root
-// to within 2^-113 relative, far below T's half-ulp).
-template <class T> float128 exact(char op, T a, T b) {
-  const float128 x(a), y(b);
-  switch (op) {
-    case '+': return x + y;
-    case '-': return x - y;
-    case '*': return x * y;
-    case '/': return x / y;
-    default: return sqrt(x);
-  }
-}
-template <class T> Stochastic<T> apply(char op, Stochastic<T> a, Stochastic<T> b) {
+// One operation ('s': the square root of a) in the arithmetic of V: T rounds to nearest,
+// Stochastic<T> as its site says, and float128 gives the exact value of T's operands (113 bits:
+// exact for the sum and product of two doubles whose exponents differ by less than 60, as below;
+// the quotient and root to within 2^-113 relative, far below T's half-ulp).
+template <class V> V apply(char op, V a, V b) {
+  using std::sqrt;
   switch (op) {
     case '+': return a + b;
     case '-': return a - b;
@@ -39,15 +31,8 @@ template <class T> Stochastic<T> apply(char op, Stochastic<T> a, Stochastic<T> b
     default: return sqrt(a);
   }
 }
-template <class T> T nearest(char op, T a, T b) {
-  switch (op) {
-    case '+': return a + b;
-    case '-': return a - b;
-    case '*': return a * b;
-    case '/': return a / b;
-    default: return std::sqrt(a);
-  }
-}
+template <class T> float128 exact(char op, T a, T b) { return apply<float128>(op, float128(a), float128(b)); }
+template <class T> T nearest(char op, T a, T b) { return apply<T>(op, a, b); }
 
 template <class T> std::vector<std::pair<T, T>> operands(int count) {
   std::mt19937_64 rng(971);  // fixed: the same operands on every run
@@ -66,7 +51,7 @@ TYPED_TEST(StochasticRounding, OutsideASiteEveryOperationRoundsToNearest) {
   for (char op : {'+', '-', '*', '/', 's'})
     for (auto [a, b] : operands<T>(2000)) {
       const T x = op == 's' ? std::abs(a) : a;
-      EXPECT_EQ(apply<T>(op, x, b).v, nearest<T>(op, x, b)) << op;
+      EXPECT_EQ(apply<Stochastic<T>>(op, x, b).v, nearest<T>(op, x, b)) << op;
     }
 }
 
@@ -83,7 +68,7 @@ TYPED_TEST(StochasticRounding, EachResultIsTheNearestOrItsNeighbourTowardsTheExa
       T got;
       {
         const RoundingSite<Stochastic<T>> site(clock, k, k, RoundingSiteKind::Bond);
-        got = apply<T>(op, a, b).v;
+        got = apply<Stochastic<T>>(op, a, b).v;
       }
       ++total;
       if (float128(rn) == x) {
