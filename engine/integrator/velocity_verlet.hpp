@@ -22,6 +22,7 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
                 const RoundingClock& clock = {}) {
   const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
   const S h = half_dt, d = dt;
+  const RoundingKind kind(clock, RoundingSiteKind::KickDrift);
   S* __restrict ux = s.ux.data();
   S* __restrict uy = s.uy.data();
   S* __restrict vx = s.vx.data();
@@ -30,7 +31,7 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
-    const RoundingSite<S> site = node_rounding_site<S>(clock, n, RoundingSiteKind::KickDrift);
+    const RoundingSite<S> site = node_rounding_site<S>(kind, n);
     const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
     vx[n] = wx;
     vy[n] = wy;
@@ -45,13 +46,14 @@ void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0
           const RoundingClock& clock = {}) {
   const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
   const S h = half_dt;
+  const RoundingKind kind(clock, RoundingSiteKind::Kick);
   S* __restrict vx = s.vx.data();
   S* __restrict vy = s.vy.data();
   const S* __restrict ax = s.ax.data();
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
-    const RoundingSite<S> site = node_rounding_site<S>(clock, n, RoundingSiteKind::Kick);
+    const RoundingSite<S> site = node_rounding_site<S>(kind, n);
     vx[n] += h * ax[n];
     vy[n] += h * ay[n];
   }

@@ -151,7 +151,8 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
 
   PackLoop(const StencilGeometry<S>& geo, BondState<S>& bonds, const RowPlanner<S>& planner, const Schedule& schedule,
            const LawConstants<S>& law, const RoundingClock& clock = {})
-      : geo_(geo), bonds_(bonds), planner_(planner), schedule_(schedule), law_(law), clock_(clock) {}
+      : geo_(geo), bonds_(bonds), planner_(planner), schedule_(schedule), law_(law),
+        bond_kind_(clock, RoundingSiteKind::Bond), node_kind_(clock, RoundingSiteKind::NodeSum) {}
 
   Constants constants() const {
     return {P::broadcast(law_.c_volume), P::broadcast(law_.s0), P::broadcast(law_.density)};
@@ -215,10 +216,9 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
                                       const Constants& k) {
     const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
-    // Stochastic rounding (core/stochastic_rounding.hpp, one lane): the node's sums are a site,
+    // Stochastic rounding (core/stochastic_rounding.hpp): each lane's node's sums are a site,
     // the reference kernel's; nothing for other scalars.
-    const RoundingSite<S> node_site =
-        node_rounding_site<S>(clock_, std::int64_t(j) * geo_.nx + np.i0, RoundingSiteKind::NodeSum);
+    const RoundingSite<S, W> node_site = node_rounding_site<S, W>(node_kind_, std::int64_t(j) * geo_.nx + np.i0);
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
     for (const TermRun& run : runs) {
@@ -346,13 +346,12 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     }
   }
 
-  // f() inside the site of t's bond for the pack's node (stochastic rounding: one lane); just
-  // f() for other scalars.
+  // f() inside the sites of t's bonds of the pack's nodes (stochastic rounding); just f() for
+  // other scalars.
   template <class F> BRITTLE_ALWAYS_INLINE auto in_bond_site(const NodePack<S>& np, int j, const Term& t, F&& f) const {
     if constexpr (is_stochastic<S>) {
-      static_assert(W == 1, "stochastic rounding runs one lane at a time");
       const std::int64_t n = std::int64_t(j) * geo_.nx + np.i0, m = std::int64_t(t.partner_row) * geo_.nx + np.i0 + t.column;
-      const RoundingSite<S> site = bond_rounding_site<S>(clock_, n, m);
+      const RoundingSite<S, W> site = bond_rounding_site<S, W>(bond_kind_, n, m);
       return f();
     } else {
       return f();
@@ -364,7 +363,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   const RowPlanner<S>& planner_;
   const Schedule& schedule_;
   const LawConstants<S>& law_;
-  RoundingClock clock_;
+  RoundingKind bond_kind_, node_kind_;  // stochastic rounding's keys of this evaluation
 };
 
 }  // namespace brittle

@@ -194,6 +194,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const bool in_loop = Effect::reads_node_critical && conventions_.update == DamageUpdate::InLoop;
     const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums, float_stretch = stretch_in_float();
     const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
+    const RoundingKind node_kind(clock_, RoundingSiteKind::NodeSum), bond_kind(clock_, RoundingSiteKind::Bond);
 #pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
     for (std::int64_t n = 0; n < n_nodes; ++n) {
       std::int32_t broke = 0;
@@ -201,7 +202,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         // Stochastic rounding (core/stochastic_rounding.hpp): a node's sums and its a = F / rho
         // are one site, each bond's evaluation another, named by its two ends, so that both ends
         // evaluate it with the same draws on negated operands and get negated terms.
-        const RoundingSite<S> node_site = node_rounding_site<S>(clock_, n, RoundingSiteKind::NodeSum);
+        const RoundingSite<S> node_site = node_rounding_site<S>(node_kind, n);
         Acc fx, fy;
         for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
           if constexpr (Effect::breaks) {
@@ -210,7 +211,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
           const std::int32_t m = family_.partner[e];
           S tx, ty;
           {
-            const RoundingSite<S> bond_site = bond_rounding_site<S>(clock_, n, m);
+            const RoundingSite<S> bond_site = bond_rounding_site<S>(bond_kind, n, m);
             const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
             if constexpr (Effect::breaks) {
               S critical = Effect::template critical<ScalarLanes<S>>(

@@ -1,13 +1,14 @@
 #pragma once
 // Lanes for the fast kernel: a pack of W neighbouring nodes of one grid row, computed together.
 // With AVX-512 a pack is 8 doubles or 16 floats, with AVX2 (and no AVX-512) 4 doubles or 8
-// floats; double-doubles take the double pack's width (as a pack of his and one of los);
-// otherwise (long double, float128, or a build for neither) it is one scalar. Only
-// correctly rounded IEEE operations are used (add, sub, mul, div, sqrt, compare, select, negate,
-// abs, min as `a < b ? a : b`, and for double-double the explicit fused a b - p whose result
-// is exact): no contracted multiply-add, no reciprocal or square-root
-// approximations. (The packs rebuild |xi| from integer steps of its bit pattern, exactly:
-// stencil_geometry.hpp.) Every lane therefore computes exactly what the scalar code computes, and
+// floats; double-doubles take the double pack's width (as a pack of his and one of los), and
+// Stochastic<T> T's (kernel/stochastic_pack.hpp); otherwise (long double, float128, or a build
+// for neither) it is one scalar. Only correctly rounded IEEE operations are used (add, sub, mul,
+// div, sqrt, compare, select, negate, abs, min as `a < b ? a : b`, and for double-double and
+// stochastic rounding the explicit fused a b - p whose result is exact), with integer operations
+// on the bits for stochastic rounding's draws: no contracted multiply-add, no reciprocal or
+// square-root approximations. (The packs rebuild |xi| from integer steps of its bit pattern,
+// exactly: stencil_geometry.hpp.) Every lane therefore computes exactly what the scalar code computes, and
 // results do not depend on W (nor on BRITTLE_NATIVE or the instruction set).
 #include "core/scalar.hpp"
 #include "core/summation.hpp"
@@ -173,6 +174,7 @@ template <> struct Pack<float> {
   static V square_root(V x) { return _mm512_mask_sqrt_ps(x, M(0xFFFF), x); }  // see Pack<double>
   static V minimum(V a, V b) { return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), b, a); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static V multiply_subtract(V a, V b, V c) { return _mm512_fmsub_ps(a, b, c); }  // see Pack<double>
   static V larger_magnitude(V a, V b) { return _mm512_range_ps(a, b, 7); }  // see Pack<double>
   static V other_of(V a, V b, V one) {  // see Pack<double>
     return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(_mm512_castps_si512(a), _mm512_castps_si512(b),
@@ -315,6 +317,9 @@ template <> struct Pack<float> {
   static V square_root(V x) { return _mm256_sqrt_ps(x); }
   static V minimum(V a, V b) { return _mm256_blendv_ps(b, a, _mm256_cmp_ps(a, b, _CMP_LT_OQ)); }  // a < b ? a : b
   static M greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+#ifdef __FMA__
+  static V multiply_subtract(V a, V b, V c) { return _mm256_fmsub_ps(a, b, c); }  // see Pack<double>
+#endif
   static V addition_error(V a, V b, V t) {  // see Pack<double>
     const V z = t - a;
     return (a - (t - z)) + (b - z);
@@ -457,3 +462,6 @@ template <class P> struct LaneSum<P, AccumulatorKind::Kahan> {
 };
 
 }  // namespace brittle::simd
+
+// Stochastic<T>'s packs: here, so that every user of Pack sees them.
+#include "kernel/stochastic_pack.hpp"

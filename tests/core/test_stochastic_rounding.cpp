@@ -152,8 +152,9 @@ TYPED_TEST(StochasticRounding, ADrawDoesNotDependOnTheOperationsBeforeIt) {
 TEST(StochasticRoundingKeys, TheDrawsDependOnTheKeyAlone) {
   auto draws = [](RoundingClock clock, std::uint64_t a, std::uint64_t b, RoundingSiteKind kind) {
     const RoundingSite<Stochastic<double>> site(clock, a, b, kind);
-    std::vector<double> out;
-    for (std::uint64_t k = 0; k < 8; ++k) out.push_back(rounding_stream.draw(kAdd, k, k + 1));
+    using Rounding = Stochastic<double>::Rounding;
+    std::vector<std::uint64_t> out;
+    for (std::uint64_t k = 0; k < 8; ++k) out.push_back(Rounding::draw(rounding_stream.key, kAdd, k, k + 1));
     return out;
   };
   const auto base = draws({1, 2}, 3, 4, RoundingSiteKind::Bond);
@@ -163,7 +164,6 @@ TEST(StochasticRoundingKeys, TheDrawsDependOnTheKeyAlone) {
   EXPECT_NE(base, draws({1, 2}, 4, 4, RoundingSiteKind::Bond)) << "first node";
   EXPECT_NE(base, draws({1, 2}, 3, 5, RoundingSiteKind::Bond)) << "second node";
   EXPECT_NE(base, draws({1, 2}, 3, 4, RoundingSiteKind::NodeSum)) << "what the site computes";
-  for (double u : base) EXPECT_TRUE(u >= 0 && u < 1);
   EXPECT_FALSE(rounding_stream.active) << "a site restores the stream it found";
 }
 
