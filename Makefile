@@ -28,7 +28,7 @@ RUNS    ?= runs
 REPORTS ?= reports
 THREADS ?=
 STUDIES := table1 fig4 fig6 fig7 fig9 fig10 fig11 preload statements
-OWN_TARGETS := symmetry-sources load-sweep m-convergence roundoff
+OWN_TARGETS := symmetry-sources load-sweep m-convergence roundoff digits
 QUICK_SET := --set grid.nx=203 --set grid.ny=82
 
 STUDY_FLAGS = --out $(RUNS) --reports $(REPORTS) $(if $(THREADS),--threads $(THREADS))

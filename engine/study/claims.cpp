@@ -1,6 +1,7 @@
 #include "study/claims.hpp"
 
 #include "core/errors.hpp"
+#include "study/draw_statistics.hpp"
 #include "study/json_fields.hpp"
 #include "study/quantities.hpp"
 
@@ -119,7 +120,8 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     const std::string path = element_path(section_path + ".claims", i);
     const JsonFields f(list[i], path,
                        {"id", "statement", "interpretation", "source", "fixed", "fixed_on", "statement_id", "configuration",
-                        "values", "test", "value", "range", "than", "factor", "margin", "than_at_least", "paper"},
+                        "values", "test", "value", "range", "than", "factor", "margin", "than_at_least", "paper",
+                        "below", "confidence"},
                        where);
     Claim c;
     c.path = path;
@@ -146,6 +148,16 @@ std::vector<Claim> parse_claims(const json& section, const std::string& section_
     c.test = f.choice("test", claim_tests(), "test");
     if (c.test == T::Equals || c.test == T::AtLeast || c.test == T::AtMost || c.test == T::RelativeSpreadAtMost)
       c.value = f.number("value");
+    if (c.test == T::ProbabilityAtLeast) {
+      c.value = f.number("value");
+      if (!(c.value > 0 && c.value < 1)) f.fail("value", "a probability strictly between 0 and 1");
+      c.below = f.number("below");
+      c.confidence = f.number("confidence");
+      if (!(c.confidence > 0 && c.confidence < 1)) f.fail("confidence", "a confidence strictly between 0 and 1");
+    } else {
+      for (const char* key : {"below", "confidence"})
+        if (f.has(key)) f.fail(key, "only a probability_at_least test takes this key");
+    }
     if (c.test == T::Between) {
       const auto r = f.numbers("range");
       if (r.size() != 2 || !(r[0] <= r[1])) f.fail("range", "expected [lo, hi] with lo <= hi");
@@ -243,7 +255,8 @@ const NameTable<ClaimTest>& claim_tests() {
   static const NameTable<ClaimTest> table = {
       {T::Equals, "equals"},         {T::AtLeast, "at_least"},           {T::AtMost, "at_most"},
       {T::Between, "between"},       {T::Increasing, "increasing"},      {T::Decreasing, "decreasing"},
-      {T::LessThan, "less_than"},    {T::WithinFactor, "within_factor"}, {T::RelativeSpreadAtMost, "relative_spread_at_most"}};
+      {T::LessThan, "less_than"},    {T::WithinFactor, "within_factor"}, {T::RelativeSpreadAtMost, "relative_spread_at_most"},
+      {T::ProbabilityAtLeast, "probability_at_least"}};
   return table;
 }
 
@@ -473,6 +486,23 @@ bool spread_test(const Claim& c, const ReadOperands& values, Verdict& out) {
   return spread <= c.value;
 }
 
+// probability_at_least: k of the n values below `below`, and the exact (Clopper-Pearson) one-sided
+// bounds of the probability at the claim's confidence: the lower one against the claim's value.
+bool probability_test(const Claim& c, const ReadOperands& values, const ThresholdText& show, Verdict& out) {
+  const std::vector<double>& v = values.values;
+  const int n = int(v.size());
+  int k = 0;
+  for (double x : v) k += x < c.below;
+  const ProbabilityBounds b = clopper_pearson(k, n, c.confidence);
+  const std::string level = display_number(100 * c.confidence) + " %";
+  out.test = "probability of a value below " + show(c.below) + " at least " + display_number(c.value) + " at " + level +
+             " confidence (one-sided Clopper-Pearson bound)";
+  out.complete = false;
+  out.numbers = std::to_string(k) + " of " + std::to_string(n) + " below " + show(c.below) + "; probability between " +
+                display_number(b.lower) + " and " + display_number(b.upper) + " (each bound at " + level + ")";
+  return b.lower >= c.value;
+}
+
 // Runs the claim's test on the values read; returns whether it holds.
 bool run_test(const Claim& c, const ReadOperands& values, const ReadOperands& than, const ThresholdText& show, Verdict& out) {
   switch (c.test) {
@@ -485,6 +515,7 @@ bool run_test(const Claim& c, const ReadOperands& values, const ReadOperands& th
     case ClaimTest::LessThan: return less_than_test(c, values, than, show, out);
     case ClaimTest::WithinFactor: return within_factor_test(c, values, out);
     case ClaimTest::RelativeSpreadAtMost: return spread_test(c, values, out);
+    case ClaimTest::ProbabilityAtLeast: return probability_test(c, values, show, out);
     default: return true;
   }
 }

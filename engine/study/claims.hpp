@@ -22,7 +22,11 @@
 // "than_at_least" s: than[i] >= s; every part strict, so a tie never passes),
 // within_factor (values[i] / paper[i] within [1/factor, factor]; "paper": a list or a path
 // into the section such as "data.divergence.symmetric"), relative_spread_at_most
-// ((max - min) / |mean| <= "value"). Values are SI, as the quantities measure them.
+// ((max - min) / |mean| <= "value"), probability_at_least (the values are independent draws, such
+// as stochastic rounding's runs of one scene; with k of the n values below "below", the one-sided
+// Clopper-Pearson lower bound of the probability of a value below it, at "confidence", is at
+// least "value": the statement is shown at that confidence, and a test that cannot show it
+// differs). Values are SI, as the quantities measure them.
 // Operands: {"run" | "runs", "quantity", "time" | "times"} expand to one value per run and
 // time (a group's name in "runs" stands for its runs); {"figure": NAME, "at": x | "at_values":
 // [...]} evaluate a function figure.
@@ -48,7 +52,8 @@ struct Operand {
 };
 
 enum class ClaimTest {
-  Equals, AtLeast, AtMost, Between, Increasing, Decreasing, LessThan, WithinFactor, RelativeSpreadAtMost
+  Equals, AtLeast, AtMost, Between, Increasing, Decreasing, LessThan, WithinFactor, RelativeSpreadAtMost,
+  ProbabilityAtLeast
 };
 // "equals", "at_least", ...: the names a paper file uses.
 const NameTable<ClaimTest>& claim_tests();
@@ -72,6 +77,7 @@ struct Claim {
   double factor = 1;                      // within_factor; less_than (1: plain <)
   double margin = 0;                      // less_than
   std::optional<double> than_at_least;    // less_than
+  double below = 0, confidence = 0;       // probability_at_least
   std::vector<double> paper;
   std::string path;  // e.g. "fig4.claims[2]"
   bool borrowed = false;  // another section's claim, evaluated on a study's runs (claims_from)

@@ -2,6 +2,7 @@
 
 #include "core/build_info.hpp"
 #include "io/provenance.hpp"
+#include "study/draw_statistics.hpp"
 #include "study/quantities.hpp"
 
 #include <sys/stat.h>
@@ -216,6 +217,40 @@ void spread_table(std::ostringstream& md, const StudyTable& t, const RunSet& run
   }
 }
 
+// One row per label and quantity: the row's runs as independent draws (stochastic rounding's
+// seeds), their range and significant digits by Sohier et al.'s estimators at 95 % confidence
+// (study/draw_statistics.hpp).
+void digits_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs) {
+  constexpr double kConfidence = 0.95;
+  md << "| | quantity | draws | mean | smallest .. largest | digits (normal: estimate, at least) | digits of every draw |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  auto digits = [](double d) { return std::isfinite(d) ? display_number(std::floor(d * 10) / 10) : std::string("n/a"); };
+  for (const auto& row : t.pivot_rows)
+    for (const auto& c : t.quantities) {
+      const QuantityInfo& q = *find_quantity(c.quantity);
+      std::vector<double> draws;
+      for (const auto& name : row.runs) {
+        const RunOutputs* run = find_run(runs, name);
+        const auto v = run ? measure(*run, q.name, c.time) : std::nullopt;
+        if (v && std::isfinite(*v)) draws.push_back(*v);
+      }
+      md << "| " << cell(row.label) << " | " << cell(heading(q, c.time, c.label)) << " | " << draws.size() << " |";
+      if (draws.size() < 2) {
+        md << " n/a | n/a | n/a | n/a |\n";
+        continue;
+      }
+      const SignificantDigits d = significant_digits(draws, kConfidence);
+      md << " " << display(q, d.mean, false) << " | " << display(q, d.min, false) << " .. " << display(q, d.max, false) << " |";
+      if (d.exact) md << " all (every draw the same) | all |\n";
+      else if (d.mean == 0) md << " n/a (mean 0) | n/a |\n";
+      else md << " " << digits(d.cnh) << ", " << digits(d.cnh_lower) << " | " << digits(d.bernoulli) << " (p >= "
+              << display_number(std::floor(d.probability * 100) / 100) << ") |\n";
+    }
+  md << "\n*Digits are decimal, against the draws' mean. Normal: -log10(sd / |mean|), and its lower bound at 95 % "
+        "confidence (chi-square bound of sd). Every draw: the digits all draws share with the mean; at 95 % confidence "
+        "a draw has them with probability at least p (Sohier et al., ACM TOMS 2021).*\n";
+}
+
 // The study's tables [first, last).
 void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, size_t first, size_t last) {
   for (size_t index = first; index < last && index < s.tables.size(); ++index) {
@@ -227,6 +262,8 @@ void tables_section(std::ostringstream& md, const Study& s, const RunSet& runs, 
       pivot_table(md, t, runs);
     } else if (t.kind == TableKind::Spread) {
       spread_table(md, t, runs);
+    } else if (t.kind == TableKind::Digits) {
+      digits_table(md, t, runs);
     } else if (t.kind == TableKind::Runs) {
       const bool ratios = !t.baseline.empty();
       md << "| run |";

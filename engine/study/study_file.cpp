@@ -490,13 +490,13 @@ class Loader {
       if (t.kind != TableKind::VersusPaper)
         for (const char* k : {"quantity", "paper", "factor"})
           if (f.has(k)) f.fail(k, "only 'versus_paper' tables take this key");
-      if (t.kind != TableKind::Pivot && t.kind != TableKind::Spread && f.has("rows"))
-        f.fail("rows", "only 'pivot' and 'spread' tables take this key");
+      if (t.kind != TableKind::Pivot && t.kind != TableKind::Spread && t.kind != TableKind::Digits && f.has("rows"))
+        f.fail("rows", "only 'pivot', 'spread' and 'digits' tables take this key");
       if (t.kind == TableKind::VersusPaper) {
         load_versus_paper(f, t);
       } else if (t.kind == TableKind::Pivot) {
         load_pivot(f, t);
-      } else if (t.kind == TableKind::Spread) {
+      } else if (t.kind == TableKind::Spread || t.kind == TableKind::Digits) {
         load_spread(f, t);
       } else if (t.kind == TableKind::Runs) {
         t.runs = run_list(f, "runs");
@@ -571,7 +571,7 @@ class Loader {
 
   void load_spread(const JsonFields& f, StudyTable& t) {
     for (const char* k : {"runs", "times", "baseline", "columns"})
-      if (f.has(k)) f.fail(k, "a spread table names its runs in 'rows'");
+      if (f.has(k)) f.fail(k, "a spread or digits table names its runs in 'rows'");
     t.quantities = quantity_columns(f);
     if (t.quantities.empty()) f.fail("quantities", "expected at least one quantity");
     const json& rows = f.array("rows");
@@ -745,7 +745,7 @@ std::vector<std::string> Study::runs_named(const std::vector<std::string>& names
 const NameTable<TableKind>& table_kinds() {
   static const NameTable<TableKind> table = {
       {TableKind::Runs, "runs"}, {TableKind::AtTimes, "at_times"}, {TableKind::VersusPaper, "versus_paper"}, {TableKind::Pivot, "pivot"},
-      {TableKind::Spread, "spread"}};
+      {TableKind::Spread, "spread"}, {TableKind::Digits, "digits"}};
   return table;
 }
 

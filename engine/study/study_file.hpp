@@ -56,8 +56,8 @@ struct QuantityColumn {
   std::string label;  // heading; default: the quantity's label (and the time)
 };
 
-enum class TableKind { Runs, AtTimes, VersusPaper, Pivot, Spread };
-// "runs", "at_times", "versus_paper", "pivot", "spread": the names a study file uses.
+enum class TableKind { Runs, AtTimes, VersusPaper, Pivot, Spread, Digits };
+// "runs", "at_times", "versus_paper", "pivot", "spread", "digits": the names a study file uses.
 const NameTable<TableKind>& table_kinds();
 
 struct StudyTable {
@@ -86,7 +86,8 @@ struct StudyTable {
   };
   std::vector<PivotRow> pivot_rows;  // spread too: one row per label, its runs (groups expanded)
   // spread: per row, the smallest and largest of each of `quantities` over the row's runs (the
-  // draws of one configuration, say), and how many runs measured it.
+  // draws of one configuration, say), and how many runs measured it. digits: per row and
+  // quantity, the significant digits of the row's runs as draws (study/draw_statistics.hpp).
 };
 
 struct MapPanelSpec {

@@ -72,6 +72,32 @@ TEST(Claims, RelativeSpread) {
   EXPECT_EQ(judge(body, {890.0, 1000.0, 1110.0}).outcome, Outcome::Differs);
 }
 
+TEST(Claims, ProbabilityShownAtAConfidence) {
+  // 29 draws, 'below' 0.9: with k of them below, the one-sided 95 % Clopper-Pearson lower bound is
+  // the p at which P(X >= k) = 0.05 (X binomial(29, p)); for k = 29 it is 0.05^(1/29) = 0.902.
+  json body = {{"test", "probability_at_least"}, {"below", 0.9}, {"value", 0.1}, {"confidence", 0.95}};
+  auto draws = [](int below) {
+    std::vector<std::optional<double>> v;
+    for (int k = 0; k < 29; ++k) v.push_back(k < below ? 0.5 : 1.0);
+    return v;
+  };
+  std::vector<double> times(29, 1.0);
+  // k = 0: nothing shown (the upper bound, 1 - 0.05^(1/29) = 0.098, is printed).
+  const Verdict none = judge(body, draws(0), times);
+  EXPECT_EQ(none.outcome, Outcome::Differs);
+  EXPECT_NE(none.numbers.find("0 of 29 below 0.9; probability between 0 and 0.098"), std::string::npos) << none.numbers;
+  // k = 7: lower bound 0.103 >= 0.1 (P(X >= 7 | p = 0.1) = 0.0216 < 0.05, so the bound lies above 0.1);
+  // k = 6: P(X >= 6 | p = 0.1) = 0.0637 > 0.05, so the bound lies below 0.1.
+  EXPECT_EQ(judge(body, draws(7), times).outcome, Outcome::Agrees);
+  EXPECT_EQ(judge(body, draws(6), times).outcome, Outcome::Differs);
+  // A value at the threshold is not below it.
+  std::vector<std::optional<double>> at(29, 0.9);
+  EXPECT_NE(judge(body, at, times).numbers.find("0 of 29"), std::string::npos);
+  EXPECT_THROW(judge({{"test", "probability_at_least"}, {"below", 0.9}, {"value", 1.0}, {"confidence", 0.95}}, draws(0), times),
+               InputError);
+  EXPECT_THROW(judge({{"test", "at_least"}, {"value", 0.9}, {"confidence", 0.95}}, {1.0, 1.0, 1.0}), InputError);
+}
+
 TEST(Claims, MissingValueIsNotMeasured) {
   EXPECT_EQ(judge({{"test", "equals"}, {"value", 2}}, {2.0, std::nullopt, 2.0}).outcome, Outcome::NotMeasured);
 }

@@ -28,9 +28,9 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   const std::string name = GetParam();
   test::TempDir dir;
   const std::string study = std::string(BRITTLE_SOURCE_DIR) + "/studies/" + name + ".json";
-  // The audit (72 runs, float128 among them) and the round-off study (24 stochastic-rounding runs,
-  // one node at a time) on the smallest grid a family fits in (2 floor(4.01) + 2 = 10 nodes).
-  const bool heavy = name == "audit" || name == "roundoff";
+  // The audit (72 runs, float128 among them) and the round-off and digits studies (24 and 58
+  // stochastic-rounding runs) on the smallest grid a family fits in (2 floor(4.01) + 2 = 10 nodes).
+  const bool heavy = name == "audit" || name == "roundoff" || name == "digits";
   const std::string nx = heavy ? "16" : "41", ny = heavy ? "10" : "16";
   const auto r = test::run_brittle("study " + study + " --set grid.nx=" + nx + " --set grid.ny=" + ny +
                                    " --threads 1 --quiet --out " + dir.file("runs") + " --reports " + dir.file("reports"));
@@ -88,7 +88,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
 INSTANTIATE_TEST_SUITE_P(Studies, StudyExample,
                          ::testing::Values("table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
                                            "conventions", "conventions-paper-grids", "convergence", "puzzle", "statements", "symmetry-sources",
-                                           "load-sweep", "m-convergence", "roundoff"),
+                                           "load-sweep", "m-convergence", "roundoff", "digits"),
                          [](const auto& info) {
                            std::string name = info.param;  // test names take no '-'
                            std::replace(name.begin(), name.end(), '-', '_');
@@ -102,7 +102,7 @@ TEST(StudyExamples, EveryStudyFileIsCovered) {
     if (e.path().extension() == ".json") found.insert(e.path().stem().string());
   EXPECT_EQ(found, (std::set<std::string>{"table1", "fig4", "fig6", "fig7", "fig9", "fig10", "fig11", "audit", "sensitivity", "preload",
                                                     "conventions", "conventions-paper-grids", "convergence", "puzzle", "statements", "symmetry-sources",
-                                                    "load-sweep", "m-convergence", "roundoff"}));
+                                                    "load-sweep", "m-convergence", "roundoff", "digits"}));
 }
 
 }  // namespace
