@@ -224,7 +224,10 @@ void digits_table(std::ostringstream& md, const StudyTable& t, const RunSet& run
   constexpr double kConfidence = 0.95;
   md << "| | quantity | draws | mean | smallest .. largest | digits (normal: estimate, at least) | digits of every draw |\n"
      << "|---|---|---|---|---|---|---|\n";
-  auto digits = [](double d) { return std::isfinite(d) ? display_number(std::floor(d * 10) / 10) : std::string("n/a"); };
+  // Tenths of a digit, rounded down; none when the draws' spread is as large as their mean.
+  auto digits = [](double d) {
+    return !std::isfinite(d) ? std::string("n/a") : d <= 0 ? std::string("0") : display_number(std::floor(d * 10) / 10);
+  };
   for (const auto& row : t.pivot_rows)
     for (const auto& c : t.quantities) {
       const QuantityInfo& q = *find_quantity(c.quantity);
