@@ -54,7 +54,7 @@ test: build
 # The same bits on every instruction set, as a test: a build without -march=native (one-node
 # packs) must give the golden hashes (reference/golden_hashes.json) that the native build gives.
 PORTABLE_BUILD ?= build-portable
-PORTABLE_TESTS ?= *GoldenHash*:*FastKernel*:Packs.*:LaneSums.*:BuildFlags.*
+PORTABLE_TESTS ?= *GoldenHash*:*FastKernel*:Packs.*:LaneSums.*:BuildFlags.*:*Stochastic*
 test-portable: deps
 	cmake -S . -B $(PORTABLE_BUILD) -DCMAKE_BUILD_TYPE=Release -DBRITTLE_NATIVE=OFF
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)

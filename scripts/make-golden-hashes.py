@@ -38,6 +38,12 @@ RUNS = [
     ("fig9b-coarse-5us", "studies/scenes/fig9b.json", COARSE + ["time.end=5e-6"],
      "Fig. 9b (27 MPa, damage-dependent s_crit, eq. 11) on the coarse grid to 5 us: the same "
      "load as fig4c-coarse-5us with the other law, so its breaks differ from that entry's"),
+    ("fig4a-coarse-stochastic-double", FIG4A, COARSE + ["time.end=1e-5", "numerics.rounding=stochastic", "numerics.rounding_seed=1"],
+     "fig4a-coarse-double with stochastic rounding, seed 1: its draws are pinned, and a build without "
+     "packs (make test-portable) must give the packs' bits"),
+    ("fig4a-coarse-stochastic-float", FIG4A,
+     COARSE + ["time.end=1e-5", "numerics.scalar=float", "numerics.rounding=stochastic", "numerics.rounding_seed=2"],
+     "the same in float, seed 2"),
 ]
 
 

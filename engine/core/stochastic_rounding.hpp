@@ -250,10 +250,11 @@ template <class T> struct IsStochastic<Stochastic<T>> : std::true_type {};
 template <class S> constexpr bool is_stochastic = IsStochastic<S>::value;
 
 // The keys of W lanes' sites (a0 + l, b0 + l), l = 0 .. W - 1, folded to T's words, into `out`:
-// the scalar keys of rounding_key, eight lanes at a time.
+// the scalar keys of rounding_key, as many lanes at a time as 64-bit words fill the pack's
+// register (a wider vector would be passed outside the instruction set's registers).
 template <class T, int W>
 BRITTLE_ROUNDING_INLINE void lane_rounding_keys_of(const RoundingKind& kind, std::uint64_t a0, std::uint64_t b0, unsigned char* out) {
-  constexpr int chunk = W < 8 ? W : 8;
+  constexpr int chunk = W * int(sizeof(T)) / 8 > 1 ? W * int(sizeof(T)) / 8 : 1;
   using K = typename RoundingLanes<double, chunk>::U;  // chunk 64-bit words
   using Folded = typename RoundingLanes<T, chunk>::U;
   const std::uint64_t word0 = rounding_site_word(a0, b0);
