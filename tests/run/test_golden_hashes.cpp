@@ -66,9 +66,11 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GoldenHash, ::testing::ValuesIn(golden_names())
 
 TEST(GoldenHashes, CoverTheCasesTheyAreFor) {
   // The list: every scalar the suite pins on Fig. 4a, the other accumulator, order and
-  // frame, and the damage-dependent law beside the constant one under the same load.
+  // frame, the damage-dependent law beside the constant one under the same load, and stochastic
+  // rounding in double and float (its draws, and its bits without packs).
   std::vector<std::string> expected{"fig4a-coarse-double", "fig4a-coarse-float", "fig4a-coarse-long-double",
-                                    "fig4a-coarse-kahan-mirrored-biased", "fig4c-coarse-5us", "fig9b-coarse-5us"};
+                                    "fig4a-coarse-kahan-mirrored-biased", "fig4c-coarse-5us", "fig9b-coarse-5us",
+                                    "fig4a-coarse-stochastic-double", "fig4a-coarse-stochastic-float"};
   EXPECT_EQ(golden_names(), expected);
   EXPECT_NE(golden("fig9b-coarse-5us").at("broken_bonds"), golden("fig4c-coarse-5us").at("broken_bonds"))
       << "the damage-dependent law must have acted by the end of its run";
