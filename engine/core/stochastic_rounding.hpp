@@ -40,12 +40,13 @@ namespace brittle {
 
 // SplitMix64's output function: a bijection of 64-bit words whose outputs pass BigCrush for
 // consecutive inputs spaced by the golden gamma. For a 64-bit word or a vector of them.
+constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ull;
+constexpr std::uint64_t kMixMultiplier1 = 0xbf58476d1ce4e5b9ull, kMixMultiplier2 = 0x94d049bb133111ebull;
 template <class K> constexpr K mix64(K z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z = (z ^ (z >> 30)) * kMixMultiplier1;
+  z = (z ^ (z >> 27)) * kMixMultiplier2;
   return z ^ (z >> 31);
 }
-constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ull;
 
 // What a site computes: its operations draw with a key of their own.
 enum class RoundingSiteKind : std::uint64_t { Bond = 1, NodeSum = 2, KickDrift = 3, Kick = 4 };
@@ -74,7 +75,7 @@ constexpr std::uint64_t rounding_key(const RoundingKind& kind, std::uint64_t a, 
 template <class T> using RoundingWord = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
 template <class Word> struct DrawConstants;
 template <> struct DrawConstants<std::uint64_t> {
-  static constexpr std::uint64_t gamma = kGoldenGamma, m1 = 0xbf58476d1ce4e5b9ull, m2 = 0x94d049bb133111ebull;
+  static constexpr std::uint64_t gamma = kGoldenGamma, m1 = kMixMultiplier1, m2 = kMixMultiplier2;  // SplitMix64's
   static constexpr int half = 32, unit_shift = 12;              // u: the top 52 bits
   static constexpr std::uint64_t one = 0x3ff0000000000000ull;  // 1.0's bits
 };
@@ -274,14 +275,11 @@ BRITTLE_ROUNDING_INLINE void lane_rounding_keys_of(const RoundingKind& kind, std
 // scalars it is nothing.
 template <class S, int W = 1> struct RoundingSite {
   RoundingSite(const RoundingKind&, std::uint64_t, std::uint64_t) {}
-  RoundingSite(const RoundingClock&, std::uint64_t, std::uint64_t, RoundingSiteKind) {}
 };
 template <class T> struct RoundingSite<Stochastic<T>, 1> {
   BRITTLE_ROUNDING_INLINE RoundingSite(const RoundingKind& kind, std::uint64_t a, std::uint64_t b) : saved_(rounding_stream) {
     rounding_stream = {rounding_key(kind, a, b), true};
   }
-  RoundingSite(const RoundingClock& clock, std::uint64_t a, std::uint64_t b, RoundingSiteKind kind)
-      : RoundingSite(RoundingKind(clock, kind), a, b) {}
   BRITTLE_ROUNDING_INLINE ~RoundingSite() { rounding_stream = saved_; }
   RoundingSite(const RoundingSite&) = delete;
   RoundingSite& operator=(const RoundingSite&) = delete;

@@ -346,6 +346,31 @@ template <> struct Pack<float> {
 };
 #endif
 
+// What a pack built on another pack PD of the same lanes (double-double's on double's,
+// Stochastic<T>'s on T's) takes from it unchanged: the width, the predicates and the bond bits.
+// And KahanSum's increment with its branch as a selection, |a| >= |b| ? (a - t) + b : (b - t) + a,
+// in the derived pack's own operations (its select, greater and magnitude, and V's + and -).
+template <class Derived, class PD> struct PackOn {
+  static constexpr int width = PD::width;
+  using M = typename PD::M;
+  using Words = typename PD::Words;
+  static constexpr const char* isa = PD::isa;
+  BRITTLE_ALWAYS_INLINE static M none() { return PD::none(); }
+  BRITTLE_ALWAYS_INLINE static M both(M a, M b) { return PD::both(a, b); }
+  BRITTLE_ALWAYS_INLINE static M either(M a, M b) { return PD::either(a, b); }
+  BRITTLE_ALWAYS_INLINE static M but_not(M a, M b) { return PD::but_not(a, b); }
+  BRITTLE_ALWAYS_INLINE static bool any(M m) { return PD::any(m); }
+  BRITTLE_ALWAYS_INLINE static unsigned lane_bits(M m) { return PD::lane_bits(m); }
+  BRITTLE_ALWAYS_INLINE static Words load_words(const std::uint32_t* p, int count) { return PD::load_words(p, count); }
+  BRITTLE_ALWAYS_INLINE static M test_mask(const Words& w, std::uint32_t mask) { return PD::test_mask(w, mask); }
+  template <class V> BRITTLE_ALWAYS_INLINE static V addition_error(const V& a, const V& b, const V& t) {
+    return Derived::select(Derived::greater(Derived::magnitude(b), Derived::magnitude(a)), (b - t) + a, (a - t) + b);
+  }
+  template <class V> BRITTLE_ALWAYS_INLINE static V subtraction_error(const V& a, const V& b, const V& t) {
+    return addition_error(a, -b, t);
+  }
+};
+
 #if defined(BRITTLE_SIMD_AVX512) || (defined(BRITTLE_SIMD_AVX2) && defined(__FMA__))
 #define BRITTLE_SIMD_DOUBLE_DOUBLE 1
 // Double-double lanes: a pack of his and a pack of los, on which core/double_double.hpp's
@@ -361,12 +386,11 @@ template <class PD> struct DoubleDoubleLanes : DoubleWordOperators<DoubleDoubleL
 
 // The pack of double-doubles over the double pack PD. Arrays of DoubleDouble are pairs hi, lo in
 // memory, split into the two packs on load and joined on store.
-template <class PD> struct DoubleDoublePack {
-  static constexpr int width = PD::width;
+template <class PD> struct DoubleDoublePack : PackOn<DoubleDoublePack<PD>, PD> {
+  using Base = PackOn<DoubleDoublePack<PD>, PD>;
+  using Base::width;
   using V = DoubleDoubleLanes<PD>;
-  using M = typename PD::M;
-  using Words = typename PD::Words;
-  static constexpr const char* isa = PD::isa;
+  using M = typename Base::M;
   static constexpr bool has_length_steps = false;  // reads |xi| as DoubleDouble
   static_assert(sizeof(DoubleDouble) == 2 * sizeof(double), "a DoubleDouble is its two doubles");
 
@@ -398,19 +422,6 @@ template <class PD> struct DoubleDoublePack {
   static V select(M m, const V& a, const V& b) { return {PD::select(m, a.hi, b.hi), PD::select(m, a.lo, b.lo)}; }
   static V minimum(const V& a, const V& b) { return select(greater(b, a), a, b); }  // a < b ? a : b
   static V magnitude(const V& a) { return select(PD::greater(PD::zero(), a.hi), -a, a); }  // abs(DoubleDouble)
-  // KahanSum's increment, its branch as a selection: |a| >= |b| ? (a - t) + b : (b - t) + a.
-  static V addition_error(const V& a, const V& b, const V& t) {
-    return select(greater(magnitude(b), magnitude(a)), (b - t) + a, (a - t) + b);
-  }
-  static V subtraction_error(const V& a, const V& b, const V& t) { return addition_error(a, -b, t); }
-  static M none() { return PD::none(); }
-  static M both(M a, M b) { return PD::both(a, b); }
-  static M either(M a, M b) { return PD::either(a, b); }
-  static M but_not(M a, M b) { return PD::but_not(a, b); }
-  static bool any(M m) { return PD::any(m); }
-  static unsigned lane_bits(M m) { return PD::lane_bits(m); }
-  static Words load_words(const std::uint32_t* p, int count) { return PD::load_words(p, count); }
-  static M test_mask(const Words& w, std::uint32_t mask) { return PD::test_mask(w, mask); }
 };
 template <> struct Pack<DoubleDouble> : DoubleDoublePack<Pack<double>> {};
 #endif

@@ -3,9 +3,10 @@
 // random, each with its own site's key (core/stochastic_rounding.hpp writes the rounding once for
 // a scalar and for lanes, so every lane computes the scalar's bits). A pack's site is W sites,
 // the nodes' or bonds' of its lanes (RoundingSite<S, W>), whose keys the operations read from
-// the thread's lane stream; outside a site they round to nearest, as the scalar's. Needs T's exact a b - c (an FMA): AVX-512, or AVX2 with FMA;
-// otherwise Stochastic<T> runs one lane at a time. Included by kernel/simd.hpp, so that every
-// user of simd::Pack sees this specialization.
+// the thread's lane stream; outside a site they round to nearest, as the scalar's. Needs T's
+// exact a b - c (an FMA): AVX-512, or AVX2 with FMA; otherwise Stochastic<T> runs one lane at a
+// time. Included by kernel/simd.hpp, so that every user of simd::Pack sees this specialization;
+// the compensated sum's increment and the predicates are PackOn's (kernel/simd.hpp).
 #include "core/stochastic_rounding.hpp"
 #include "kernel/simd.hpp"
 
@@ -14,7 +15,6 @@
 namespace brittle::simd {
 
 #if defined(BRITTLE_SIMD_AVX512) || (defined(BRITTLE_SIMD_AVX2) && defined(__FMA__))
-#define BRITTLE_SIMD_STOCHASTIC 1
 
 template <class T, class PT> struct StochasticLanes {
   using D = typename PT::V;
@@ -65,14 +65,11 @@ template <class T, class PT> struct StochasticLanes {
 };
 
 // Arrays of Stochastic<T> are arrays of T (one member, no padding).
-template <class T, class PT> struct StochasticPack {
+template <class T, class PT> struct StochasticPack : PackOn<StochasticPack<T, PT>, PT> {
   using S = Stochastic<T>;
   static_assert(sizeof(S) == sizeof(T), "a Stochastic<T> is its T");
-  static constexpr int width = PT::width;
   using V = StochasticLanes<T, PT>;
-  using M = typename PT::M;
-  using Words = typename PT::Words;
-  static constexpr const char* isa = PT::isa;
+  using M = typename PackOn<StochasticPack<T, PT>, PT>::M;
   static constexpr bool has_length_steps = false;  // reads |xi| as S
 
   BRITTLE_ALWAYS_INLINE static const T* raw(const S* p) { return reinterpret_cast<const T*>(p); }
@@ -89,20 +86,6 @@ template <class T, class PT> struct StochasticPack {
   BRITTLE_ALWAYS_INLINE static V select(M m, const V& a, const V& b) { return {PT::select(m, a.v, b.v)}; }
   BRITTLE_ALWAYS_INLINE static V minimum(const V& a, const V& b) { return {PT::minimum(a.v, b.v)}; }  // a < b ? a : b
   BRITTLE_ALWAYS_INLINE static V magnitude(const V& a) { return {PT::select(PT::greater(PT::zero(), a.v), -a.v, a.v)}; }
-  // KahanSum's increment with its own branch as a selection, each operation rounded as the
-  // scalar's: |a| >= |b| ? (a - t) + b : (b - t) + a.
-  BRITTLE_ALWAYS_INLINE static V addition_error(const V& a, const V& b, const V& t) {
-    return select(greater(magnitude(b), magnitude(a)), (b - t) + a, (a - t) + b);
-  }
-  BRITTLE_ALWAYS_INLINE static V subtraction_error(const V& a, const V& b, const V& t) { return addition_error(a, -b, t); }
-  BRITTLE_ALWAYS_INLINE static M none() { return PT::none(); }
-  BRITTLE_ALWAYS_INLINE static M both(M a, M b) { return PT::both(a, b); }
-  BRITTLE_ALWAYS_INLINE static M either(M a, M b) { return PT::either(a, b); }
-  BRITTLE_ALWAYS_INLINE static M but_not(M a, M b) { return PT::but_not(a, b); }
-  BRITTLE_ALWAYS_INLINE static bool any(M m) { return PT::any(m); }
-  BRITTLE_ALWAYS_INLINE static unsigned lane_bits(M m) { return PT::lane_bits(m); }
-  BRITTLE_ALWAYS_INLINE static Words load_words(const std::uint32_t* p, int count) { return PT::load_words(p, count); }
-  BRITTLE_ALWAYS_INLINE static M test_mask(const Words& w, std::uint32_t mask) { return PT::test_mask(w, mask); }
 };
 template <> struct Pack<Stochastic<float>> : StochasticPack<float, Pack<float>> {};
 template <> struct Pack<Stochastic<double>> : StochasticPack<double, Pack<double>> {};

@@ -185,6 +185,18 @@ void pivot_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs
   }
 }
 
+// A quantity's finite values over a row's runs (the runs that did not measure it left out).
+std::vector<double> row_values(const StudyTable::PivotRow& row, const QuantityInfo& q, std::optional<double> time,
+                               const RunSet& runs) {
+  std::vector<double> out;
+  for (const auto& name : row.runs) {
+    const RunOutputs* run = find_run(runs, name);
+    const auto v = run ? measure(*run, q.name, time) : std::nullopt;
+    if (v && std::isfinite(*v)) out.push_back(*v);
+  }
+  return out;
+}
+
 // One row per label: each quantity's smallest and largest value over the row's runs ("lo .. hi",
 // one value when they agree), and how many runs measured each (n, when not all did).
 void spread_table(std::ostringstream& md, const StudyTable& t, const RunSet& runs) {
@@ -197,16 +209,10 @@ void spread_table(std::ostringstream& md, const StudyTable& t, const RunSet& run
     md << "| " << cell(row.label) << " | " << row.runs.size() << " |";
     for (const auto& c : t.quantities) {
       const QuantityInfo& q = *find_quantity(c.quantity);
-      double lo = INFINITY, hi = -INFINITY;
-      size_t measured = 0;
-      for (const auto& name : row.runs) {
-        const RunOutputs* run = find_run(runs, name);
-        const auto v = run ? measure(*run, q.name, c.time) : std::nullopt;
-        if (!v || !std::isfinite(*v)) continue;
-        ++measured;
-        lo = std::min(lo, *v);
-        hi = std::max(hi, *v);
-      }
+      const std::vector<double> v = row_values(row, q, c.time, runs);
+      const size_t measured = v.size();
+      const double lo = measured ? *std::min_element(v.begin(), v.end()) : 0;
+      const double hi = measured ? *std::max_element(v.begin(), v.end()) : 0;
       std::string text = measured == 0 ? "n/a"
                          : lo == hi    ? display(q, lo, false)
                                        : display(q, lo, false) + " .. " + display(q, hi, false);
@@ -231,12 +237,7 @@ void digits_table(std::ostringstream& md, const StudyTable& t, const RunSet& run
   for (const auto& row : t.pivot_rows)
     for (const auto& c : t.quantities) {
       const QuantityInfo& q = *find_quantity(c.quantity);
-      std::vector<double> draws;
-      for (const auto& name : row.runs) {
-        const RunOutputs* run = find_run(runs, name);
-        const auto v = run ? measure(*run, q.name, c.time) : std::nullopt;
-        if (v && std::isfinite(*v)) draws.push_back(*v);
-      }
+      const std::vector<double> draws = row_values(row, q, c.time, runs);
       md << "| " << cell(row.label) << " | " << cell(heading(q, c.time, c.label)) << " | " << draws.size() << " |";
       if (draws.size() < 2) {
         md << " n/a | n/a | n/a | n/a |\n";

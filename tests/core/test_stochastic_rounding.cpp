@@ -67,7 +67,7 @@ TYPED_TEST(StochasticRounding, EachResultIsTheNearestOrItsNeighbourTowardsTheExa
       const float128 x = exact<T>(op, a, b);
       T got;
       {
-        const RoundingSite<Stochastic<T>> site(clock, k, k, RoundingSiteKind::Bond);
+        const RoundingSite<Stochastic<T>> site(RoundingKind(clock, RoundingSiteKind::Bond), k, k);
         got = apply<Stochastic<T>>(op, a, b).v;
       }
       ++total;
@@ -97,7 +97,7 @@ TYPED_TEST(StochasticRounding, TheNeighbourComesWithProbabilityDistanceOverGap) 
   int down = 0;
   double mean_excess = 0;  // (result - 1) / ulp, whose expectation is the exact 3/4
   for (int k = 0; k < n; ++k) {
-    const RoundingSite<Stochastic<T>> site({11, 0}, k, k, RoundingSiteKind::Bond);
+    const RoundingSite<Stochastic<T>> site(RoundingKind({11, 0}, RoundingSiteKind::Bond), k, k);
     const T got = (one + three_quarters_ulp).v;
     ASSERT_TRUE(got == T(1) || got == T(1) + ulp);
     down += got == T(1);
@@ -116,11 +116,11 @@ TYPED_TEST(StochasticRounding, NegatedOperandsGiveNegatedBitsWithTheSameDraws) {
     const Stochastic<T> a = pairs[k].first, b = pairs[k].second;
     Stochastic<T> forward[3], backward[3];
     {
-      const RoundingSite<Stochastic<T>> site(clock, k, k + 1, RoundingSiteKind::Bond);
+      const RoundingSite<Stochastic<T>> site(RoundingKind(clock, RoundingSiteKind::Bond), k, k + 1);
       forward[0] = a - b, forward[1] = a * b, forward[2] = a / b;
     }
     {
-      const RoundingSite<Stochastic<T>> site(clock, k, k + 1, RoundingSiteKind::Bond);
+      const RoundingSite<Stochastic<T>> site(RoundingKind(clock, RoundingSiteKind::Bond), k, k + 1);
       backward[0] = b - a, backward[1] = b * (-a), backward[2] = (-a) / b;
     }
     for (int i = 0; i < 3; ++i) EXPECT_EQ(backward[i].v, -forward[i].v) << i;
@@ -136,11 +136,11 @@ TYPED_TEST(StochasticRounding, ADrawDoesNotDependOnTheOperationsBeforeIt) {
     const Stochastic<T> a = pairs[k].first, b = pairs[k].second;
     Stochastic<T> alone, after;
     {
-      const RoundingSite<Stochastic<T>> site({2, 1}, k, k, RoundingSiteKind::Bond);
+      const RoundingSite<Stochastic<T>> site(RoundingKind({2, 1}, RoundingSiteKind::Bond), k, k);
       alone = a * b;
     }
     {
-      const RoundingSite<Stochastic<T>> site({2, 1}, k, k, RoundingSiteKind::Bond);
+      const RoundingSite<Stochastic<T>> site(RoundingKind({2, 1}, RoundingSiteKind::Bond), k, k);
       const Stochastic<T> before = (a + b) / b;
       after = a * b;
       EXPECT_TRUE(isfinite(before));
@@ -151,7 +151,7 @@ TYPED_TEST(StochasticRounding, ADrawDoesNotDependOnTheOperationsBeforeIt) {
 
 TEST(StochasticRoundingKeys, TheDrawsDependOnTheKeyAlone) {
   auto draws = [](RoundingClock clock, std::uint64_t a, std::uint64_t b, RoundingSiteKind kind) {
-    const RoundingSite<Stochastic<double>> site(clock, a, b, kind);
+    const RoundingSite<Stochastic<double>> site(RoundingKind(clock, kind), a, b);
     using Rounding = Stochastic<double>::Rounding;
     std::vector<std::uint64_t> out;
     for (std::uint64_t k = 0; k < 8; ++k) out.push_back(Rounding::draw(rounding_stream.key, kAdd, k, k + 1));
@@ -169,10 +169,10 @@ TEST(StochasticRoundingKeys, TheDrawsDependOnTheKeyAlone) {
 
 TEST(StochasticRoundingKeys, RoundToNearestInsideASiteAndSitesNest) {
   const Stochastic<double> one(1), tiny(0x1p-54 * 3);
-  const RoundingSite<Stochastic<double>> outer({1, 0}, 0, 0, RoundingSiteKind::NodeSum);
+  const RoundingSite<Stochastic<double>> outer(RoundingKind({1, 0}, RoundingSiteKind::NodeSum), 0, 0);
   const std::uint64_t key = rounding_stream.key;
   {
-    const RoundingSite<Stochastic<double>> inner({1, 0}, 1, 2, RoundingSiteKind::Bond);
+    const RoundingSite<Stochastic<double>> inner(RoundingKind({1, 0}, RoundingSiteKind::Bond), 1, 2);
     EXPECT_NE(rounding_stream.key, key);
     const RoundToNearest<Stochastic<double>> nearest;
     for (int k = 0; k < 100; ++k) EXPECT_EQ((one + tiny).v, 1.0 + 0x1p-52);
