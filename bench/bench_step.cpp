@@ -1,6 +1,7 @@
 // One Velocity-Verlet step of the Fig. 4a scene (404x162, 12 MPa), timed for every scalar x
 // family order x accumulator, with and without fracture, on 1 and 2 threads; also the reference
-// kernel (the baseline) and the snapshot diagnostics (energy density, damage). Counters:
+// kernel (the baseline), the snapshot diagnostics (energy density, damage), and the stable stretch
+// and stochastic rounding for the cost-of-accuracy figure. Counters:
 //   ns_per_bond_update           wall time per step / family entries (each bond at both ends,
 //                                like LAMMPS's partner entries; the summary's definition)
 //   ns_per_bond_update_per_core  the same times the thread count (core time per entry)
@@ -254,6 +255,18 @@ void register_stochastic_pair() {
                   });
 }
 
+// The cost-of-accuracy figure's configurations that `step/` does not time: the stable stretch and
+// stochastic rounding, each a step like `step/` (1 thread, search order, constant s0), named
+// accuracy/<scalar>/<accumulator>/<stretch>/<rounding>/threads:1. bench/report.py puts them with
+// `step/`'s round-to-nearest difference-form steps beside the audit's errors of the same
+// configurations.
+template <class S, class Acc> void register_accuracy(const char* stretch, const char* rounding) {
+  const std::string name = std::string("accuracy/") + bench_name<S>() + "/" + accumulator_name(Acc::kind) + "/" + stretch +
+                           "/" + rounding + "/threads:1";
+  const Overrides o = {{"numerics.kernel", "fast"}, {"numerics.stretch", stretch}, {"numerics.rounding", rounding}};
+  benchmark::RegisterBenchmark(name.c_str(), [o](benchmark::State& st) { step<S, Acc>(st, o, 1); })->Apply(timed);
+}
+
 // The divide/square-root unit's floor for the bond loop: per bond, the reference's one square
 // root and two divisions (|r|, s = (|r| - |xi|) / |xi|, c s / |r|) for a pack of lanes, eight
 // independent bonds at a time and nothing else. Each evaluation serves 2 x width bond updates
@@ -319,6 +332,13 @@ void register_all() {
   register_stretch_pair<DoubleDouble>();
   register_double_double_pair();
   register_stochastic_pair();
+  register_accuracy<float, PlainSum<float>>("stable", "nearest");
+  register_accuracy<double, PlainSum<double>>("stable", "nearest");
+  register_accuracy<long double, PlainSum<long double>>("stable", "nearest");
+  register_accuracy<float128, PlainSum<float128>>("stable", "nearest");
+  register_accuracy<DoubleDouble, PlainSum<DoubleDouble>>("stable", "nearest");
+  register_accuracy<Stochastic<float>, PlainSum<Stochastic<float>>>("difference", "stochastic");
+  register_accuracy<Stochastic<double>, PlainSum<Stochastic<double>>>("difference", "stochastic");
   benchmark::RegisterBenchmark("side_by_side/double/plain/search/constant/fast/threads:2", side_by_side)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/float/threads:1", divider_floor<float>)->Apply(timed);
   benchmark::RegisterBenchmark("divider_floor/double/threads:1", divider_floor<double>)->Apply(timed);

@@ -10,6 +10,7 @@ copy. Standard library only.
 import argparse
 import csv
 import json
+import math
 import os
 import re
 import shutil
@@ -40,6 +41,8 @@ def load_micro(path):
         threads = int(parts[-1].split(":")[1])
         if parts[0] == "divider_floor":  # divider_floor/<scalar>/threads:1
             key = ("divider_floor", parts[1], threads)
+        elif parts[0] == "accuracy":  # accuracy/<scalar>/<accumulator>/<stretch>/<rounding>/threads:1
+            key = ("accuracy", parts[1], parts[2], parts[3], parts[4], threads)
         else:
             kind, scalar, acc, order, fracture, kernel = parts[:6]
             key = (kind, scalar, acc, order, fracture, kernel, threads)
@@ -494,6 +497,79 @@ def mpi_lines(mpi):
     return lines
 
 
+# The cost-of-accuracy figure: each configuration's 1-thread step time from this run of the
+# micro-benchmarks beside its error against the double-double reference, which the precision
+# audit measured (reports/audit/cost-error.csv: 203 x 82, search order, symmetric frame, 10 us; an
+# error is a property of the bits, so it does not depend on the machine or the moment). Rows:
+# (label, scalar as in the benchmarks' names, accumulator, stretch, rounding, the audit's run).
+ACCURACY_CONFIGS = [
+    ("float", "float", "plain", "difference", "nearest", "c-float-search-plain-sym"),
+    ("float, Kahan", "float", "kahan", "difference", "nearest", "c-float-search-kahan-sym"),
+    ("float, stable stretch", "float", "plain", "stable", "nearest", "c-float-search-plain-sym-stable"),
+    ("float, stochastic rounding", "float", "plain", "difference", "stochastic", "c-float-search-plain-sym-stochastic"),
+    ("double", "double", "plain", "difference", "nearest", "c-double-search-plain-sym"),
+    ("double, Kahan", "double", "kahan", "difference", "nearest", "c-double-search-kahan-sym"),
+    ("double, stable stretch", "double", "plain", "stable", "nearest", "c-double-search-plain-sym-stable"),
+    ("double, stochastic rounding", "double", "plain", "difference", "stochastic", "c-double-search-plain-sym-stochastic"),
+    ("long double", "long_double", "plain", "difference", "nearest", "c-ldouble-search-plain-sym"),
+    ("long double, Kahan", "long_double", "kahan", "difference", "nearest", "c-ldouble-search-kahan-sym"),
+    ("long double, stable stretch", "long_double", "plain", "stable", "nearest", "c-ldouble-search-plain-sym-stable"),
+    ("float128 (against double-double)", "float128", "plain", "difference", "nearest", "c-f128-search-plain-sym"),
+    ("double-double (against float128)", "double-double", "plain", "difference", "nearest", "c-dd-search-plain-sym"),
+]
+AUDIT_ERRORS = os.path.join(REPO, "reports", "audit", "cost-error.csv")
+
+
+def accuracy_rows(micro):
+    errors = {r["run"]: float(r["x"]) for r in read_csv(AUDIT_ERRORS)}
+    rows = []
+    for label, scalar, acc, stretch, rounding, run in ACCURACY_CONFIGS:
+        if stretch == "difference" and rounding == "nearest":
+            timing = micro.get(("step", scalar, acc, "search", "constant", "fast", 1))
+        else:
+            timing = micro.get(("accuracy", scalar, acc, stretch, rounding, 1))
+        if timing and run in errors:
+            rows.append({"label": label, "ns": timing["ns"], "error": errors[run], "run": run})
+    return rows
+
+
+def accuracy_lines(micro, out_dir):
+    rows = accuracy_rows(micro)
+    if not rows:
+        return ["Not measured (`make bench` times the steps; `make audit` writes the errors, reports/audit/cost-error.csv)."], None
+    double = next((r["ns"] for r in rows if r["label"] == "double"), float("nan"))
+    csv_path = os.path.join(out_dir, "performance_accuracy.csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["configuration", "ns_per_bond_update_1_thread", "over_double", "error_vs_reference_10us", "audit_run"])
+        for r in rows:
+            w.writerow([r["label"], f"{r['ns']:.4f}", f"{r['ns'] / double:.3f}", f"{r['error']:.4g}", r["run"]])
+    lines = ["| configuration | ns per bond update, 1 thread | / double | error vs reference at 10 us | digits (-log10 error) |",
+             "|---|---:|---:|---:|---:|"]
+    for r in sorted(rows, key=lambda r: r["ns"]):
+        digits = -math.log10(r["error"]) if r["error"] > 0 else float("inf")
+        lines.append(f"| {r['label']} | {fmt(r['ns'])} | {fmt(r['ns'] / double, 1)} | {r['error']:.3g} | {fmt(digits, 1)} |")
+    png = None
+    if shutil.which("gnuplot"):
+        png = os.path.join(out_dir, "performance_accuracy.png")
+        script = f"""
+set terminal pngcairo size 900,600 font ",11"
+set output '{png}'
+set datafile separator ','
+set logscale xy
+set grid
+set key off
+set format y '10^{{%L}}'
+set xlabel 'ns per bond update (1 thread, 404x162, this run)'
+set ylabel 'error vs the reference at 10 us (203x82, make audit)'
+set title 'The cost of accuracy: every scalar, stretch form, accumulator and rounding'
+plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
+     '' every ::1 using 2:4:1 with labels offset 1,0.6 left font ",9"
+"""
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    return lines, png
+
+
 def load_note(results, runs, scal, peer):
     """The 1-minute load averages seen during the measurements (above ~2.2: competition)."""
     parts = []
@@ -566,6 +642,18 @@ def main():
            "such runs, each with fresh engines from the 10-us state (where an engine's arrays land in memory "
            "moves its times by a few %; its first batch is not timed).", ""]
     md += paired_lines(paired)
+    al, apng = accuracy_lines(micro, out_dir)
+    md += ["", "## The cost of accuracy", "",
+           "Time per bond update of one step (the table above's scene and state, 1 thread, search order, constant s0; "
+           "`step/` and `accuracy/` in `bench/bench_step.cpp`, this run) against the error of the same configuration "
+           "against its double-double reference, ||u - u_ref||_2 / ||u_ref||_2 of the displacements at 10 us on 203 x 82 in "
+           "the symmetric frame (the precision audit's runs, `reports/audit/cost-error.csv`; errors are properties of "
+           "the bits and do not depend on the machine). Stochastic rounding's error is one draw's (seed 1); its "
+           "spread over 29 draws is in reports/digits.md.", ""]
+    if apng:
+        md += [f"![cost of accuracy]({os.path.basename(apng)})", ""]
+    md += al
+    md += ["", f"Data: [`performance_accuracy.csv`](performance_accuracy.csv)."] if apng else []
     md += ["", "## Diagnostics (energy density and damage)", "",
            "What one snapshot's diagnostics cost (`ForceKernel::energy_density` + `damage`, double), against a step and "
            "against the whole Fig. 4a run of the next section.", ""]

@@ -153,7 +153,13 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
     const std::string kind = sum.at("scene").value("perturbation", nlohmann::json::object()).value("kind", "none");
     perturbed = perturbed || kind != "none";
     const RunSummary& typed = run.typed_summary();
+    // The stretch form and the rounding name a colour of their own only when they are not the
+    // defaults, so that pages without them keep their legends.
+    const nlohmann::json numerics = sum.at("scene").value("numerics", nlohmann::json::object());
+    const std::string stretch = numerics.value("stretch", "difference"), rounding = numerics.value("rounding", "nearest");
     const int colour = index_of(panel.colours, typed.scalar.value_or("?") + ", " + typed.accumulator.value_or("?") +
+                                                   (stretch == "difference" ? "" : ", " + stretch + " stretch") +
+                                                   (rounding == "nearest" ? "" : ", " + rounding + " rounding") +
                                                    (kind == "none" ? "" : ", " + kind + " perturbation"));
     const int shape = index_of(panel.shapes, typed.order.value_or("?") + " order, " + typed.frame.value_or("?") + " frame");
     char row[200];
@@ -164,7 +170,8 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
   write_file_atomically((fs::path(dir) / (fig.name + ".csv")).string(), csv);
   draw_scatter(dir, out.image, panel);
   out.caption += (out.caption.empty() ? "" : " ") +
-                 std::string("One point per run (names and values in the CSV); colour: scalar and accumulator; shape: "
+                 std::string("One point per run (names and values in the CSV); colour: scalar and accumulator (and the stretch form "
+                             "and rounding where they are not the defaults); shape: "
                              "family order and frame.");
   if (perturbed) out.caption += " A perturbed run's colour also names its perturbation kind.";
   if (!left_out.empty()) {
