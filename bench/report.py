@@ -499,7 +499,7 @@ def mpi_lines(mpi):
 
 # The cost-of-accuracy figure: each configuration's 1-thread step time from this run of the
 # micro-benchmarks beside its error against the double-double reference, which the precision
-# audit measured (reports/audit/cost-error.csv: 203 x 82, search order, symmetric frame, 10 us; an
+# audit measured (reports/audit/cost-error.csv: 203 x 82, search order, symmetric frame, 5 us, before any crack; an
 # error is a property of the bits, so it does not depend on the machine or the moment). Rows:
 # (label, scalar as in the benchmarks' names, accumulator, stretch, rounding, the audit's run).
 ACCURACY_CONFIGS = [
@@ -541,10 +541,10 @@ def accuracy_lines(micro, out_dir):
     csv_path = os.path.join(out_dir, "performance_accuracy.csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["configuration", "ns_per_bond_update_1_thread", "over_double", "error_vs_reference_10us", "audit_run"])
+        w.writerow(["configuration", "ns_per_bond_update_1_thread", "over_double", "error_vs_reference_5us", "audit_run"])
         for r in rows:
             w.writerow([r["label"], f"{r['ns']:.4f}", f"{r['ns'] / double:.3f}", f"{r['error']:.4g}", r["run"]])
-    lines = ["| configuration | ns per bond update, 1 thread | / double | error vs reference at 10 us | digits (-log10 error) |",
+    lines = ["| configuration | ns per bond update, 1 thread | / double | error vs reference at 5 us | digits (-log10 error) |",
              "|---|---:|---:|---:|---:|"]
     for r in sorted(rows, key=lambda r: r["ns"]):
         digits = -math.log10(r["error"]) if r["error"] > 0 else float("inf")
@@ -561,7 +561,7 @@ set grid
 set key off
 set format y '10^{{%L}}'
 set xlabel 'ns per bond update (1 thread, 404x162, this run)'
-set ylabel 'error vs the reference at 10 us (203x82, make audit)'
+set ylabel 'error vs the reference at 5 us (203x82, make audit)'
 set title 'The cost of accuracy: every scalar, stretch form, accumulator and rounding'
 plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
      '' every ::1 using 2:4:1 with labels offset 1,0.6 left font ",9"
@@ -646,7 +646,7 @@ def main():
     md += ["", "## The cost of accuracy", "",
            "Time per bond update of one step (the table above's scene and state, 1 thread, search order, constant s0; "
            "`step/` and `accuracy/` in `bench/bench_step.cpp`, this run) against the error of the same configuration "
-           "against its double-double reference, ||u - u_ref||_2 / ||u_ref||_2 of the displacements at 10 us on 203 x 82 in "
+           "against its double-double reference, ||u - u_ref||_2 / ||u_ref||_2 of the displacements at 5 us on 203 x 82 in "
            "the symmetric frame (the precision audit's runs, `reports/audit/cost-error.csv`; errors are properties of "
            "the bits and do not depend on the machine). Stochastic rounding's error is one draw's (seed 1); its "
            "spread over 29 draws is in reports/digits.md.", ""]
