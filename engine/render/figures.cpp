@@ -114,13 +114,19 @@ void draw_scatter(const std::string& directory, const std::string& output, const
      << (p.log_x ? "set logscale x\nset format x '1e%T'\n" : "set format x '%g'\n")
      << (p.log_y ? "set logscale y\nset format y '%g'\n" : "set format y '%g'\n");
   const int shapes[] = {7, 5, 9, 11, 13, 15, 4, 6};  // filled circle, square, triangles, diamond, pentagon, open ones
+  // Past the seven Okabe-Ito line colours, seven more of Carto's "Bold" set, so that an audit's
+  // dozen arithmetics keep a colour each (the lines' dashed repeats do not help points).
+  const char* more_colours[] = {"#7F3C8D", "#11A579", "#F2B701", "#E73F74", "#3969AC", "#80BA5A", "#A5AA99"};
+  auto colour_of = [&](size_t c) {
+    return c < 7 ? "lt " + std::to_string(c + 1) : "lc rgb '" + std::string(more_colours[(c - 7) % 7]) + "'";
+  };
   gp << "plot ";
   bool first = true;
   // One clause per (colour, shape) pair, titled only once per colour; then the shapes' legend.
   for (size_t c = 0; c < p.colours.size(); ++c)
     for (size_t k = 0; k < p.shapes.size(); ++k) {
       gp << (first ? "" : ", \\\n     ") << gp_quote(p.data) << " using 2:(($4 == " << c << " && $5 == " << k
-         << ") ? $3 : NaN) skip 1 with points pt " << shapes[k % 8] << " ps 1.6 lt " << (c % 7) + 1 << " "
+         << ") ? $3 : NaN) skip 1 with points pt " << shapes[k % 8] << " ps 1.6 " << colour_of(c) << " "
          << (k == 0 ? "title " + gp_quote(p.colours[c]) : std::string("notitle"));
       first = false;
     }

@@ -1,7 +1,7 @@
 // Every study in studies/ runs end to end on a tiny grid (examples as tests, MFEM's idea):
 // the same `brittle study` code path as `make reproduce`, with every run shrunk to 41 x 16
 // nodes (delta ~ 10 mm: the physics is meaningless, the plumbing is not). Each study must
-// produce its page, its figures and a verdict for every claim. The audit study (76 runs,
+// produce its page, its figures and a verdict for every claim. The audit study (70 runs,
 // float128 and double-double among them, in software) shrinks to 16 x 10 nodes, so that it too
 // takes seconds.
 #include "support/test_support.hpp"
@@ -28,7 +28,7 @@ TEST_P(StudyExample, RunsEndToEndOnATinyGrid) {
   const std::string name = GetParam();
   test::TempDir dir;
   const std::string study = std::string(BRITTLE_SOURCE_DIR) + "/studies/" + name + ".json";
-  // The audit (72 runs, float128 among them) and the round-off and digits studies (24 and 58
+  // The audit (70 runs, float128 among them) and the round-off and digits studies (24 and 174
   // stochastic-rounding runs) on the smallest grid a family fits in (2 floor(4.01) + 2 = 10 nodes).
   const bool heavy = name == "audit" || name == "roundoff" || name == "digits";
   const std::string nx = heavy ? "16" : "41", ny = heavy ? "10" : "16";
