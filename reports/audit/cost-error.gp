@@ -22,8 +22,8 @@ set grid lc rgb '#dddddd'
 set tics out nomirror
 set key outside right top vertical
 set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
-set title 'The price of accuracy (203 x 82): time per bond update against the error vs the double-double reference at 10 us'
-set xlabel 'error vs reference at 10 µs'
+set title 'The price of accuracy (203 x 82): time per bond update against the error vs the reference at 5 us'
+set xlabel 'error vs reference at 5 µs'
 set ylabel 'ns per bond update (ns)'
 set logscale x
 set format x '1e%T'
@@ -53,6 +53,30 @@ plot 'cost-error.csv' using 2:(($4 == 0 && $5 == 0) ? $3 : NaN) skip 1 with poin
      'cost-error.csv' using 2:(($4 == 5 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 6 notitle, \
      'cost-error.csv' using 2:(($4 == 5 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 6 notitle, \
      'cost-error.csv' using 2:(($4 == 5 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lt 6 notitle, \
+     'cost-error.csv' using 2:(($4 == 6 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lt 7 title 'float, plain, stable stretch', \
+     'cost-error.csv' using 2:(($4 == 6 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lt 7 notitle, \
+     'cost-error.csv' using 2:(($4 == 6 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lt 7 notitle, \
+     'cost-error.csv' using 2:(($4 == 6 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lt 7 notitle, \
+     'cost-error.csv' using 2:(($4 == 7 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lc rgb '#7F3C8D' title 'double, plain, stable stretch', \
+     'cost-error.csv' using 2:(($4 == 7 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lc rgb '#7F3C8D' notitle, \
+     'cost-error.csv' using 2:(($4 == 7 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lc rgb '#7F3C8D' notitle, \
+     'cost-error.csv' using 2:(($4 == 7 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lc rgb '#7F3C8D' notitle, \
+     'cost-error.csv' using 2:(($4 == 8 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lc rgb '#11A579' title 'long double, plain, stable stretch', \
+     'cost-error.csv' using 2:(($4 == 8 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lc rgb '#11A579' notitle, \
+     'cost-error.csv' using 2:(($4 == 8 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lc rgb '#11A579' notitle, \
+     'cost-error.csv' using 2:(($4 == 8 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lc rgb '#11A579' notitle, \
+     'cost-error.csv' using 2:(($4 == 9 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lc rgb '#F2B701' title 'float, plain, stochastic rounding', \
+     'cost-error.csv' using 2:(($4 == 9 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lc rgb '#F2B701' notitle, \
+     'cost-error.csv' using 2:(($4 == 9 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lc rgb '#F2B701' notitle, \
+     'cost-error.csv' using 2:(($4 == 9 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lc rgb '#F2B701' notitle, \
+     'cost-error.csv' using 2:(($4 == 10 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lc rgb '#E73F74' title 'double, plain, stochastic rounding', \
+     'cost-error.csv' using 2:(($4 == 10 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lc rgb '#E73F74' notitle, \
+     'cost-error.csv' using 2:(($4 == 10 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lc rgb '#E73F74' notitle, \
+     'cost-error.csv' using 2:(($4 == 10 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lc rgb '#E73F74' notitle, \
+     'cost-error.csv' using 2:(($4 == 11 && $5 == 0) ? $3 : NaN) skip 1 with points pt 7 ps 1.6 lc rgb '#3969AC' title 'double-double, plain', \
+     'cost-error.csv' using 2:(($4 == 11 && $5 == 1) ? $3 : NaN) skip 1 with points pt 5 ps 1.6 lc rgb '#3969AC' notitle, \
+     'cost-error.csv' using 2:(($4 == 11 && $5 == 2) ? $3 : NaN) skip 1 with points pt 9 ps 1.6 lc rgb '#3969AC' notitle, \
+     'cost-error.csv' using 2:(($4 == 11 && $5 == 3) ? $3 : NaN) skip 1 with points pt 11 ps 1.6 lc rgb '#3969AC' notitle, \
      NaN with points pt 7 ps 1.6 lc rgb '#555555' title 'search order, symmetric frame', \
      NaN with points pt 5 ps 1.6 lc rgb '#555555' title 'search order, biased frame', \
      NaN with points pt 9 ps 1.6 lc rgb '#555555' title 'mirrored order, symmetric frame', \
