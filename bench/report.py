@@ -387,14 +387,22 @@ def targets_lines(micro, runs, peer, paired):
              f"{fmt(speedup, 2)} (median of back-to-back pairs; ratio of the medians {fmt(medians_ratio, 2)}; the "
              f"machine's ceiling then, two 1-thread runs side by side: {fmt(ceiling, 2)})" + step_speedup_text(paired),
              speedup >= 1.8)]
-    dd = paired_values(paired, "double_double_over_double")
-    if dd:
-        rows.append(("double-double / double, fast kernel (plain, search, constant; 1 thread)", "≤ 15",
-                     f"{fmt(dd[0], 2)} (paired batches)", dd[0] <= 15))
-    sr = paired_values(paired, "stochastic_over_nearest")
-    if sr:
-        rows.append(("stochastic / nearest rounding in double, fast kernel (plain, search, constant; 1 thread)", "≤ 10",
-                     f"{fmt(sr[0], 2)} (paired batches)", sr[0] <= 10))
+    # The two costly scalars: the paired ratio and the ratio of the separate 1-thread medians, both
+    # from this run; the target is met only if both are within it (a batch of double right after
+    # one of these runs slower than double's own step, bench/notes.md, so the two can differ).
+    double_step = micro.get(("step", "double", "plain", "search", "constant", "fast", 1))
+    costly = [("double_double_over_double", "double-double / double", 15,
+               micro.get(("step", "double-double", "plain", "search", "constant", "fast", 1))),
+              ("stochastic_over_nearest", "stochastic / nearest rounding in double", 10,
+               micro.get(("accuracy", "double", "plain", "difference", "stochastic", 1)))]
+    for comparison, name, limit, step in costly:
+        pairs = paired_values(paired, comparison)
+        if not pairs:
+            continue
+        separate = step["ns"] / double_step["ns"] if step and double_step else float("nan")
+        rows.append((f"{name}, fast kernel (plain, search, constant; 1 thread)", f"≤ {limit}",
+                     f"{fmt(pairs[0], 2)} (paired batches); {fmt(separate, 2)} (medians of separate steps)",
+                     pairs[0] <= limit and separate <= limit))
     if peer:
         for cores, m in sorted(peer["by_cores"].items()):
             full, lean = m["brittle"]["loop_ratio"], m["brittle-lean"]["loop_ratio"]
@@ -514,7 +522,6 @@ ACCURACY_CONFIGS = [
     ("long double", "long_double", "plain", "difference", "nearest", "c-ldouble-search-plain-sym"),
     ("long double, Kahan", "long_double", "kahan", "difference", "nearest", "c-ldouble-search-kahan-sym"),
     ("long double, stable stretch", "long_double", "plain", "stable", "nearest", "c-ldouble-search-plain-sym-stable"),
-    ("float128 (against double-double)", "float128", "plain", "difference", "nearest", "c-f128-search-plain-sym"),
     ("double-double (against float128)", "double-double", "plain", "difference", "nearest", "c-dd-search-plain-sym"),
 ]
 AUDIT_ERRORS = os.path.join(REPO, "reports", "audit", "cost-error.csv")
@@ -541,9 +548,12 @@ def accuracy_lines(micro, out_dir):
     csv_path = os.path.join(out_dir, "performance_accuracy.csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["configuration", "ns_per_bond_update_1_thread", "over_double", "error_vs_reference_5us", "audit_run"])
+        # label_y: where the figure writes the label, a little above the point, or below it for the
+        # Kahan rows, whose points sit next to their plain twins'.
+        w.writerow(["configuration", "ns_per_bond_update_1_thread", "over_double", "error_vs_reference_5us", "audit_run", "label_y"])
         for r in rows:
-            w.writerow([r["label"], f"{r['ns']:.4f}", f"{r['ns'] / double:.3f}", f"{r['error']:.4g}", r["run"]])
+            label_y = r["error"] * (0.15 if "Kahan" in r["label"] else 4)
+            w.writerow([r["label"], f"{r['ns']:.4f}", f"{r['ns'] / double:.3f}", f"{r['error']:.4g}", r["run"], f"{label_y:.4g}"])
     lines = ["| configuration | ns per bond update, 1 thread | / double | error vs reference at 5 us | digits (-log10 error) |",
              "|---|---:|---:|---:|---:|"]
     for r in sorted(rows, key=lambda r: r["ns"]):
@@ -564,7 +574,7 @@ set xlabel 'ns per bond update (1 thread, 404x162, this run)'
 set ylabel 'error vs the reference at 5 us (203x82, make audit)'
 set title 'The cost of accuracy: every scalar, stretch form, accumulator and rounding'
 plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
-     '' every ::1 using 2:4:1 with labels offset 1,0.6 left font ",9"
+     '' every ::1 using 2:6:1 with labels offset 1,0 left font ",9"
 """
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
     return lines, png
@@ -649,7 +659,8 @@ def main():
            "against its double-double reference, ||u - u_ref||_2 / ||u_ref||_2 of the displacements at 5 us on 203 x 82 in "
            "the symmetric frame (the precision audit's runs, `reports/audit/cost-error.csv`; errors are properties of "
            "the bits and do not depend on the machine). Stochastic rounding's error is one draw's (seed 1); its "
-           "spread over 29 draws is in reports/digits.md.", ""]
+           "spread over 29 draws is in reports/digits.md. Float128 is the references' own check (the audit has no reference "
+           "for it), so it has no point; its step is in the table above.", ""]
     if apng:
         md += [f"![cost of accuracy]({os.path.basename(apng)})", ""]
     md += al
