@@ -580,6 +580,30 @@ plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
     return lines, png
 
 
+def rank_memory_lines(rows):
+    """Peak resident memory of every rank at each rank count (bench/results/rank_memory.csv)."""
+    if not rows:
+        return ["Not measured (`make bench`, or `python3 bench/run_bench.py --only-memory`, writes bench/results/rank_memory.csv)."]
+    by_ranks = {}
+    for r in rows:
+        by_ranks.setdefault(int(r["ranks"]), {})[int(r["rank"])] = int(r["max_rss_kb"]) / 1024
+    one = by_ranks.get(1, {}).get(0, float("nan"))
+    nx, ny = rows[0]["nx"], rows[0]["ny"]
+    lines = [f"{nx}x{ny}, the Fig. 4a scene for 20 steps, 1 thread per rank (oversubscribed past 2 ranks); each rank's "
+             "peak resident set from its own `/usr/bin/time`. The last column is what memory would be if each rank "
+             "held only its share of the one-rank run's.", "",
+             "| ranks | rank 0, MB | other ranks, MB | one-rank run / ranks, MB |", "|---:|---:|---|---:|"]
+    for ranks in sorted(by_ranks):
+        m = by_ranks[ranks]
+        others = [v for k, v in m.items() if k != 0]
+        other_text = f"{min(others):.0f}..{max(others):.0f}" if others else ""
+        lines.append(f"| {ranks} | {m.get(0, float('nan')):.0f} | {other_text} | {one / ranks:.0f} |")
+    lines += ["", "Every rank allocates plate-sized arrays, so from 2 ranks on no rank's memory falls as ranks are added; "
+              "rank 0, which gathers every other rank's rows before each sample, check and checkpoint, holds more than "
+              "the one-rank run."]
+    return lines
+
+
 def load_note(results, runs, scal, peer):
     """The 1-minute load averages seen during the measurements (above ~2.2: competition)."""
     parts = []
@@ -696,6 +720,8 @@ def main():
                f"SIMD packs {mp.get('packs', '?')}; 1-minute load before each run "
                f"{min(float(r['load_before']) for r in mpi):.2f}..{max(float(r['load_before']) for r in mpi):.2f}.", ""]
     md += mpi_lines(mpi)
+    md += ["", "### Memory per rank", ""]
+    md += rank_memory_lines(read_csv(os.path.join(args.results, "rank_memory.csv")))
     md += ["", "## Against LAMMPS PERI (the peer)", ""]
     md += peer_lines(peer)
     md += ["", "## More", "",

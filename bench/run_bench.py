@@ -10,6 +10,7 @@
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
   mpi.csv         1 rank x 2 threads against 2 ranks x 1 thread (mpirun), alternating, on 404x162
                   and 1603x642: loop seconds, rank 0's halo and gather seconds
+  rank_memory.csv every rank's peak resident memory on 1603x642 at 1, 2, 4 and 8 ranks
   machine.json    CPU, cores, date, compiler flags, commit
 
 Runs alternate between configurations (1, 2, 1, 2 threads ...), so that a slow spell on this
@@ -102,6 +103,36 @@ def mpi_rows(brittle, out_dir, reps, grids):
                     print(f"  rep {rep} {nx}x{ny} {ranks} x {threads}: {s['loop_seconds']:.2f} s loop", flush=True)
 
 
+# Memory per rank: the Fig. 4a scene on 1603 x 642 for 20 steps (set-up, families and buffers
+# at their largest, no snapshot) at each rank count, oversubscribed past the cores; each rank
+# under its own /usr/bin/time, so every rank's peak resident set is measured.
+MEMORY_GRID = (1603, 642)
+MEMORY_RANKS = (1, 2, 4, 8)
+
+
+def rank_memory_rows(brittle, out_dir):
+    """rank_memory.csv: nx, ny, ranks, rank, max_rss_kb (memory, not time: load does not matter)."""
+    mpirun = MPIRUN + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    nx, ny = MEMORY_GRID
+    with open(os.path.join(out_dir, "rank_memory.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["nx", "ny", "nodes", "ranks", "rank", "max_rss_kb"])
+        for ranks in MEMORY_RANKS:
+            with tempfile.TemporaryDirectory() as tmp:
+                run = [brittle, "run", FIG4A, "--out", os.path.join(tmp, "run"), "--threads", "1", "--force", "--quiet",
+                       "--set", f"grid.nx={nx}", "--set", f"grid.ny={ny}", "--set", f"numerics.time_step={SCALING_TIME_STEP}",
+                       "--set", f"time.end={20 * SCALING_TIME_STEP}", "--set", "outputs.snapshots=[]"]
+                # OMPI_COMM_WORLD_RANK names each rank's file (a plain run is rank 0).
+                wrapped = ["sh", "-c", f'exec /usr/bin/time -f %M -o {tmp}/rss.${{OMPI_COMM_WORLD_RANK:-0}} "$@"', "sh", *run]
+                subprocess.run((mpirun + ["-np", str(ranks)] if ranks > 1 else []) + wrapped, check=True,
+                               stdout=subprocess.DEVNULL)
+                for rank in range(ranks):
+                    with open(os.path.join(tmp, f"rss.{rank}")) as g:
+                        rss = int(g.read().split()[-1])
+                    w.writerow([nx, ny, nx * ny, ranks, rank, rss])
+            print(f"  {nx}x{ny} on {ranks} rank(s): memory measured", flush=True)
+
+
 def machine_info(brittle):
     info = {"date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
             "cores": os.cpu_count(), "platform": platform.platform()}
@@ -138,6 +169,7 @@ def main():
     ap.add_argument("--skip-scaling", action="store_true")
     ap.add_argument("--skip-mpi", action="store_true")
     ap.add_argument("--only-mpi", action="store_true", help="the 1 x 2 against 2 x 1 row alone (mpi.csv)")
+    ap.add_argument("--only-memory", action="store_true", help="the memory per rank alone (rank_memory.csv)")
     ap.add_argument("--mpi-grids", default="", help="NXxNY,... instead of 404x162,1603x642 (a quick check)")
     ap.add_argument("--micro-filter", default="", help="--benchmark_filter for the micro-benchmarks")
     args = ap.parse_args()
@@ -145,6 +177,9 @@ def main():
     bench = os.path.join(args.build, "bin", "brittle_bench_step")
     os.makedirs(args.out, exist_ok=True)
 
+    if args.only_memory:
+        rank_memory_rows(brittle, args.out)
+        return 0
     if args.only_mpi:
         args.skip_micro = args.skip_runs = args.skip_scaling = True
     else:
@@ -226,6 +261,9 @@ def main():
             json.dump(machine_info(brittle), f, indent=2)
         mpi_rows(brittle, args.out, args.reps, grids)
         loads["after_mpi"] = os.getloadavg()[0]
+        if not args.only_mpi:
+            print("memory per rank ...", flush=True)
+            rank_memory_rows(brittle, args.out)
     loads["end"] = os.getloadavg()[0]
     # 1-minute load averages: this machine's 2 cores are shared, a load above ~2.2 during a
     # measurement means another program competed for the cores (the report shows these).
