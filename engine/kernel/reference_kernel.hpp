@@ -24,13 +24,22 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
  public:
   // `threads`: KernelSetup::threads (the family holds the rest of the set-up). `conventions`:
   // the authors' code's choices (docs/authors-code-conventions.md); the default is the paper's reading.
-  ReferenceKernel(Family<S> family, const LawConstants<S>& law, int threads = 0, BondConventions<S> conventions = {})
-      : family_(std::move(family)), law_(law), threads_(threads), conventions_(std::move(conventions)) {
+  // `row_nodes`: nodes per grid row, which a split into rows needs (set_rows); 0 for a kernel
+  // that is never split.
+  ReferenceKernel(Family<S> family, const LawConstants<S>& law, int threads = 0, BondConventions<S> conventions = {},
+                  int row_nodes = 0)
+      : family_(std::move(family)), law_(law), threads_(threads), row_nodes_(row_nodes), slots_(family_.stencil.size()),
+        end_node_(std::int64_t(family_.initial_bonds.size())), conventions_(std::move(conventions)) {
     for (const S& w : conventions_.partner_weight) c_volume_entry_.push_back(law_.c_volume * w);
-    intact_.assign(family_.entries(), 1);
+    intact_.assign(std::size_t(end_node_) * slots_, 0);
+    for (std::int64_t n = 0; n < end_node_; ++n)
+      for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) intact_[intact_at(n, e)] = 1;
     intact_count_ = family_.initial_bonds;
     broken_energy_.assign(family_.initial_bonds.size(), S(0));
-    if (law_.fracture.model == FractureModel::DamageDependent) node_critical_.assign(family_.initial_bonds.size(), law_.s0);
+    if (law_.fracture.model == FractureModel::DamageDependent) {
+      node_critical_.resize(family_.initial_bonds.size());
+      refresh_node_critical_stretch(0, end_node_);
+    }
   }
 
   void accelerations(const S* ux, const S* uy, const S* by, S* ax, S* ay) override {
@@ -52,6 +61,31 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   std::int64_t bond_entries() const override { return family_.entries(); }
   void set_rounding_clock(const RoundingClock& clock) override { clock_ = clock; }
 
+  // Split into rows (run/distributed_engine.hpp): evaluate the nodes of rows [first, end) only.
+  // Everything a node's evaluation writes is the node's own (its sums, its entries' bond state,
+  // its broken energy and s_crit), and it reads of its partners only u and s_crit, which the halo
+  // carries, so any split gives the same bits. The in-loop damage update is the exception: node
+  // n reads the s_crit that the nodes before it refreshed in this same evaluation, a chain through
+  // every node in index order, so it cannot be split (false: the engine says so).
+  bool set_rows(int first, int end) override {
+    if (row_nodes_ == 0 || in_loop_update()) return false;
+    first_node_ = std::int64_t(first) * row_nodes_;
+    end_node_ = std::int64_t(end) * row_nodes_;
+    return true;
+  }
+  // Per node: the bond state of its entries (one byte per stencil slot), its intact count, its
+  // broken energy, s_crit; or s_crit alone, the one its partners read.
+  std::vector<typename ForceKernel<S>::NodeBytes> bond_arrays(bool partners_read) override {
+    std::vector<typename ForceKernel<S>::NodeBytes> out;
+    if (!partners_read) {
+      out.push_back({intact_.data(), slots_});
+      out.push_back({intact_count_.data(), sizeof(std::int32_t)});
+      out.push_back({broken_energy_.data(), sizeof(S)});
+    }
+    if (!node_critical_.empty()) out.push_back({node_critical_.data(), sizeof(S)});
+    return out;
+  }
+
   std::int64_t broken_bonds() const override {
     std::int64_t broken_ends = 0;
     for (size_t n = 0; n < intact_count_.size(); ++n) broken_ends += family_.initial_bonds[n] - intact_count_[n];
@@ -59,14 +93,15 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   }
 
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
-    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
-    out.assign(n_nodes, Wide<S>(0));
+    // A split kernel: its own rows (the engine gathers the others').
+    out.assign(intact_count_.size(), Wide<S>(0));
     const bool stable = law_.numerics.stretch == StretchForm::Stable, float_stretch = stretch_in_float();
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
-    for (std::int64_t n = 0; n < n_nodes; ++n) {
+    const std::int64_t first = first_node_, end = end_node_;
+#pragma omp parallel for schedule(static) if (end - first >= kParallelMinNodes) num_threads(team_size(threads_))
+    for (std::int64_t n = first; n < end; ++n) {
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
-        if (!intact_[e]) continue;
+        if (!intact_[intact_at(n, e)]) continue;
         const S s = stable ? entry<StretchForm::Stable>(e, n, ux, uy, float_stretch).bond.value()
                            : entry<StretchForm::Difference>(e, n, ux, uy, float_stretch).bond.value();
         w += Wide<S>(doubled_bond_energy(c_volume_of(e), s, family_.xi_length[e]) / S(2));
@@ -87,7 +122,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     for (size_t n = 0; n + 1 < family_.first.size(); ++n) {
       std::vector<std::uint8_t> bits(per_node, 0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e)
-        if (intact_[e]) bits[family_.slot[e] / 8] |= std::uint8_t(1u << (family_.slot[e] % 8));
+        if (intact_[intact_at(std::int64_t(n), e)]) bits[family_.slot[e] / 8] |= std::uint8_t(1u << (family_.slot[e] % 8));
       bytes.insert(bytes.end(), bits.begin(), bits.end());
     }
   }
@@ -106,8 +141,9 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       std::int32_t intact = 0;
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
         exists[family_.slot[e]] = 1;
-        intact_[e] = std::uint8_t(bit(family_.slot[e]));
-        intact += intact_[e];
+        const std::uint8_t on = std::uint8_t(bit(family_.slot[e]));
+        intact_[intact_at(std::int64_t(n), e)] = on;
+        intact += on;
       }
       for (unsigned slot = 0; slot < exists.size(); ++slot)
         if (bit(slot) && !exists[slot])
@@ -116,6 +152,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       intact_count_[n] = intact;
     }
     broken_energy_ = broken_energy;
+    if (!node_critical_.empty()) refresh_node_critical_stretch(0, std::int64_t(n_nodes));
   }
 
  private:
@@ -132,12 +169,19 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     return S(1) - S(intact_count_[n]) / S(total);
   }
 
-  // Damage-dependent s_crit of each node from the damage at the end of the previous step,
-  // frozen for the whole force evaluation (LAMMPS's s0_new idea), so loop order cannot matter.
-  void update_node_critical_stretch() {
-    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes) num_threads(team_size(threads_))
-    for (std::int64_t n = 0; n < n_nodes; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
+  // Entry e of node n's bond state: one byte per stencil slot and node, so that the state is a
+  // per-node array of fixed size, as a split run moves and gathers it.
+  std::size_t intact_at(std::int64_t n, std::int64_t e) const { return std::size_t(n) * slots_ + family_.slot[e]; }
+  bool in_loop_update() const {
+    return law_.fracture.model == FractureModel::DamageDependent && conventions_.update == DamageUpdate::InLoop;
+  }
+
+  // Damage-dependent s_crit of nodes [first, end) from their damage now: at the end of each
+  // evaluation, so it is frozen for the whole next one (LAMMPS's s0_new idea; loop order cannot
+  // matter), and a split run's halo carries the value the partners read.
+  void refresh_node_critical_stretch(std::int64_t first, std::int64_t end) {
+#pragma omp parallel for schedule(static) if (end - first >= kParallelMinNodes) num_threads(team_size(threads_))
+    for (std::int64_t n = first; n < end; ++n) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));
   }
 
   template <StretchForm F> void accelerations_in(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
@@ -145,8 +189,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       case FractureModel::None: loop<NoFracture, F>(ux, uy, by, ax, ay); break;
       case FractureModel::Constant: loop<ConstantCritical, F>(ux, uy, by, ax, ay); break;
       case FractureModel::DamageDependent:
-        update_node_critical_stretch();
         loop<DamageDependentCritical, F>(ux, uy, by, ax, ay);
+        refresh_node_critical_stretch(first_node_, end_node_);
         break;
     }
   }
@@ -185,7 +229,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
 
   template <class Effect, StretchForm F>
   void loop(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    const std::int64_t n_nodes = std::int64_t(intact_count_.size());
+    const std::int64_t first = first_node_, end = end_node_;
     const S density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.fracture.break_before_force;
     // In-loop damage (the authors' code's convention 6): node n's s_crit is refreshed as soon as its loop ends, so later
@@ -195,8 +239,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     const bool float_sums = conventions_.single_part == SinglePrecisionPart::ForceSums, float_stretch = stretch_in_float();
     const S* s0_scale = conventions_.s0_scale.empty() ? nullptr : conventions_.s0_scale.data();  // per-node horizons
     const RoundingKind node_kind(clock_, RoundingSiteKind::NodeSum), bond_kind(clock_, RoundingSiteKind::Bond);
-#pragma omp parallel for schedule(static) if (n_nodes >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
-    for (std::int64_t n = 0; n < n_nodes; ++n) {
+#pragma omp parallel for schedule(static) if (end - first >= kParallelMinNodes && !in_loop) num_threads(team_size(threads_))
+    for (std::int64_t n = first; n < end; ++n) {
       std::int32_t broke = 0;
       {
         // Stochastic rounding (core/stochastic_rounding.hpp): a node's sums and its a = F / rho
@@ -206,7 +250,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         Acc fx, fy;
         for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
           if constexpr (Effect::breaks) {
-            if (!intact_[e]) continue;
+            if (!intact_[intact_at(n, e)]) continue;
           }
           const std::int32_t m = family_.partner[e];
           S tx, ty;
@@ -222,7 +266,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
               if (exceeds(b.bond, critical) && breakable(n, m)) {
                 // Irreversible. This end's half of the bond energy (a diagnostic: rounded to nearest).
                 const S s_broken = b.bond.value();
-                intact_[e] = 0;
+                intact_[intact_at(n, e)] = 0;
                 ++broke;
                 {
                   const RoundToNearest<S> nearest;
@@ -251,8 +295,11 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
   Family<S> family_;
   LawConstants<S> law_;
   int threads_;
+  int row_nodes_;                          // nodes per grid row (0: never split)
+  std::size_t slots_;                      // stencil slots: bytes of intact_ per node
+  std::int64_t first_node_ = 0, end_node_; // the nodes this kernel evaluates: all, or a split's rows
   RoundingClock clock_;                    // this evaluation's (stochastic rounding only)
-  std::vector<std::uint8_t> intact_;       // per entry
+  std::vector<std::uint8_t> intact_;       // per node and stencil slot: the entry's bond is intact
   std::vector<std::int32_t> intact_count_; // per node
   std::vector<S> broken_energy_;           // per node, this end's share
   std::vector<S> node_critical_;           // per node, damage-dependent model only

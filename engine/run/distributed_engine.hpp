@@ -29,7 +29,9 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
   rows_ = balanced_row_starts(g.ny, comm.size(), rows_crossing_an_edge(search_order_stencil(scene_.grid.horizon_factor)));
   const int first = rows_[comm.rank()], end = rows_[comm.rank() + 1];
   if (!kernel_->set_rows(first, end))
-    throw InputError("numerics.kernel", "only the fast kernel runs on more than one rank (mpirun -np 1 for this scene)");
+    throw InputError("conventions.damage_update",
+                     "in_loop refreshes each node's s_crit as the node loop passes it, a chain through every node in "
+                     "index order that cannot be split into ranks: lagged, or mpirun -np 1 for this scene");
   comm_ = &comm;
   shuffle_rank_rows_ = std::getenv("BRITTLE_TEST_SHUFFLE_RANK_ROWS") != nullptr;
 }

@@ -26,7 +26,7 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
   }
   BondConventions<S> conventions = make_bond_conventions(scene.conventions, grid, family, scene.grid.horizon_factor, spacing);
   conventions.single_part = scene.numerics.single_precision_part;
-  return std::make_unique<ReferenceKernel<S, Acc>>(std::move(family), law, threads, std::move(conventions));
+  return std::make_unique<ReferenceKernel<S, Acc>>(std::move(family), law, threads, std::move(conventions), grid.shape.nx);
 }
 
 #define BRITTLE_INSTANTIATE(S)                   \

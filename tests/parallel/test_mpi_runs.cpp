@@ -195,6 +195,48 @@ TEST(MpiRun, PreloadedRisingPulseSameBitsAndEnergies) {
                    {3});
 }
 
+// The reference kernel split into rows (kernel/reference_kernel.hpp, set_rows): each rank
+// evaluates its own nodes' entries; the halo carries u and the damage-dependent s_crit, the
+// gathers its per-node bond state (a byte per stencil slot), intact counts, broken energies and
+// s_crit. The damage-dependent law, with rows moving between ranks at every step (every per-node
+// array of the reference kernel travels with its row), then on 2, 3 and 5 ranks.
+TEST(MpiRun, ReferenceKernelSameBitsForAnyRanks) {
+  const std::string sets = kSmall + " --set numerics.kernel=reference --set fracture.model=damage_dependent "
+                                    "--set 'outputs.fields=[\"damage\",\"displacement\",\"energy_density\"]'";
+  for (const json& s : expect_same_bits(scene_file("fig4c"), sets, {3}, "-x BRITTLE_TEST_SHUFFLE_RANK_ROWS=1"))
+    EXPECT_GT(s["rank_rows"]["moves"].get<int>(), 1000) << s["rank_rows"].dump();
+  expect_same_bits(scene_file("fig4a"), sets + " --set numerics.accumulator=kahan --set numerics.scalar=float", {2, 5});
+}
+
+// What only the reference kernel runs, now on ranks too: the authors' code's conventions (with
+// the lagged damage update: the in-loop one cannot be split, below) and perturbed coordinates.
+// 4 us (160 steps) on 60x24.
+TEST(MpiRun, AuthorsConventionsAndPerturbedCoordinatesSameBits) {
+  const std::string short_run = kSmall + " --set time.end=4e-6 --set outputs.snapshots=[4e-6]";
+  expect_same_bits(scene_file("fig4c"),
+                   short_run + " --set conventions.preset=authors_code --set conventions.damage_update=lagged "
+                               "--set fracture.model=damage_dependent",
+                   {3});
+  expect_same_bits(scene_file("fig4a"),
+                   short_run + " --set numerics.kernel=reference --set perturbation.kind=coordinates "
+                               "--set perturbation.epsilon=1e-6",
+                   {3});
+}
+
+// The in-loop damage update reads, at node n, the s_crit that the nodes before n refreshed in the
+// same evaluation: a chain through every node, which ranks would break. Bad input, one message
+// naming the key, status 2, no file.
+TEST(MpiRun, InLoopDamageUpdateOnRanksIsBadInput) {
+  test::TempDir dir;
+  const auto r = shell(mpirun(2) + " run " + scene_file("fig4c") + " " + kSmall +
+                       " --set conventions.preset=authors_code --set conventions.damage_update=in_loop "
+                       "--set fracture.model=damage_dependent --out " + dir.file("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  ASSERT_EQ(brittle_lines(r.output).size(), 1u) << r.output;
+  EXPECT_NE(r.output.find("conventions.damage_update"), std::string::npos) << r.output;
+  EXPECT_TRUE(!fs::exists(dir.file("o")) || test::list_files(dir.file("o")).empty());
+}
+
 TEST(MpiRun, BadInputOneMessageStatus2NoFile) {
   test::TempDir dir;
   const auto serial = shell(std::string(BRITTLE_BIN) + " run " + scene_file("fig4a") + " --set grid.nx=-3 --out " + dir.file("a"));
