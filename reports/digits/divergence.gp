@@ -23,7 +23,7 @@ set grid lc rgb '#dddddd'
 set key below maxrows 3
 set tics out nomirror
 
-set title 'Mirror-pair divergence of the 29 draws of each precision, the round-to-nearest runs and the paper''s Table 1 (symmetric frame)'
+set title 'Mirror-pair divergence of the 29 draws of each precision, the round-to-nearest runs and the paper''s Table 1 (symmetric frame, constant s0)'
 set xlabel 'time (µs)'
 set ylabel '|d_y(a) + d_y(b)| / |d_y(a)|'
 set logscale y
