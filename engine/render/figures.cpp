@@ -95,7 +95,9 @@ void draw_curves(const std::string& directory, const std::string& output, const 
       const auto& s = p.series[k];
       gp << (k ? ", \\\n     " : "") << gp_quote(s.data) << " using ($" << s.x_column << "*" << num(s.x_scale) << "):($"
          << s.y_column << "*" << num(s.y_scale) << ") skip 1 "
-         << (s.points ? "with points pt 7 ps 1.5" : "with lines") << " title " << gp_quote(s.title);
+         << (s.points ? "with points pt 7 ps 1.5" : "with lines")
+         << (s.line_type > 0 ? " lt " + std::to_string(s.line_type) : std::string())
+         << (s.titled ? " title " + gp_quote(s.title) : std::string(" notitle"));
     }
     if (p.series.empty()) gp << "NaN notitle";
     gp << "\n";

@@ -31,6 +31,10 @@ struct CurveSeries {
   int x_column = 1, y_column = 2;  // 1-based, as gnuplot counts
   double x_scale = 1, y_scale = 1;  // plotted value = column * scale (e.g. s -> us)
   bool points = false;          // points instead of lines (e.g. the paper's table values)
+  // A series of a family drawn alike (draws of one arithmetic): its line type (1-based; 0:
+  // gnuplot's own, by order), and whether it has the family's legend entry.
+  int line_type = 0;
+  bool titled = true;
 };
 
 struct CurvePanel {

@@ -250,6 +250,30 @@ RenderedFigure draw_curves_figure(const Study& study, const StudyFigure& fig, co
   CurvePanel panel{fig.title.empty() ? study.title : fig.title, "time (µs)", info.axis, fig.log_y, {}};
   for (size_t r = 0; r < fig.runs.size(); ++r)
     panel.series.push_back({label_of(study, fig.runs[r]), fig.name + ".csv", 1, int(r) + 2, 1e6, info.y_scale, false});
+  // More curves than a legend can name (stochastic-rounding draws): one line type and one legend
+  // entry per arithmetic (scalar and rounding), with its number of runs.
+  constexpr size_t kLegendEntries = 14;
+  int next_type = 1;
+  if (fig.runs.size() > kLegendEntries) {
+    std::vector<std::string> keys;
+    for (const auto& name : fig.runs) {
+      const nlohmann::json numerics = run_of(runs, name).summary().at("scene").value("numerics", nlohmann::json::object());
+      keys.push_back(numerics.value("scalar", "?") + ", " +
+                     (numerics.value("rounding", "nearest") == "nearest" ? "round to nearest" : "stochastic rounding"));
+    }
+    std::vector<std::string> families;
+    for (size_t r = 0; r < keys.size(); ++r) {
+      const auto at = std::find(families.begin(), families.end(), keys[r]);
+      const bool first = at == families.end();
+      if (first) families.push_back(keys[r]);
+      const long count = std::count(keys.begin(), keys.end(), keys[r]);
+      CurveSeries& s = panel.series[r];
+      s.line_type = int(std::find(families.begin(), families.end(), keys[r]) - families.begin()) + 1;
+      s.titled = first;
+      if (count > 1) s.title = keys[r] + " (" + std::to_string(count) + " runs)";
+    }
+    next_type = int(families.size()) + 1;
+  }
   if (!fig.paper.empty()) {
     std::vector<std::string> names;
     std::vector<std::vector<double>> pt, pv;
@@ -261,7 +285,10 @@ RenderedFigure draw_curves_figure(const Study& study, const StudyFigure& fig, co
     const std::string file = fig.name + "-paper.csv";
     write_csv((fs::path(dir) / file).string(), wide_table(names, pt, pv));
     out.data.push_back(file);
-    for (size_t r = 0; r < names.size(); ++r) panel.series.push_back({names[r], file, 1, int(r) + 2, 1e6, info.y_scale, true});
+    for (size_t r = 0; r < names.size(); ++r) {
+      panel.series.push_back({names[r], file, 1, int(r) + 2, 1e6, info.y_scale, true});
+      if (fig.runs.size() > kLegendEntries) panel.series.back().line_type = next_type++;
+    }
   }
   draw_curves(dir, out.image, {panel}, 1);
   return out;
