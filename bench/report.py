@@ -247,6 +247,20 @@ def runs_lines(runs):
     return lines
 
 
+def gnuplot_png(png, height, body):
+    """A log-log PNG of a CSV (900 wide, gnuplot): the set-up every figure of this page shares,
+    then `body` (labels, key, plot)."""
+    script = f"""
+set terminal pngcairo size 900,{height} font ",11"
+set output '{png}'
+set datafile separator ','
+set logscale xy
+set grid
+{body}
+"""
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+
+
 def scaling(scal, out_dir):
     if not scal:
         return [], None
@@ -283,21 +297,14 @@ def scaling(scal, out_dir):
     png = None
     if shutil.which("gnuplot"):
         png = os.path.join(out_dir, "performance_scaling.png")
-        script = f"""
-set terminal pngcairo size 900,560 font ",11"
-set output '{png}'
-set datafile separator ','
-set key top left
-set logscale xy
-set grid
+        gnuplot_png(png, 560, f"""set key top left
 set xlabel 'nodes'
 set ylabel 'ms per step'
 set title 'brittle fast kernel: cost per Velocity-Verlet step (fig4a scene, 400 steps)'
 plot '{csv_path}' every ::1 using 3:5 with linespoints lw 2 pt 7 title '1 thread', \\
      '' every ::1 using 3:6 with linespoints lw 2 pt 5 title '2 threads', \\
      '' every ::1 using 3:($3*{rows[0]['ms1'] / rows[0]['nodes']}) with lines dt 2 title 'proportional to nodes (from the smallest grid, 1 thread)'
-"""
-        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+""")
     return lines, png
 
 
@@ -562,21 +569,14 @@ def accuracy_lines(micro, out_dir):
     png = None
     if shutil.which("gnuplot"):
         png = os.path.join(out_dir, "performance_accuracy.png")
-        script = f"""
-set terminal pngcairo size 900,600 font ",11"
-set output '{png}'
-set datafile separator ','
-set logscale xy
-set grid
-set key off
+        gnuplot_png(png, 600, f"""set key off
 set format y '10^{{%L}}'
 set xlabel 'ns per bond update (1 thread, 404x162, this run)'
 set ylabel 'error vs the reference at 5 us (203x82, make audit)'
 set title 'The cost of accuracy: every scalar, stretch form, accumulator and rounding'
 plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
      '' every ::1 using 2:6:1 with labels offset 1,0 left font ",9"
-"""
-        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+""")
     return lines, png
 
 

@@ -190,7 +190,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
       case FractureModel::Constant: loop<ConstantCritical, F>(ux, uy, by, ax, ay); break;
       case FractureModel::DamageDependent:
         loop<DamageDependentCritical, F>(ux, uy, by, ax, ay);
-        refresh_node_critical_stretch(first_node_, end_node_);
+        // The in-loop update has refreshed each node's s_crit already, after its own breaks.
+        if (!in_loop_update()) refresh_node_critical_stretch(first_node_, end_node_);
         break;
     }
   }

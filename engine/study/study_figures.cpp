@@ -122,6 +122,11 @@ std::string axis_label(const QuantityColumn& c) {
   return label;
 }
 
+// The run's numerics section as its summary records the scene (stretch form, rounding, scalar).
+nlohmann::json numerics_of(const RunOutputs& run) {
+  return run.summary().at("scene").value("numerics", nlohmann::json::object());
+}
+
 // One point per run: its colour says the arithmetic (scalar and accumulator), its shape the
 // family order and frame, so that the runs of one arithmetic read as one cloud. Runs without
 // both values (or with a value a log axis cannot show) are listed in the caption instead.
@@ -155,7 +160,7 @@ RenderedFigure draw_scatter_figure(const Study& study, const StudyFigure& fig, c
     const RunSummary& typed = run.typed_summary();
     // The stretch form and the rounding name a colour of their own only when they are not the
     // defaults, so that pages without them keep their legends.
-    const nlohmann::json numerics = sum.at("scene").value("numerics", nlohmann::json::object());
+    const nlohmann::json numerics = numerics_of(run);
     const std::string stretch = numerics.value("stretch", "difference"), rounding = numerics.value("rounding", "nearest");
     const int colour = index_of(panel.colours, typed.scalar.value_or("?") + ", " + typed.accumulator.value_or("?") +
                                                    (stretch == "difference" ? "" : ", " + stretch + " stretch") +
@@ -255,21 +260,19 @@ RenderedFigure draw_curves_figure(const Study& study, const StudyFigure& fig, co
   constexpr size_t kLegendEntries = 14;
   int next_type = 1;
   if (fig.runs.size() > kLegendEntries) {
-    std::vector<std::string> keys;
+    std::vector<std::string> keys, families;
     for (const auto& name : fig.runs) {
-      const nlohmann::json numerics = run_of(runs, name).summary().at("scene").value("numerics", nlohmann::json::object());
+      const nlohmann::json numerics = numerics_of(run_of(runs, name));
       keys.push_back(numerics.value("scalar", "?") + ", " +
                      (numerics.value("rounding", "nearest") == "nearest" ? "round to nearest" : "stochastic rounding"));
     }
-    std::vector<std::string> families;
     for (size_t r = 0; r < keys.size(); ++r) {
-      const auto at = std::find(families.begin(), families.end(), keys[r]);
-      const bool first = at == families.end();
-      if (first) families.push_back(keys[r]);
-      const long count = std::count(keys.begin(), keys.end(), keys[r]);
+      auto at = std::find(families.begin(), families.end(), keys[r]);
       CurveSeries& s = panel.series[r];
-      s.line_type = int(std::find(families.begin(), families.end(), keys[r]) - families.begin()) + 1;
-      s.titled = first;
+      s.titled = at == families.end();
+      if (s.titled) at = families.insert(families.end(), keys[r]);
+      s.line_type = int(at - families.begin()) + 1;
+      const long count = std::count(keys.begin(), keys.end(), keys[r]);
       if (count > 1) s.title = keys[r] + " (" + std::to_string(count) + " runs)";
     }
     next_type = int(families.size()) + 1;
