@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace brittle {
 
@@ -31,6 +32,10 @@ class Solo final : public Communicator {
   int lowest(int value) override { return value; }
   void broadcast(std::string&, int) override {}
   [[noreturn]] void abort(int status) override { std::_Exit(status); }
+  std::unique_ptr<Communicator> subgroup(const std::vector<int>& members, int) override {
+    if (members != std::vector<int>{0}) throw std::logic_error("one process has no group but itself");
+    return std::make_unique<Solo>();
+  }
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 // the arrays and the rows, and the interface knows nothing of what the bytes mean.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ class Communicator {
   virtual void broadcast(std::string& text, int root) = 0;
   // Stops every process of the run now, with `status` (for failures on one rank only).
   [[noreturn]] virtual void abort(int status) = 0;
+  // The ranks `members` (ascending ranks of this communicator, this one among them) as a
+  // communicator of their own, in which members[k] is rank k. Only the members call it, each with
+  // the same members and `tag` (0 to 32767, MPI's smallest guaranteed tag bound), which tells
+  // apart groups created at the same time; the other ranks go on with their own work.
+  virtual std::unique_ptr<Communicator> subgroup(const std::vector<int>& members, int tag) = 0;
 };
 
 // One process: nothing to exchange.

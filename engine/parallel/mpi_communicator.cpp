@@ -1,5 +1,6 @@
-// world() under mpirun: MPI_COMM_WORLD. Every message is bytes (MPI_BYTE): the ranks run the
-// same binary, so a long double or binary128 means the same bytes on each.
+// world() under mpirun: MPI_COMM_WORLD, and the groups of its ranks that a study gives one run.
+// Every message is bytes (MPI_BYTE): the ranks run the same binary, so a long double or
+// binary128 means the same bytes on each.
 #include "parallel/communicator.hpp"
 
 #define OMPI_SKIP_MPICXX 1  // the C interface only (Open MPI would pull in its deprecated C++ bindings)
@@ -12,12 +13,18 @@
 namespace brittle {
 namespace {
 
-class World final : public Communicator {
+class Ranks final : public Communicator {
  public:
-  World() {
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  // `owned`: a group this object created, freed with it (MPI_COMM_WORLD is MPI's own).
+  Ranks(MPI_Comm comm, bool owned) : comm_(comm), owned_(owned) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
   }
+  ~Ranks() override {
+    if (owned_) MPI_Comm_free(&comm_);
+  }
+  Ranks(const Ranks&) = delete;
+  Ranks& operator=(const Ranks&) = delete;
   int rank() const override { return rank_; }
   int size() const override { return size_; }
 
@@ -42,7 +49,7 @@ class World final : public Communicator {
 
   std::vector<double> gather_all(double value) override {
     std::vector<double> all(std::size_t(size_), 0.0);
-    MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD);
+    MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
     return all;
   }
 
@@ -54,36 +61,47 @@ class World final : public Communicator {
         offsets[r] = checked_count(std::size_t(starts[r]) * nx * a.bytes);
       }
       if (rank_ == 0) {
-        MPI_Gatherv(MPI_IN_PLACE, 0, MPI_BYTE, a.data, counts.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+        MPI_Gatherv(MPI_IN_PLACE, 0, MPI_BYTE, a.data, counts.data(), offsets.data(), MPI_BYTE, 0, comm_);
       } else {
         char* mine = static_cast<char*>(a.data) + std::size_t(offsets[rank_]);
-        MPI_Gatherv(mine, counts[rank_], MPI_BYTE, nullptr, nullptr, nullptr, MPI_BYTE, 0, MPI_COMM_WORLD);
+        MPI_Gatherv(mine, counts[rank_], MPI_BYTE, nullptr, nullptr, nullptr, MPI_BYTE, 0, comm_);
       }
     }
   }
 
   bool any(bool flag) override {
     int mine = flag ? 1 : 0, all = 0;
-    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_LOR, comm_);
     return all != 0;
   }
 
   int lowest(int value) override {
     int all = 0;
-    MPI_Allreduce(&value, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(&value, &all, 1, MPI_INT, MPI_MIN, comm_);
     return all;
   }
 
   void broadcast(std::string& text, int root) override {
     long long size = (long long)text.size();
-    MPI_Bcast(&size, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
+    MPI_Bcast(&size, 1, MPI_LONG_LONG, root, comm_);
     text.resize(std::size_t(size));
-    MPI_Bcast(text.data(), checked_count(text.size()), MPI_BYTE, root, MPI_COMM_WORLD);
+    MPI_Bcast(text.data(), checked_count(text.size()), MPI_BYTE, root, comm_);
   }
 
   [[noreturn]] void abort(int status) override {
-    MPI_Abort(MPI_COMM_WORLD, status);
+    MPI_Abort(MPI_COMM_WORLD, status);  // the whole job: a group's failure stops the study
     std::_Exit(status);
+  }
+
+  std::unique_ptr<Communicator> subgroup(const std::vector<int>& members, int tag) override {
+    MPI_Group all = MPI_GROUP_NULL, some = MPI_GROUP_NULL;
+    MPI_Comm_group(comm_, &all);
+    MPI_Group_incl(all, int(members.size()), members.data(), &some);
+    MPI_Comm group = MPI_COMM_NULL;
+    MPI_Comm_create_group(comm_, some, tag, &group);  // collective over the members only
+    MPI_Group_free(&some);
+    MPI_Group_free(&all);
+    return std::make_unique<Ranks>(group, true);
   }
 
  private:
@@ -100,8 +118,8 @@ class World final : public Communicator {
             char* at = static_cast<char*>(arrays[k].data) + std::size_t(lo) * nx * arrays[k].bytes;
             const int count = checked_count(std::size_t(hi - lo) * nx * arrays[k].bytes);
             requests.emplace_back();
-            if (send) MPI_Isend(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
-            else MPI_Irecv(at, count, MPI_BYTE, peer, int(k), MPI_COMM_WORLD, &requests.back());
+            if (send) MPI_Isend(at, count, MPI_BYTE, peer, int(k), comm_, &requests.back());
+            else MPI_Irecv(at, count, MPI_BYTE, peer, int(k), comm_, &requests.back());
           };
         };
         rows(q, rank_, post(true, q));   // my rows that q receives
@@ -116,10 +134,12 @@ class World final : public Communicator {
     if (bytes > std::size_t(INT_MAX)) throw std::runtime_error("MPI message over 2 GiB (not supported)");
     return int(bytes);
   }
+  MPI_Comm comm_;
+  bool owned_;
   int rank_ = 0, size_ = 1;
 };
 
-World* world_ = nullptr;
+Ranks* world_ = nullptr;
 
 }  // namespace
 
@@ -127,7 +147,7 @@ void start_processes(int* argc, char*** argv) {
   if (!launched_by_mpirun() || world_) return;
   int provided = 0;
   MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);  // only the main thread calls MPI
-  world_ = new World;
+  world_ = new Ranks(MPI_COMM_WORLD, false);
 }
 
 void finish_processes() {

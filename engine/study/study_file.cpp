@@ -194,6 +194,7 @@ class Loader {
       r.label = e.label;
       r.reference = e.reference;
       r.elastic_twin = e.elastic_twin;
+      r.ranks = e.ranks;
       r.scene_file = relative(e.scene);
       if (!fs::is_regular_file(r.scene_file))
         throw InputError(e.path + ".scene", "scene file '" + r.scene_file +

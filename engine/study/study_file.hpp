@@ -48,6 +48,7 @@ struct StudyRun {
   std::string scene_sha256;       // of the resolved scene, as `brittle run` records it
   std::string reference;          // a float128 run of this study on the same grid, order and frame (or "")
   std::string elastic_twin;       // a run of this study with the same scene but fracture.model = none (or "")
+  int ranks = 1;                  // up to this many ranks under mpirun (study/run_plan.hpp)
 };
 
 struct QuantityColumn {

@@ -18,6 +18,7 @@ std::string study_listing(const Study& s) {
     for (const auto& set : r.sets) out << "  set " << set << "\n";
     if (!r.reference.empty()) out << "  reference " << r.reference << "\n";
     if (!r.elastic_twin.empty()) out << "  elastic twin " << r.elastic_twin << "\n";
+    if (r.ranks > 1) out << "  ranks up to " << r.ranks << " (under mpirun)\n";
     out << "  scene_sha256 " << r.scene_sha256 << "\n";
   }
   for (const auto& [name, runs] : s.groups) {

@@ -9,9 +9,11 @@
 #include "render/gnuplot.hpp"
 #include "run/run_summary.hpp"
 #include "run/runner.hpp"
+#include "scene/derived.hpp"
 #include "study/causes.hpp"
 #include "study/ledger.hpp"
 #include "study/report_page.hpp"
+#include "study/run_plan.hpp"
 #include "study/up_to_date.hpp"
 
 #include <fcntl.h>
@@ -21,6 +23,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -58,6 +61,13 @@ class IndexLock {
  private:
   int fd_ = -1;
 };
+
+// "rank 2", "ranks 0, 1, 3".
+std::string ranks_text(const std::vector<int>& members) {
+  std::string text = members.size() == 1 ? "rank" : "ranks";
+  for (size_t i = 0; i < members.size(); ++i) text += (i ? ", " : " ") + std::to_string(members[i]);
+  return text;
+}
 
 }  // namespace
 
@@ -136,11 +146,73 @@ void write_report_index(const std::string& reports_dir) {
 void write_study_pages(const Study& study, const StudyOptions& options, const std::string& runs_dir,
                        const std::string& page_dir, std::ostream& log, StudyOutcome& outcome);
 
+// This rank's share of the runs to make (decisions[k] == '1'), in plan order (study/run_plan.hpp):
+// a run planned on this rank alone it makes alone, a run planned on several it makes with them,
+// on a communicator of their own. Under mpirun a rank goes on with its share after a failed run,
+// since its groups wait for it, and throws the first failure once its share is done; after an
+// interrupt it makes no more runs, and the groups it belongs to agree to skip theirs. One process
+// stops at the first failure, as it always has.
+namespace {
+void make_share_of_runs(const Study& study, const std::string& decisions, const StudyOptions& options,
+                        const std::string& runs_dir, Communicator& ranks, std::ostream& log) {
+  std::vector<size_t> todo;
+  std::vector<double> costs;
+  std::vector<int> wanted;
+  for (size_t k = 0; k < study.runs.size(); ++k) {
+    if (decisions[k] != '1') continue;
+    todo.push_back(k);
+    wanted.push_back(study.runs[k].ranks);
+    if (ranks.size() == 1) {
+      costs.push_back(0.0);  // one process makes every run in study order whatever they cost
+    } else {
+      const Derived d = derive(study.runs[k].scene.scene);
+      costs.push_back(double(d.bonds) * double(d.steps));  // bond updates: the loop's work
+    }
+  }
+  std::exception_ptr first_failure;
+  bool interrupted = false;
+  for (const PlannedRun& planned : plan_runs(costs, wanted, ranks.size())) {
+    if (!std::binary_search(planned.ranks.begin(), planned.ranks.end(), ranks.rank())) continue;
+    const size_t k = todo[planned.run];
+    const StudyRun& run = study.runs[k];
+    std::unique_ptr<Communicator> group;
+    if (planned.ranks.size() > 1) {
+      group = ranks.subgroup(planned.ranks, int(k % 32768));
+      if (group->any(interrupted)) continue;
+    } else if (interrupted) {
+      continue;
+    }
+    RunOptions ro;
+    ro.out_dir = runs_dir;
+    ro.threads = options.threads;
+    ro.quiet = options.quiet || ranks.rank() != 0;  // one progress line on the terminal
+    ro.force = true;  // whatever is there is stale or incomplete
+    ro.processes = group ? group.get() : &solo();
+    try {
+      const RunSummary summary = summary_from_json(run_scene(run.scene, ro));
+      if (ro.processes->rank() != 0) continue;
+      std::ostringstream line;
+      line << "    " << run.name << ": " << (long long)summary.steps.value() << " steps in " << summary.wall_seconds.value() << " s";
+      if (ranks.size() > 1) line << " (" << ranks_text(planned.ranks) << ")";
+      log << line.str() + "\n" << std::flush;
+    } catch (const RunInterrupted&) {
+      if (ranks.size() == 1) throw;
+      interrupted = true;
+      if (!first_failure) first_failure = std::current_exception();
+    } catch (...) {
+      if (ranks.size() == 1) throw;
+      if (!first_failure) first_failure = std::current_exception();
+    }
+  }
+  if (first_failure) std::rethrow_exception(first_failure);
+}
+}  // namespace
+
 StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ostream& log) {
   if (!gnuplot_available())
     throw InputError("gnuplot", "not found on PATH; the figures need it (Debian package gnuplot-nox, see scripts/install-deps.sh)");
-  // Under mpirun the runs are spread over the ranks, one run per rank at a time, each on that
-  // rank alone; rank 0 alone decides what to run, writes the pages and logs.
+  // Under mpirun the runs are spread over the ranks, each on its planned ranks (one unless the
+  // study file gives it more); rank 0 alone decides what to run, writes the pages and logs.
   Communicator& ranks = world();
   std::ostringstream elsewhere;
   std::ostream& out = ranks.rank() == 0 ? log : elsewhere;
@@ -174,24 +246,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, std::ost
     out.flush();
   });
   ranks.broadcast(decisions, 0);
-  together(ranks, [&] {
-    int nth = 0;  // the runs to do, dealt out in order: the n-th to rank n % ranks
-    for (size_t k = 0; k < study.runs.size(); ++k) {
-      if (decisions[k] != '1' || nth++ % ranks.size() != ranks.rank()) continue;
-      const StudyRun& run = study.runs[k];
-      RunOptions ro;
-      ro.out_dir = runs_dir;
-      ro.threads = options.threads;
-      ro.quiet = options.quiet || ranks.rank() != 0;  // one progress line on the terminal
-      ro.force = true;  // whatever is there is stale or incomplete
-      ro.processes = &solo();
-      const RunSummary summary = summary_from_json(run_scene(run.scene, ro));
-      std::ostringstream line;
-      line << "    " << run.name << ": " << (long long)summary.steps.value() << " steps in " << summary.wall_seconds.value() << " s";
-      if (ranks.size() > 1) line << " (rank " << ranks.rank() << ")";
-      log << line.str() + "\n" << std::flush;
-    }
-  });
+  together(ranks, [&] { make_share_of_runs(study, decisions, options, runs_dir, ranks, log); });
   for (size_t k = 0; k < study.runs.size(); ++k)
     if (selected[k]) (decisions[k] == '1' ? outcome.ran : outcome.skipped) += 1;
   if (!options.only.empty()) {

@@ -214,6 +214,18 @@ struct Match {
   }
 };
 
+// "ranks": how many ranks of `mpirun -np N brittle study` may share the run (fewer if N is
+// smaller). The bits are the same for any count, so it is no part of the scene or its hash.
+constexpr int kMaxRunRanks = 1 << 20;
+int run_ranks(const JsonFields& f) {
+  if (!f.has("ranks")) return 1;
+  const json& v = f.at("ranks");
+  if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kMaxRunRanks)
+    f.fail("ranks", "allowed: an integer from 1 to " + std::to_string(kMaxRunRanks) +
+                        " (the most ranks of mpirun -np N that may share the run; it gets min(ranks, N))");
+  return v.get<int>();
+}
+
 struct WhereRule {
   std::string path;
   Match match;
@@ -229,6 +241,7 @@ class Sweep {
     label_ = f.text_or("label", "");
     reference_ = f.text_or("reference", "");
     elastic_twin_ = f.text_or("elastic_twin", "");
+    ranks_ = run_ranks(f);
     sets_ = settings(f, "set");
     const json& matrix = f.at("matrix");
     if (!matrix.is_object() || matrix.empty())
@@ -364,6 +377,7 @@ class Sweep {
     r.scene = fill(scene_, name_of);
     r.reference = fill(reference, name_of);
     r.elastic_twin = fill(elastic_twin_, name_of);
+    r.ranks = ranks_;
     r.sets = sets.texts();
     r.path = path_;
     return r;
@@ -377,6 +391,7 @@ class Sweep {
 
   std::string path_, where_;
   std::string name_, scene_, label_, reference_, elastic_twin_;
+  int ranks_ = 1;
   std::vector<Setting> sets_;
   std::vector<Axis> axes_;  // in the order the name names them
   std::vector<Match> except_;
@@ -395,6 +410,7 @@ RunEntry plain_run(const JsonFields& f, const std::vector<Setting>& study_set, c
   r.scene = f.text("scene");
   r.reference = f.text_or("reference", "");
   r.elastic_twin = f.text_or("elastic_twin", "");
+  r.ranks = run_ranks(f);
   r.sets = sets.texts();
   r.path = path;
   return r;
@@ -419,7 +435,7 @@ std::vector<RunEntry> expand_runs(const json& study, const std::string& where) {
     if (!list.is_array()) throw InputError("runs", "expected a list of runs, in " + where);
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string path = element_path("runs", i);
-      const JsonFields f(list[i], path, {"name", "scene", "set", "label", "reference", "elastic_twin", "matrix", "except", "where"},
+      const JsonFields f(list[i], path, {"name", "scene", "set", "label", "reference", "elastic_twin", "ranks", "matrix", "except", "where"},
                          where);
       if (f.has("matrix"))
         Sweep(f, path, names, where).expand(study_set, runs);

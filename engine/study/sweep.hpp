@@ -33,6 +33,7 @@ struct RunEntry {
   std::string name, label, scene, reference;  // scene as written: relative to the study file
   std::string elastic_twin;                   // the run's elastic twin, or "" (a template in a sweep, as reference)
   std::vector<std::string> sets;              // KEY=VALUE, one per key, in the order they apply
+  int ranks = 1;                              // up to this many ranks under mpirun (study/run_plan.hpp)
   std::string path;                           // where the file writes it ("runs[3]"), for messages
 };
 

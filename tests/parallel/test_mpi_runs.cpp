@@ -439,4 +439,48 @@ TEST(MpiStudy, SameReportAndSkipsUpToDateRuns) {
   EXPECT_NE(again.output.find("0 ran, 3 skipped"), std::string::npos) << again.output;
 }
 
+// A run given several ranks ("ranks" in the study file) runs on a group of them while the
+// others make the small runs; the bits are the serial study's, the run's summary names its ranks,
+// and a run asking for more ranks than there are takes them all.
+TEST(MpiStudy, ARunOnAGroupOfRanksBesideRunsOnOneEach) {
+  test::TempDir dir;
+  json scene = test::small_scene();  // 41 x 16, 10 steps
+  scene["outputs"]["snapshots"] = {2.5e-7};
+  test::write_json(dir, "scene.json", scene);
+  const json study = {{"name", "groups"},
+                      {"title", "runs on groups of ranks"},
+                      {"runs", {{{"name", "big"}, {"scene", "scene.json"}, {"ranks", 2}, {"set", {"grid.nx=81", "grid.ny=32"}}},
+                                {{"name", "f"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float"}}},
+                                {{"name", "all"}, {"scene", "scene.json"}, {"ranks", 8}, {"set", {"numerics.accumulator=kahan"}}},
+                                {{"name", "d"}, {"scene", "scene.json"}}}},
+                      {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "damaged_nodes"}, {"time", 2.5e-7}}}}}}}};
+  const std::string file = test::write_json(dir, "study.json", study);
+  auto study_with = [&](const std::string& launcher, const std::string& where) {
+    return shell(launcher + " study " + file + " --threads 1 --out " + dir.file(where + "/runs") + " --reports " + dir.file(where + "/reports"));
+  };
+  const auto serial = study_with(BRITTLE_BIN, "serial");
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const auto split = study_with(mpirun(3), "mpi");
+  ASSERT_EQ(split.status, 0) << split.output;
+  EXPECT_NE(split.output.find("4 ran, 0 skipped"), std::string::npos) << split.output;
+  // The plan (study/run_plan.hpp): "big" (the most work) on ranks 0 and 1, "f" on rank 2, "all"
+  // on every rank once they are free, "d" then on rank 0.
+  EXPECT_NE(split.output.find("(ranks 0, 1)"), std::string::npos) << split.output;
+  EXPECT_NE(split.output.find("(ranks 0, 1, 2)"), std::string::npos) << split.output;
+  const std::map<std::string, int> expected_ranks = {{"big", 2}, {"f", 1}, {"all", 3}, {"d", 1}};
+  for (const auto& [run, ranks] : expected_ranks) {
+    const json mpi = test::read_json(dir.file("mpi/runs/groups/" + run + ".summary.json"));
+    const json one = test::read_json(dir.file("serial/runs/groups/" + run + ".summary.json"));
+    EXPECT_EQ(mpi["ranks"], ranks) << run;
+    EXPECT_EQ(mpi["state_sha256"], one["state_sha256"]) << run;
+    EXPECT_EQ(comparable(mpi), comparable(one)) << run;
+    EXPECT_EQ(datasets(dir.file("mpi/runs/groups/" + run + ".h5")), datasets(dir.file("serial/runs/groups/" + run + ".h5"))) << run;
+  }
+  auto page = [&](const std::string& where) {
+    const std::string text = test::read_file(dir.file(where + "/reports/groups.md"));
+    return text.substr(0, text.find("## Provenance"));
+  };
+  EXPECT_EQ(page("mpi"), page("serial"));
+}
+
 }  // namespace

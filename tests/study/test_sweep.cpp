@@ -199,6 +199,25 @@ TEST(Sweep, OtherMistakes) {
   expect_error(study, "gives 10201 cells; a sweep may give at most 10000 runs");
 }
 
+// "ranks": how many ranks of mpirun a run may take (study/run_plan.hpp); each cell of a sweep
+// takes the sweep's, a run written out its own, and 1 is the default. It is no scene key.
+TEST(Sweep, RanksOfARunOrOfEverySweepCell) {
+  json study = scalar_by_frame();
+  study["runs"][0]["ranks"] = 4;
+  study["runs"].push_back({{"name", "alone"}, {"scene", "scene.json"}});
+  study["runs"].push_back({{"name", "pair"}, {"scene", "scene.json"}, {"ranks", 2}});
+  const auto runs = expand_runs(study, "study.json");
+  ASSERT_EQ(runs.size(), 6u);
+  for (size_t k = 0; k < 4; ++k) EXPECT_EQ(runs[k].ranks, 4) << runs[k].name;
+  EXPECT_EQ(runs[4].ranks, 1);
+  EXPECT_EQ(runs[5].ranks, 2);
+  EXPECT_TRUE(runs[5].sets.empty());
+  for (const json& bad : {json(0), json(-1), json(2.5), json("2"), json(1 << 21)}) {
+    study["runs"][2]["ranks"] = bad;
+    expect_error(study, "runs[2].ranks: allowed: an integer from 1 to 1048576");
+  }
+}
+
 // Groups: named lists of runs, by name or by the values of their resolved scenes.
 struct GroupFixture {
   test::TempDir dir;
