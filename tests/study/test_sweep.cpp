@@ -322,6 +322,8 @@ TEST(SweepGroups, CommandLineRefusesEachBadSweepWithExitTwoAndWritesNothing) {
          s["runs"][0]["except"] = {{{"grid.frame", "biased"}}};
        },
        "runs[0].where[0]: matches no run of this sweep"},
+      {"a sweep asking for no ranks", [](json& s) { s["runs"][0]["ranks"] = 0; },
+       "runs[0].ranks: allowed: an integer from 1 to 1048576"},
   };
   for (const auto& c : cases) {
     GroupFixture f;
