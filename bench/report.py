@@ -581,26 +581,36 @@ plot '{csv_path}' every ::1 using 2:4 with points pt 7 ps 1.5, \\
 
 
 def rank_memory_lines(rows):
-    """Peak resident memory of every rank at each rank count (bench/results/rank_memory.csv)."""
+    """Peak resident memory of every rank at each rank count beside the model (bench/results/rank_memory.csv)."""
     if not rows:
         return ["Not measured (`make bench`, or `python3 bench/run_bench.py --only-memory`, writes bench/results/rank_memory.csv)."]
-    by_ranks = {}
+    by_grid = {}
     for r in rows:
-        by_ranks.setdefault(int(r["ranks"]), {})[int(r["rank"])] = int(r["max_rss_kb"]) / 1024
-    one = by_ranks.get(1, {}).get(0, float("nan"))
-    nx, ny = rows[0]["nx"], rows[0]["ny"]
-    lines = [f"{nx}x{ny}, the Fig. 4a scene for 20 steps, 1 thread per rank (oversubscribed past 2 ranks); each rank's "
-             "peak resident set from its own `/usr/bin/time`. The last column is what memory would be if each rank "
-             "held only its share of the one-rank run's.", "",
-             "| ranks | rank 0, MB | other ranks, MB | one-rank run / ranks, MB |", "|---:|---:|---|---:|"]
-    for ranks in sorted(by_ranks):
-        m = by_ranks[ranks]
-        others = [v for k, v in m.items() if k != 0]
-        other_text = f"{min(others):.0f}..{max(others):.0f}" if others else ""
-        lines.append(f"| {ranks} | {m.get(0, float('nan')):.0f} | {other_text} | {one / ranks:.0f} |")
+        grid = (int(r["nx"]), int(r["ny"]))
+        by_grid.setdefault(grid, {}).setdefault(int(r["ranks"]), {})[int(r["rank"])] = (
+            int(r["max_rss_kb"]) / 1024, int(r["model_kb"]) / 1024 if r.get("model_kb") else float("nan"))
+    lines = ["The Fig. 4a scene for 20 steps, no snapshot, 1 thread per rank (oversubscribed past 2 ranks); each rank's "
+             "peak resident set from its own `/usr/bin/time`, beside what `brittle check --ranks N` predicts "
+             "(`engine/scene/rank_memory.hpp`: every rank holds the engine's state; rank 0 also the snapshots and "
+             "NAME.h5 built in memory). The last column is what memory would be if each rank held only its share of "
+             "the one-rank run's.", "",
+             "| grid | ranks | rank 0, MiB | model | other ranks, MiB | model | measured / model, worst | one-rank run / ranks, MiB |",
+             "|---|---:|---:|---:|---|---:|---:|---:|"]
+    for (nx, ny), by_ranks in sorted(by_grid.items()):
+        one = by_ranks.get(1, {}).get(0, (float("nan"), 0))[0]
+        for ranks in sorted(by_ranks):
+            m = by_ranks[ranks]
+            root, root_model = m.get(0, (float("nan"), float("nan")))
+            others = [v for k, v in m.items() if k != 0]
+            other_text = f"{min(o[0] for o in others):.0f}..{max(o[0] for o in others):.0f}" if others else ""
+            other_model = f"{others[0][1]:.0f}" if others else ""
+            worst = max(max(a / b, b / a) for a, b in m.values())
+            lines.append(f"| {nx}x{ny} | {ranks} | {root:.0f} | {root_model:.0f} | {other_text} | {other_model} | "
+                         f"{worst:.2f} | {one / ranks:.0f} |")
     lines += ["", "Every rank allocates plate-sized arrays, so from 2 ranks on no rank's memory falls as ranks are added; "
-              "rank 0, which gathers every other rank's rows before each sample, check and checkpoint, holds more than "
-              "the one-rank run."]
+              "rank 0, which gathers every other rank's rows before each sample, check and checkpoint and builds the "
+              "output file in memory, holds about twice what another rank holds. \"measured / model, worst\" is the "
+              "larger of measured / model and model / measured over that row's ranks."]
     return lines
 
 

@@ -10,7 +10,8 @@
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
   mpi.csv         1 rank x 2 threads against 2 ranks x 1 thread (mpirun), alternating, on 404x162
                   and 1603x642: loop seconds, rank 0's halo and gather seconds
-  rank_memory.csv every rank's peak resident memory on 1603x642 at 1, 2, 4 and 8 ranks
+  rank_memory.csv every rank's peak resident memory on 1603x642 at 1, 2, 4 and 8 ranks and on
+                  6403x2562 at 1 and 2, beside `brittle check --ranks N`'s model
   machine.json    CPU, cores, date, compiler flags, commit
 
 Runs alternate between configurations (1, 2, 1, 2 threads ...), so that a slow spell on this
@@ -103,34 +104,40 @@ def mpi_rows(brittle, out_dir, reps, grids):
                     print(f"  rep {rep} {nx}x{ny} {ranks} x {threads}: {s['loop_seconds']:.2f} s loop", flush=True)
 
 
-# Memory per rank: the Fig. 4a scene on 1603 x 642 for 20 steps (set-up, families and buffers
-# at their largest, no snapshot) at each rank count, oversubscribed past the cores; each rank
-# under its own /usr/bin/time, so every rank's peak resident set is measured.
-MEMORY_GRID = (1603, 642)
-MEMORY_RANKS = (1, 2, 4, 8)
+# Memory per rank: the Fig. 4a scene for 20 steps (set-up, families and buffers at their largest,
+# no snapshot) on 1603 x 642 at each rank count, oversubscribed past the cores, and on 6403 x 2562
+# (16.4 M nodes, the next grid but one of Fig. 7's convergence) at 1 and 2 ranks; each rank under
+# its own /usr/bin/time, so every rank's peak resident set is measured, beside what
+# `brittle check --ranks N` predicts for it (scene/rank_memory.hpp). The time step is the
+# scaling runs' scaled with dx, under each grid's stability bound (a step costs the same).
+MEMORY_RUNS = [((1603, 642), (1, 2, 4, 8)), ((6403, 2562), (1, 2))]
 
 
 def rank_memory_rows(brittle, out_dir):
-    """rank_memory.csv: nx, ny, ranks, rank, max_rss_kb (memory, not time: load does not matter)."""
+    """rank_memory.csv: nx, ny, ranks, rank, max_rss_kb, model_kb (memory, not time: load does not matter)."""
     mpirun = MPIRUN + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
-    nx, ny = MEMORY_GRID
     with open(os.path.join(out_dir, "rank_memory.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["nx", "ny", "nodes", "ranks", "rank", "max_rss_kb"])
-        for ranks in MEMORY_RANKS:
-            with tempfile.TemporaryDirectory() as tmp:
-                run = [brittle, "run", FIG4A, "--out", os.path.join(tmp, "run"), "--threads", "1", "--force", "--quiet",
-                       "--set", f"grid.nx={nx}", "--set", f"grid.ny={ny}", "--set", f"numerics.time_step={SCALING_TIME_STEP}",
-                       "--set", f"time.end={20 * SCALING_TIME_STEP}", "--set", "outputs.snapshots=[]"]
-                # OMPI_COMM_WORLD_RANK names each rank's file (a plain run is rank 0).
-                wrapped = ["sh", "-c", f'exec /usr/bin/time -f %M -o {tmp}/rss.${{OMPI_COMM_WORLD_RANK:-0}} "$@"', "sh", *run]
-                subprocess.run((mpirun + ["-np", str(ranks)] if ranks > 1 else []) + wrapped, check=True,
-                               stdout=subprocess.DEVNULL)
-                for rank in range(ranks):
-                    with open(os.path.join(tmp, f"rss.{rank}")) as g:
-                        rss = int(g.read().split()[-1])
-                    w.writerow([nx, ny, nx * ny, ranks, rank, rss])
-            print(f"  {nx}x{ny} on {ranks} rank(s): memory measured", flush=True)
+        w.writerow(["nx", "ny", "nodes", "ranks", "rank", "max_rss_kb", "model_kb"])
+        for (nx, ny), rank_counts in MEMORY_RUNS:
+            dt = SCALING_TIME_STEP * 1603 / nx
+            sets = ["--set", f"grid.nx={nx}", "--set", f"grid.ny={ny}", "--set", f"numerics.time_step={dt}",
+                    "--set", f"time.end={20 * dt}", "--set", "outputs.snapshots=[]"]
+            for ranks in rank_counts:
+                model = json.loads(subprocess.run([brittle, "check", FIG4A, *sets, "--json", "--ranks", str(ranks)],
+                                                  check=True, capture_output=True, text=True).stdout)["memory_per_rank"]
+                with tempfile.TemporaryDirectory() as tmp:
+                    run = [brittle, "run", FIG4A, "--out", os.path.join(tmp, "run"), "--threads", "1", "--force", "--quiet", *sets]
+                    # OMPI_COMM_WORLD_RANK names each rank's file (a plain run is rank 0).
+                    wrapped = ["sh", "-c", f'exec /usr/bin/time -f %M -o {tmp}/rss.${{OMPI_COMM_WORLD_RANK:-0}} "$@"', "sh", *run]
+                    subprocess.run((mpirun + ["-np", str(ranks)] if ranks > 1 else []) + wrapped, check=True,
+                                   stdout=subprocess.DEVNULL)
+                    for rank in range(ranks):
+                        with open(os.path.join(tmp, f"rss.{rank}")) as g:
+                            rss = int(g.read().split()[-1])
+                        predicted = model["rank0_bytes"] if rank == 0 else model["other_rank_bytes"]
+                        w.writerow([nx, ny, nx * ny, ranks, rank, rss, round(predicted / 1024)])
+                print(f"  {nx}x{ny} on {ranks} rank(s): memory measured", flush=True)
 
 
 def machine_info(brittle):

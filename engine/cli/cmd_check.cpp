@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 #include "parallel/communicator.hpp"
 #include "scene/derived.hpp"
+#include "scene/rank_memory.hpp"
 #include "scene/scene.hpp"
 #include "scene/schema.hpp"
 
@@ -20,6 +21,14 @@ std::string conventions_line(const nlohmann::json& resolved) {
   return out + ", precrack.counts_as_damage = " + (resolved.at("precrack").at("counts_as_damage").get<bool>() ? "true" : "false");
 }
 
+double mib(std::int64_t bytes) { return double(bytes) / (1024.0 * 1024.0); }
+
+std::string one_decimal(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", x);
+  return text;
+}
+
 }  // namespace
 
 void register_check(CLI::App& app) {
@@ -27,12 +36,16 @@ void register_check(CLI::App& app) {
     std::string scene;
     std::vector<std::string> sets;
     bool json = false;
+    int ranks = 0;  // 0: the processes this check runs on (mpirun -np N, or 1)
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("check", "Validate a scene and print what follows from it");
   cmd->add_option("scene", args->scene, "scene file (JSON)")->required();
   cmd->add_option("--set", args->sets, "override a scene key: KEY=VALUE (repeatable)");
   cmd->add_flag("--json", args->json, "print the resolved scene and derived quantities as JSON");
+  cmd->add_option("--ranks", args->ranks, "print the memory per rank for a run on this many MPI ranks (default: the ranks "
+                                          "this check runs on)")
+      ->check(CLI::Range(1, 1 << 20));
   cmd->callback([args]() {
     Overrides overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
@@ -40,8 +53,17 @@ void register_check(CLI::App& app) {
     const Scene& s = loaded.scene;
     const Derived d = derive(s);
     if (world().rank() != 0) return;  // under mpirun: rank 0 prints (every rank validated)
+    const int ranks = args->ranks > 0 ? args->ranks : world().size();
+    const RankMemory m = rank_memory(s, d, ranks);
     if (args->json) {
-      std::printf("%s\n", nlohmann::json({{"scene", loaded.resolved}, {"derived", derived_json(d)}}).dump(2).c_str());
+      const nlohmann::json memory = {{"ranks", ranks},
+                                     {"rank0_bytes", m.root},
+                                     {"other_rank_bytes", m.other},
+                                     {"output_file_bytes", m.output_file},
+                                     {"snapshot_bytes", m.snapshots}};
+      std::printf("%s\n", nlohmann::json({{"scene", loaded.resolved}, {"derived", derived_json(d)}, {"memory_per_rank", memory}})
+                               .dump(2)
+                               .c_str());
       return;
     }
     std::printf("scene %s: valid\n", s.name.c_str());
@@ -83,7 +105,15 @@ void register_check(CLI::App& app) {
                   s.perturbation.epsilon,
                   s.perturbation.kind == PerturbationKind::RandomGrid ? "every node, each independently (a random grid)"
                                                                         : "upper half only (mirror-asymmetric)");
-    std::printf("  memory          about %.1f MiB\n", double(d.memory_bytes) / (1024.0 * 1024.0));
+    std::printf("  memory          about %.1f MiB of state\n", mib(d.memory_bytes));
+    const std::string root = "the state, " + std::to_string(s.outputs.snapshots.size()) + " snapshot(s) kept to the end and " +
+                             "NAME.h5 (" + one_decimal(mib(m.output_file)) + " MiB) built in memory";
+    if (ranks == 1)
+      std::printf("  memory per rank 1 process: about %.1f MiB (%s)\n", mib(m.root), root.c_str());
+    else
+      std::printf("  memory per rank %d ranks: rank 0 about %.1f MiB (%s), each other rank about %.1f MiB; every rank "
+                  "holds the whole plate, so more ranks do not lower it\n",
+                  ranks, mib(m.root), root.c_str(), mib(m.other));
   });
 }
 

@@ -10,13 +10,10 @@
 #include <cmath>
 
 namespace brittle {
-namespace {
 
 int scalar_bytes(ScalarKind kind) {
   return visit_scalar(kind, [](auto type) { return int(sizeof(typename decltype(type)::type)); });
 }
-
-}  // namespace
 
 double stable_time_step(const Scene& scene) {
   const GridShape shape = grid_shape(scene.grid);

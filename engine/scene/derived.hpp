@@ -29,6 +29,9 @@ struct Derived {
 
 Derived derive(const Scene& scene);
 
+// Bytes of one number of the run's scalar type (sizeof, as the engine stores it).
+int scalar_bytes(ScalarKind kind);
+
 // Silling-Askari (2005) eq. for the bond-based model: dt < sqrt(2 rho / sum_p V_p c / |xi_p|).
 double stable_time_step(const Scene& scene);
 
