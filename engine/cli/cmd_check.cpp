@@ -1,10 +1,12 @@
 #include "cli/commands.hpp"
 #include "parallel/communicator.hpp"
+#include "run/memory_limit.hpp"
 #include "scene/derived.hpp"
 #include "scene/rank_memory.hpp"
 #include "scene/scene.hpp"
 #include "scene/schema.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -114,6 +116,11 @@ void register_check(CLI::App& app) {
       std::printf("  memory per rank %d ranks: rank 0 about %.1f MiB (%s), each other rank about %.1f MiB; every rank "
                   "holds the whole plate, so more ranks do not lower it\n",
                   ranks, mib(m.root), root.c_str(), mib(m.other));
+    // Under mpirun the ranks mpirun put here; asked for N ranks from a plain shell, all N here.
+    const int sharing = launched_by_mpirun() ? ranks_here() : ranks;
+    const double here = mib(machine_memory() / sharing), need = mib(std::max(m.root, m.other));
+    std::printf("  this machine    %.1f MiB for each of %d rank(s) on it: %s\n", here, sharing,
+                need <= here ? "the run fits" : "brittle run refuses it here (grid.nx)");
   });
 }
 

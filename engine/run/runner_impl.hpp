@@ -7,10 +7,12 @@
 #include "io/progress.hpp"
 #include "run/engine.hpp"
 #include "run/interrupt.hpp"
+#include "run/memory_limit.hpp"
 #include "run/recorder.hpp"
 #include "run/runner.hpp"
 #include "run/write_outputs.hpp"
 #include "scene/derived.hpp"
+#include "scene/rank_memory.hpp"
 
 
 #include <algorithm>
@@ -85,17 +87,10 @@ Checkpoint<S> load_usable_checkpoint(const std::string& dir_and_name, const Chec
   return cp;
 }
 
-// About how many bytes NAME.h5 will take: the grid, every snapshot field in the run's type
-// (plus double copies for wider types, and the viewers' 3-component copy of each vector), and the series.
-template <class S> std::uint64_t output_bytes_estimate(const Scene& scene, const Derived& d) {
-  const std::uint64_t viewer = std::min(sizeof(S), sizeof(double));
-  const std::uint64_t value = sizeof(S) > sizeof(double) ? sizeof(S) + sizeof(double) : sizeof(S);
-  std::uint64_t per_node = 0;
-  for (Field f : scene.outputs.fields)
-    per_node += (f == Field::Displacement || f == Field::Velocity) ? 2 * value + 3 * viewer : value;
-  const std::uint64_t snapshots = scene.outputs.snapshots.size() * per_node * std::uint64_t(d.nodes);
-  const std::uint64_t grid = std::uint64_t(d.nodes) * (5 * sizeof(double) + 2 * sizeof(S));
-  return snapshots + grid + (1u << 20);
+// About how many bytes NAME.h5 will take: its plate-sized datasets (scene/rank_memory.hpp) and
+// 1 MiB for the rest (metadata, the scene, the series).
+inline std::uint64_t output_bytes_estimate(const Scene& scene, const Derived& d) {
+  return std::uint64_t(rank_memory(scene, d, 1).output_file) + (1u << 20);
 }
 
 // Write failures (a full disk, a file-size limit) are problems of the output directory.
@@ -113,7 +108,7 @@ template <class S>
 void prepare_out_dir(const Scene& scene, const Derived& derived, const RunOptions& options, const RunPaths& paths,
                      const std::string& dir_and_name) {
   ensure_writable_directory(options.out_dir, "--out");
-  ensure_free_space(options.out_dir, output_bytes_estimate<S>(scene, derived), "--out");
+  ensure_free_space(options.out_dir, output_bytes_estimate(scene, derived), "--out");
   remove_stale_partials(options.out_dir, scene.name);
   if (!options.force)
     for (const auto& p : {paths.h5, paths.xmf, paths.summary})
@@ -200,6 +195,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
 
   Communicator& processes = options.processes ? *options.processes : world();
   const bool root = processes.rank() == 0;
+  check_memory_fits(scene, derived, processes);  // before any file is written
   on_root(processes, [&] { prepare_out_dir<S>(scene, derived, options, paths, dir_and_name); });  // rank 0 alone writes
   Engine<S, Acc> engine(scene, options.threads);
   Recorder<S, Acc> recorder(scene, derived, engine);

@@ -1,5 +1,7 @@
 #include "scene/rank_memory.hpp"
 
+#include <algorithm>
+
 namespace brittle {
 
 namespace {
@@ -29,13 +31,15 @@ RankMemory rank_memory(const Scene& scene, const Derived& d, int ranks) {
   const std::int64_t s = scalar_bytes(scene.numerics.scalar), nodes = d.nodes;
   const bool wide = s > 8;  // long double and binary128 fields get a double copy for viewers
   // run/write_outputs.hpp: x and y in double, x and y in S, and the points (x, y, 0) in double;
-  // then at every snapshot each field in S, its double copy if S is wide, and a vector's (x, y, 0).
-  const std::int64_t grid = nodes * (2 * 8 + 2 * s + 3 * 8);
+  // then at every snapshot each field in S, its double copy if S is wide, and a vector's (x, y, 0)
+  // for viewers, in S or double, whichever is narrower.
+  const std::int64_t grid = nodes * (2 * 8 + 2 * s + 3 * 8), viewer = std::min<std::int64_t>(s, 8);
   std::int64_t in_file = 0, held = 0;  // a snapshot's bytes
   for (const Field f : scene.outputs.fields) {
     const std::int64_t c = components(f, scene);
+    const bool vector = f == Field::Displacement || f == Field::Velocity;
     held += nodes * c * s;
-    in_file += nodes * c * s + (wide ? nodes * c * 8 : 0) + (c == 2 && f != Field::Damage ? nodes * 3 * 8 : 0);
+    in_file += nodes * c * s + (wide ? nodes * c * 8 : 0) + (vector ? nodes * 3 * viewer : 0);
   }
   const auto snapshots = std::int64_t(scene.outputs.snapshots.size());
   RankMemory m;

@@ -223,7 +223,9 @@ void cross_validate(Scene& s, const json& doc) {
   if (s.grid.ny % 2 != 0)
     throw InputError("grid.ny", "must be even so that no node lies on the crack line y = 0 (mirror pairs need "
                                 "it); got " + std::to_string(s.grid.ny));
-  constexpr std::int64_t kMaxNodes = 25'000'000;  // ~35 GB of bond lists: more than this machine class has
+  // Node numbers are int (discretization/grid.hpp). Memory is the run's own limit
+  // (run/memory_limit.hpp: each rank's need against its share of the machine it runs on).
+  constexpr std::int64_t kMaxNodes = 2'147'483'647;
   if (std::int64_t(s.grid.nx) * s.grid.ny > kMaxNodes)
     throw InputError("grid.nx", "grid.nx * grid.ny = " + std::to_string(std::int64_t(s.grid.nx) * s.grid.ny) +
                                     " nodes; allowed: at most " + std::to_string(kMaxNodes));

@@ -88,7 +88,7 @@ TEST(Cli, ReadmeErrorTableNamesTestedCases) {
   for (const auto& bad : bad_inputs()) tested.insert(bad.what);
   // Classes tested by their own tests below and in run/test_checkpoint.cpp.
   for (const char* name : {"missing scene file", "existing output without --force", "full output directory",
-                           "too little free space", "unusable checkpoint", "checkpoint name taken"})
+                           "too little free space", "too little memory", "unusable checkpoint", "checkpoint name taken"})
     tested.insert(name);
   std::set<std::string> listed;
   std::istringstream lines(readme.substr(start));
@@ -213,6 +213,31 @@ TEST(Cli, TooLittleFreeSpaceIsRefusedBeforeRunning) {
                  "64 KiB free");
   EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"});
   // With the file system's own answer the same run goes ahead: the hook, not the scene, refused it.
+  EXPECT_EQ(shell(std::string(BRITTLE_BIN) + run).status, 0);
+}
+
+TEST(Cli, ARunNeedingMoreMemoryThanTheMachineHasIsRefusedBeforeRunning) {
+  // BRITTLE_TEST_MACHINE_MEMORY stands in for the machine's memory (run/memory_limit.cpp): 1 MiB,
+  // less than any run's fixed part (scene/rank_memory.cpp), so the run is refused, exit 2, one line
+  // naming grid.nx and `brittle check --ranks 1`, and nothing written.
+  test::TempDir dir;
+  const auto scene = test::write_json(dir, "scene.json", test::small_scene(41, 16, "big"));
+  const std::string run = " run " + scene + " --quiet --out " + dir.file("out");
+  const auto refused = shell("BRITTLE_TEST_MACHINE_MEMORY=1048576 " + std::string(BRITTLE_BIN) + run);
+  expect_refused(refused, "grid.nx: 41 x 16 needs about", "a machine of 1 MiB");
+  EXPECT_NE(refused.output.find("on rank 0 of 1 (brittle check --ranks 1), and this machine has 1.0 MiB for each of its ranks; "
+                                "allowed: a grid whose every rank fits"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_EQ(test::list_files(dir.path()), std::vector<std::string>{"scene.json"});
+  // check says so too, and with the machine's own memory the run goes ahead.
+  const auto check = shell("BRITTLE_TEST_MACHINE_MEMORY=1048576 " + std::string(BRITTLE_BIN) + " check " + scene);
+  EXPECT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("1.0 MiB for each of 1 rank(s) on it: brittle run refuses it here (grid.nx)"), std::string::npos)
+      << check.output;
+  // Asked for 4 ranks from a plain shell, check shares the machine among the 4: 4 MiB, 1 each.
+  const auto four = shell("BRITTLE_TEST_MACHINE_MEMORY=4194304 " + std::string(BRITTLE_BIN) + " check " + scene + " --ranks 4");
+  EXPECT_NE(four.output.find("1.0 MiB for each of 4 rank(s) on it"), std::string::npos) << four.output;
   EXPECT_EQ(shell(std::string(BRITTLE_BIN) + run).status, 0);
 }
 

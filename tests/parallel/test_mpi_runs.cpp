@@ -250,6 +250,22 @@ TEST(MpiRun, BadInputOneMessageStatus2NoFile) {
   EXPECT_FALSE(fs::exists(dir.file("b")) && !test::list_files(dir.file("b")).empty());
 }
 
+// The memory limit (run/memory_limit.hpp) per rank: the machine's memory shared by the ranks
+// mpirun started on it. BRITTLE_TEST_MACHINE_MEMORY stands in for the machine's memory: 70 MiB
+// over 2 ranks gives each 35 MiB, more than rank 1 needs and less than rank 0 (their fixed parts
+// alone are 25 and 43 MiB, scene/rank_memory.cpp), so rank 0 is refused, once, on every rank.
+TEST(MpiRun, ARankNeedingMoreThanItsShareOfTheMachineIsBadInput) {
+  test::TempDir dir;
+  const auto r = shell(mpirun(2, "-x BRITTLE_TEST_MACHINE_MEMORY=73400320") + " run " + scene_file("fig4a") + " " + kSmall +
+                       " --out " + dir.file("out"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  ASSERT_EQ(brittle_lines(r.output).size(), 1u) << r.output;
+  EXPECT_NE(brittle_lines(r.output)[0].find("on rank 0 of 2 (brittle check --ranks 2), and this machine has 35.0 MiB for each of its ranks"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("out")) && !test::list_files(dir.file("out")).empty());
+}
+
 TEST(MpiRun, CheckPrintsOnce) {
   const auto r = shell(mpirun(3) + " check " + scene_file("fig4a"));
   EXPECT_EQ(r.status, 0) << r.output;

@@ -43,8 +43,9 @@ long long unmodelled_bytes(int nx, int ny, const std::string& scalar) {
 }
 
 TEST(RankMemory, OutputFileIsNameH5sPlateSizedDatasets) {
-  // double, and long double, whose fields get a double copy for viewers.
-  for (const char* scalar : {"double", "long double"}) {
+  // float (its vectors' viewer copies in float), double, and long double (its fields get a
+  // double copy for viewers).
+  for (const char* scalar : {"float", "double", "long double"}) {
     const long long small = unmodelled_bytes(60, 24, scalar), large = unmodelled_bytes(120, 48, scalar);
     EXPECT_GT(small, 0) << scalar;
     EXPECT_EQ(small, large) << scalar << ": the file grows with the plate by more or less than the model says";
