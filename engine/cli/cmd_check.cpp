@@ -25,12 +25,6 @@ std::string conventions_line(const nlohmann::json& resolved) {
 
 double mib(std::int64_t bytes) { return double(bytes) / (1024.0 * 1024.0); }
 
-std::string one_decimal(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", x);
-  return text;
-}
-
 }  // namespace
 
 void register_check(CLI::App& app) {
@@ -108,14 +102,13 @@ void register_check(CLI::App& app) {
                   s.perturbation.kind == PerturbationKind::RandomGrid ? "every node, each independently (a random grid)"
                                                                         : "upper half only (mirror-asymmetric)");
     std::printf("  memory          about %.1f MiB of state\n", mib(d.memory_bytes));
-    const std::string root = "the state, " + std::to_string(s.outputs.snapshots.size()) + " snapshot(s) kept to the end and " +
-                             "NAME.h5 (" + one_decimal(mib(m.output_file)) + " MiB) built in memory";
-    if (ranks == 1)
-      std::printf("  memory per rank 1 process: about %.1f MiB (%s)\n", mib(m.root), root.c_str());
-    else
-      std::printf("  memory per rank %d ranks: rank 0 about %.1f MiB (%s), each other rank about %.1f MiB; every rank "
-                  "holds the whole plate, so more ranks do not lower it\n",
-                  ranks, mib(m.root), root.c_str(), mib(m.other));
+    std::printf("  memory per rank %s about %.1f MiB (the state, %zu snapshot(s) kept to the end and NAME.h5 (%.1f MiB) "
+                "built in memory)",
+                ranks == 1 ? "1 process:" : (std::to_string(ranks) + " ranks: rank 0").c_str(), mib(m.root),
+                s.outputs.snapshots.size(), mib(m.output_file));
+    if (ranks > 1)
+      std::printf(", each other rank about %.1f MiB; every rank holds the whole plate, so more ranks do not lower it", mib(m.other));
+    std::printf("\n");
     // Under mpirun the ranks mpirun put here; asked for N ranks from a plain shell, all N here.
     const int sharing = launched_by_mpirun() ? ranks_here() : ranks;
     const double here = mib(machine_memory() / sharing), need = mib(std::max(m.root, m.other));

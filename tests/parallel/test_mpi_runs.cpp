@@ -417,40 +417,54 @@ TEST(MpiRun, InterruptedMpirunCheckpointsAndResumesOnOtherRanks) {
   EXPECT_EQ(datasets(out + "/fig4a.h5"), expected.h5);
 }
 
+// A study of tiny runs (test::small_scene, 41 x 16, 10 steps, one snapshot) in its own
+// directory; `run` makes it with a launcher (the binary, or mpirun) into WHERE/runs and
+// WHERE/reports, and `page` is WHERE's page up to its provenance (times, dates).
+struct TinyStudy {
+  test::TempDir dir;
+  std::string name, file;
+  TinyStudy(const std::string& study_name, const std::string& title, const json& runs) : name(study_name) {
+    json scene = test::small_scene();
+    scene["outputs"]["snapshots"] = {2.5e-7};
+    test::write_json(dir, "scene.json", scene);
+    const json study = {{"name", name},
+                        {"title", title},
+                        {"runs", runs},
+                        {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "damaged_nodes"}, {"time", 2.5e-7}}}}}}}};
+    file = test::write_json(dir, "study.json", study);
+  }
+  test::CommandResult run(const std::string& launcher, const std::string& where, const std::string& options) const {
+    return shell(launcher + " study " + file + options + " --threads 1 --out " + dir.file(where + "/runs") + " --reports " +
+                 dir.file(where + "/reports"));
+  }
+  std::string summary_file(const std::string& where, const std::string& run) const {
+    return dir.file(where + "/runs/" + name + "/" + run + ".summary.json");
+  }
+  std::string page(const std::string& where) const {
+    const std::string text = test::read_file(dir.file(where + "/reports/" + name + ".md"));
+    return text.substr(0, text.find("## Provenance"));
+  }
+};
+
 // A study spread over ranks (a run per rank) writes the serial command's page and results,
 // and a second invocation skips every run.
 TEST(MpiStudy, SameReportAndSkipsUpToDateRuns) {
-  test::TempDir dir;
-  json scene = test::small_scene();  // 41 x 16, 10 steps
-  scene["outputs"]["snapshots"] = {2.5e-7};
-  test::write_json(dir, "scene.json", scene);
-  const json study = {{"name", "tiny"},
-                      {"title", "runs over ranks"},
-                      {"runs", {{{"name", "d"}, {"scene", "scene.json"}},
-                                {{"name", "f"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float"}}},
-                                {{"name", "k"}, {"scene", "scene.json"}, {"set", {"numerics.accumulator=kahan"}}}}},
-                      {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "damaged_nodes"}, {"time", 2.5e-7}}}}}}}};
-  const std::string file = test::write_json(dir, "study.json", study);
-  auto study_with = [&](const std::string& launcher, const std::string& where) {
-    return shell(launcher + " study " + file + " --quiet --threads 1 --out " + dir.file(where + "/runs") + " --reports " +
-                 dir.file(where + "/reports"));
-  };
-  const auto serial = study_with(BRITTLE_BIN, "serial");
+  const TinyStudy study("tiny", "runs over ranks",
+                        {{{"name", "d"}, {"scene", "scene.json"}},
+                         {{"name", "f"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float"}}},
+                         {{"name", "k"}, {"scene", "scene.json"}, {"set", {"numerics.accumulator=kahan"}}}});
+  const auto serial = study.run(BRITTLE_BIN, "serial", " --quiet");
   ASSERT_EQ(serial.status, 0) << serial.output;
-  const auto split = study_with(mpirun(2), "mpi");
+  const auto split = study.run(mpirun(2), "mpi", " --quiet");
   ASSERT_EQ(split.status, 0) << split.output;
   EXPECT_NE(split.output.find("3 ran, 0 skipped"), std::string::npos) << split.output;
   for (const char* run : {"d", "f", "k"})
-    EXPECT_EQ(test::read_json(dir.file(std::string("mpi/runs/tiny/") + run + ".summary.json"))["state_sha256"],
-              test::read_json(dir.file(std::string("serial/runs/tiny/") + run + ".summary.json"))["state_sha256"]);
+    EXPECT_EQ(test::read_json(study.summary_file("mpi", run))["state_sha256"],
+              test::read_json(study.summary_file("serial", run))["state_sha256"]);
   // The page up to its provenance (times, dates), and the results.
-  auto page = [&](const std::string& where) {
-    const std::string text = test::read_file(dir.file(where + "/reports/tiny.md"));
-    return text.substr(0, text.find("## Provenance"));
-  };
-  EXPECT_EQ(page("mpi"), page("serial"));
-  EXPECT_NE(page("mpi").find("| `k` | 0 |"), std::string::npos) << page("mpi");
-  const auto again = study_with(mpirun(2), "mpi");
+  EXPECT_EQ(study.page("mpi"), study.page("serial"));
+  EXPECT_NE(study.page("mpi").find("| `k` | 0 |"), std::string::npos) << study.page("mpi");
+  const auto again = study.run(mpirun(2), "mpi", " --quiet");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("0 ran, 3 skipped"), std::string::npos) << again.output;
 }
@@ -459,24 +473,15 @@ TEST(MpiStudy, SameReportAndSkipsUpToDateRuns) {
 // others make the small runs; the bits are the serial study's, the run's summary names its ranks,
 // and a run asking for more ranks than there are takes them all.
 TEST(MpiStudy, ARunOnAGroupOfRanksBesideRunsOnOneEach) {
-  test::TempDir dir;
-  json scene = test::small_scene();  // 41 x 16, 10 steps
-  scene["outputs"]["snapshots"] = {2.5e-7};
-  test::write_json(dir, "scene.json", scene);
-  const json study = {{"name", "groups"},
-                      {"title", "runs on groups of ranks"},
-                      {"runs", {{{"name", "big"}, {"scene", "scene.json"}, {"ranks", 2}, {"set", {"grid.nx=81", "grid.ny=32"}}},
-                                {{"name", "f"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float"}}},
-                                {{"name", "all"}, {"scene", "scene.json"}, {"ranks", 8}, {"set", {"numerics.accumulator=kahan"}}},
-                                {{"name", "d"}, {"scene", "scene.json"}}}},
-                      {"tables", {{{"kind", "runs"}, {"quantities", {{{"quantity", "damaged_nodes"}, {"time", 2.5e-7}}}}}}}};
-  const std::string file = test::write_json(dir, "study.json", study);
-  auto study_with = [&](const std::string& launcher, const std::string& where) {
-    return shell(launcher + " study " + file + " --threads 1 --out " + dir.file(where + "/runs") + " --reports " + dir.file(where + "/reports"));
-  };
-  const auto serial = study_with(BRITTLE_BIN, "serial");
+  const TinyStudy study(
+      "groups", "runs on groups of ranks",
+      {{{"name", "big"}, {"scene", "scene.json"}, {"ranks", 2}, {"set", {"grid.nx=81", "grid.ny=32"}}},
+       {{"name", "f"}, {"scene", "scene.json"}, {"set", {"numerics.scalar=float"}}},
+       {{"name", "all"}, {"scene", "scene.json"}, {"ranks", 8}, {"set", {"numerics.accumulator=kahan"}}},
+       {{"name", "d"}, {"scene", "scene.json"}}});
+  const auto serial = study.run(BRITTLE_BIN, "serial", "");
   ASSERT_EQ(serial.status, 0) << serial.output;
-  const auto split = study_with(mpirun(3), "mpi");
+  const auto split = study.run(mpirun(3), "mpi", "");
   ASSERT_EQ(split.status, 0) << split.output;
   EXPECT_NE(split.output.find("4 ran, 0 skipped"), std::string::npos) << split.output;
   // The plan (study/run_plan.hpp): "big" (the most work) on ranks 0 and 1, "f" on rank 2, "all"
@@ -485,18 +490,15 @@ TEST(MpiStudy, ARunOnAGroupOfRanksBesideRunsOnOneEach) {
   EXPECT_NE(split.output.find("(ranks 0, 1, 2)"), std::string::npos) << split.output;
   const std::map<std::string, int> expected_ranks = {{"big", 2}, {"f", 1}, {"all", 3}, {"d", 1}};
   for (const auto& [run, ranks] : expected_ranks) {
-    const json mpi = test::read_json(dir.file("mpi/runs/groups/" + run + ".summary.json"));
-    const json one = test::read_json(dir.file("serial/runs/groups/" + run + ".summary.json"));
+    const json mpi = test::read_json(study.summary_file("mpi", run));
+    const json one = test::read_json(study.summary_file("serial", run));
     EXPECT_EQ(mpi["ranks"], ranks) << run;
     EXPECT_EQ(mpi["state_sha256"], one["state_sha256"]) << run;
     EXPECT_EQ(comparable(mpi), comparable(one)) << run;
-    EXPECT_EQ(datasets(dir.file("mpi/runs/groups/" + run + ".h5")), datasets(dir.file("serial/runs/groups/" + run + ".h5"))) << run;
+    EXPECT_EQ(datasets(study.dir.file("mpi/runs/groups/" + run + ".h5")), datasets(study.dir.file("serial/runs/groups/" + run + ".h5")))
+        << run;
   }
-  auto page = [&](const std::string& where) {
-    const std::string text = test::read_file(dir.file(where + "/reports/groups.md"));
-    return text.substr(0, text.find("## Provenance"));
-  };
-  EXPECT_EQ(page("mpi"), page("serial"));
+  EXPECT_EQ(study.page("mpi"), study.page("serial"));
 }
 
 }  // namespace
