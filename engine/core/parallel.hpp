@@ -38,4 +38,19 @@ template <class T, class Partial> std::vector<T> chunk_partials(std::int64_t n, 
   return out;
 }
 
+// share(j) for the rows j in [first, end) of a plate of `rows` rows of `row_nodes` nodes, computed
+// in parallel (rows dealt out round-robin, as chunk_partials' chunks), into a vector with one
+// element per row (the rows outside [first, end) value-initialized). Rows are the chunks of the
+// sums that a run split over processes computes: each process its own rows' shares, whole rows
+// as the ranks own them, and rank 0 combines every row's in row order (Engine::row_shares_to_root), so
+// the bits depend neither on the threads nor on the split.
+template <class T, class Share>
+std::vector<T> row_shares(int rows, int first, int end, std::int64_t row_nodes, Share share, int threads = 0) {
+  std::vector<T> out(std::size_t(rows > 0 ? rows : 0));
+#pragma omp parallel for schedule(static, 1) if (std::int64_t(end - first) * row_nodes >= kParallelMinNodes) \
+    num_threads(team_size(threads))
+  for (int j = first; j < end; ++j) out[std::size_t(j)] = share(j);
+  return out;
+}
+
 }  // namespace brittle

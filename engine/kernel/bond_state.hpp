@@ -110,6 +110,21 @@ template <class S> class BondState {
 #pragma omp parallel for schedule(static) num_threads(team_size(threads))
     for (std::int64_t n = 0; n < nodes_; ++n) out[n] = damage_of(n, initial_bonds_[n]);
   }
+  void damage_of_nodes(std::vector<S>& out, std::int64_t begin, std::int64_t end, bool excluding_precrack, int threads) const {
+    out.resize(nodes_);
+#pragma omp parallel for schedule(static) if (end - begin >= kParallelMinNodes) num_threads(team_size(threads))
+    for (std::int64_t n = begin; n < end; ++n) out[n] = excluding_precrack ? damage_of(n, initial_bonds_[n]) : node_damage(n);
+  }
+  Wide<S> broken_bond_energy_of_nodes(std::int64_t begin, std::int64_t end) const {
+    Wide<S> total(0);
+    for (std::int64_t n = begin; n < end; ++n) total += Wide<S>(broken_energy_[n]);
+    return total;
+  }
+  std::int64_t broken_bond_ends_of_nodes(std::int64_t begin, std::int64_t end) const {
+    std::int64_t broken = 0;
+    for (std::int64_t n = begin; n < end; ++n) broken += initial_bonds_[n] - intact(n);
+    return broken;
+  }
   std::int64_t broken_bonds() const {
     std::int64_t intact_ends = 0;
     for (std::int64_t n = 0; n < nodes_; ++n) intact_ends += intact(n);

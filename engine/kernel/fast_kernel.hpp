@@ -47,12 +47,21 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
 
   void damage(std::vector<S>& out) const override { bonds_.damage(out, threads_); }
   void damage_excluding_precrack(std::vector<S>& out) const override { bonds_.damage_excluding_precrack(out, threads_); }
+  void damage_of_nodes(std::vector<S>& out, std::int64_t begin, std::int64_t end, bool excluding_precrack) const override {
+    bonds_.damage_of_nodes(out, begin, end, excluding_precrack, threads_);
+  }
   std::int64_t bond_entries() const override { return bonds_.entries(); }
   std::int64_t broken_bonds() const override { return bonds_.broken_bonds(); }
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
     energy_density_(geo_, bonds_, planner_, schedule_, law_.c_volume, law_.numerics.stretch, threads_, ux, uy, out);
   }
   Wide<S> broken_bond_energy() const override { return bonds_.broken_bond_energy(); }
+  Wide<S> broken_bond_energy_of_nodes(std::int64_t begin, std::int64_t end) const override {
+    return bonds_.broken_bond_energy_of_nodes(begin, end);
+  }
+  std::int64_t broken_bond_ends_of_nodes(std::int64_t begin, std::int64_t end) const override {
+    return bonds_.broken_bond_ends_of_nodes(begin, end);
+  }
   void append_bond_state(std::vector<std::uint8_t>& bytes) const override { bonds_.append_canonical(bytes); }
   std::vector<S> broken_energy_per_node() const override { return bonds_.broken_energy_per_node(); }
   void restore_bond_state(const std::vector<std::uint8_t>& bits, const std::vector<S>& broken_energy) override {

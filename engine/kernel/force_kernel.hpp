@@ -33,6 +33,9 @@ template <class S> class ForceKernel {
   // its default outputs.crack.damage_threshold, observers/crack_tracker.hpp). The same bits
   // as damage() unless precrack.counts_as_damage.
   virtual void damage_excluding_precrack(std::vector<S>& out) const = 0;
+  // damage() (or damage_excluding_precrack()) of the nodes [begin, end) only, into `out` sized
+  // for every node, the others left as they are: a split run's own rows.
+  virtual void damage_of_nodes(std::vector<S>& out, std::int64_t begin, std::int64_t end, bool excluding_precrack) const = 0;
   // Family entries at t = 0 (each bond counted at both ends, like LAMMPS's partner entries).
   virtual std::int64_t bond_entries() const = 0;
   // Bonds broken so far, each counted once.
@@ -41,6 +44,10 @@ template <class S> class ForceKernel {
   virtual void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const = 0;
   // Energy the broken bonds held when they broke, summed in node order.
   virtual Wide<S> broken_bond_energy() const = 0;
+  // Of the nodes [begin, end): the energy their broken bonds held (each end's share, summed in
+  // node order) and their broken bond ends (a bond between two of them counts twice).
+  virtual Wide<S> broken_bond_energy_of_nodes(std::int64_t begin, std::int64_t end) const = 0;
+  virtual std::int64_t broken_bond_ends_of_nodes(std::int64_t begin, std::int64_t end) const = 0;
   // Canonical bond state: per node (in index order), one bit per search-order stencil slot,
   // set if the bond exists and is intact; the same bytes for every kernel and family order.
   virtual void append_bond_state(std::vector<std::uint8_t>& bytes) const = 0;

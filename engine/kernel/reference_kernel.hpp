@@ -58,6 +58,12 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     for (std::int64_t n = 0; n < n_nodes; ++n) out[n] = damage_of(int(n), family_.initial_bonds[n]);
   }
 
+  void damage_of_nodes(std::vector<S>& out, std::int64_t begin, std::int64_t end, bool excluding_precrack) const override {
+    out.resize(intact_count_.size());
+    for (std::int64_t n = begin; n < end; ++n)
+      out[n] = excluding_precrack ? damage_of(int(n), family_.initial_bonds[n]) : node_damage(int(n));
+  }
+
   std::int64_t bond_entries() const override { return family_.entries(); }
   void set_rounding_clock(const RoundingClock& clock) override { clock_ = clock; }
 
@@ -114,6 +120,16 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     Wide<S> total(0);
     for (const S& e : broken_energy_) total += Wide<S>(e);
     return total;
+  }
+  Wide<S> broken_bond_energy_of_nodes(std::int64_t begin, std::int64_t end) const override {
+    Wide<S> total(0);
+    for (std::int64_t n = begin; n < end; ++n) total += Wide<S>(broken_energy_[n]);
+    return total;
+  }
+  std::int64_t broken_bond_ends_of_nodes(std::int64_t begin, std::int64_t end) const override {
+    std::int64_t broken = 0;
+    for (std::int64_t n = begin; n < end; ++n) broken += family_.initial_bonds[n] - intact_count_[n];
+    return broken;
   }
 
   void append_bond_state(std::vector<std::uint8_t>& bytes) const override {

@@ -292,4 +292,10 @@ int secondary_crack_count(const CrackState& state, double min_angle) {
                            [&](const CrackBranchPoint& p) { return p.angle >= min_angle; }));
 }
 
+std::vector<double> damage_field_of(const GridShape& g, const std::vector<int>& damaged_nodes) {
+  std::vector<double> damage(std::size_t(g.nodes()), 0.0);
+  for (const int n : damaged_nodes) damage[std::size_t(n)] = 1.0;
+  return damage;
+}
+
 }  // namespace brittle

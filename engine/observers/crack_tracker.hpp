@@ -48,4 +48,11 @@ int secondary_crack_count(const CrackState& state, double min_angle);
 
 CrackState find_crack(const GridShape& grid, const std::vector<double>& damage, const CrackOptions& options);
 
+// The damage field find_crack reads, rebuilt from the nodes at or above the threshold alone (in
+// any order): D = 1 there and 0 elsewhere. find_crack compares D with the threshold and reads
+// nothing else of it, and the threshold lies in (0, 1] (the scene's
+// outputs.crack.damage_threshold), so the crack is the same: what the ranks of a split run send
+// rank 0 for a crack sample, instead of the plate.
+std::vector<double> damage_field_of(const GridShape& grid, const std::vector<int>& damaged_nodes);
+
 }  // namespace brittle

@@ -1,9 +1,13 @@
 #pragma once
-// Energies of a run, summed node by node in index order in Wide<S> (no thread-order
-// reductions): kinetic, elastic (eq. 7 summed over the plate), work of the external loads,
-// and the energy the broken bonds held when they broke.
+// Energies of a run: kinetic, elastic (eq. 7 summed over the plate), work of the external loads,
+// and the energy the broken bonds held when they broke. Summed by rows (core/parallel.hpp's
+// row_shares): each row's terms node by node in index order in Wide<S>, then the rows' shares
+// in row order, so a run split over processes gives the same bits with each rank summing only
+// its own rows (no thread- or rank-order reductions).
+#include "core/parallel.hpp"
 #include "core/scalar.hpp"
 #include "core/state.hpp"
+#include "discretization/grid.hpp"
 #include "kernel/force_kernel.hpp"
 
 #include <vector>
@@ -21,63 +25,108 @@ struct EnergySample {
   double balance = 0;
 };
 
-// Elastic energy sum_i W_i V (eq. 7) at the state's displacement. `density` is scratch for the
-// energy density field, kept by the caller from sample to sample (a fresh megabyte per sample
-// costs its page faults every time).
-template <class S> Wide<S> elastic_energy_of(const std::vector<Wide<S>>& density, const S& volume) {
-  Wide<S> elastic(0);
-  for (const Wide<S>& w : density) elastic += w * Wide<S>(volume);
-  return elastic;
-}
-template <class S>
-Wide<S> elastic_energy(const State<S>& st, const LawConstants<S>& law, const ForceKernel<S>& kernel,
-                       std::vector<Wide<S>>& density) {
-  kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  return elastic_energy_of(density, law.volume);
-}
+// One row's share of each sum. load_work is sum b . u V; complementary is the row's share of C,
+// the integral of u . db V over the run so far (run/engine.hpp keeps it per node), so that the
+// work of the loads is load_work - C: exactly b . u V for a load constant from u = 0.
+template <class S> struct EnergyShare {
+  Wide<S> kinetic{0}, elastic{0}, load_work{0}, complementary{0}, broken{0};
+};
 
-// sum_i b_i . u_i V: the work of a load held constant since u = 0.
-template <class S> Wide<S> load_times_displacement(const State<S>& st, const std::vector<S>& body_force_y, const S& volume) {
-  Wide<S> work(0);
-  for (std::int64_t n = 0; n < st.nodes(); ++n) work += Wide<S>(body_force_y[n]) * Wide<S>(st.uy[n]) * Wide<S>(volume);
-  return work;
-}
+// What the shares read. `density`: W_i at st's displacement (ForceKernel::energy_density, computed
+// by the caller: a split run computes it by rows); `complementary_per_node`: empty for a load
+// that C does not follow node by node.
+template <class S> struct EnergyFields {
+  const State<S>& st;
+  const std::vector<S>& body_force_y;
+  const LawConstants<S>& law;
+  const ForceKernel<S>& kernel;
+  const std::vector<Wide<S>>& density;
+  const std::vector<Wide<S>>& complementary_per_node;
+};
 
-// The work of the load is b . u V - C, where C = the integral of u . db V over the run so far
-// (the complementary work; run/engine.hpp keeps it): C = 0 for a load constant from u = 0.
-// `density`: the energy density W_i at st's displacement (ForceKernel::energy_density), computed
-// by the caller (a run split over processes computes it by rows, run/engine.hpp).
-template <class S>
-EnergySample energies_of(double time, const State<S>& st, const std::vector<S>& body_force_y, const LawConstants<S>& law,
-                         const ForceKernel<S>& kernel, const std::vector<Wide<S>>& density,
-                         const Wide<S>& complementary_work = Wide<S>(0)) {
+template <class S> EnergyShare<S> energy_share_of_row(const GridShape& g, int j, const EnergyFields<S>& f) {
   using W = Wide<S>;
-  const W volume(law.volume), rho(law.density);
-  W kinetic(0);
-  for (std::int64_t n = 0; n < st.nodes(); ++n) {
-    const W vx(st.vx[n]), vy(st.vy[n]);
-    kinetic += W(0.5) * rho * (vx * vx + vy * vy) * volume;
+  const W volume(f.law.volume), rho(f.law.density);
+  const std::int64_t begin = g.index(0, j), end = begin + g.nx;
+  EnergyShare<S> s;
+  for (std::int64_t n = begin; n < end; ++n) {
+    const W vx(f.st.vx[n]), vy(f.st.vy[n]);
+    s.kinetic += W(0.5) * rho * (vx * vx + vy * vy) * volume;
+    s.elastic += f.density[n] * volume;
+    s.load_work += W(f.body_force_y[n]) * W(f.st.uy[n]) * volume;
+    if (!f.complementary_per_node.empty()) s.complementary += f.complementary_per_node[n];
   }
-  const W elastic = elastic_energy_of(density, law.volume);
-  // Exact for C = 0: a sudden load's work is b . u V to the bit.
-  const W work = load_times_displacement(st, body_force_y, law.volume) - complementary_work;
-  const W broken = kernel.broken_bond_energy();
+  s.broken = f.kernel.broken_bond_energy_of_nodes(begin, end);
+  return s;
+}
+
+// The shares of rows [first, end) (a split run's own rows; the others' stay zero).
+template <class S>
+std::vector<EnergyShare<S>> energy_shares(const GridShape& g, int first, int end, const EnergyFields<S>& f, int threads = 0) {
+  return row_shares<EnergyShare<S>>(g.ny, first, end, g.nx, [&](int j) { return energy_share_of_row(g, j, f); }, threads);
+}
+
+// Every row's shares combined in row order; C starts from `complementary` (the preload's share,
+// or the whole of C when the shares leave it out).
+template <class S>
+EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>& rows, const Wide<S>& complementary = Wide<S>(0)) {
+  using W = Wide<S>;
+  EnergyShare<S> total;
+  total.complementary = complementary;
+  for (const EnergyShare<S>& s : rows) {
+    total.kinetic += s.kinetic;
+    total.elastic += s.elastic;
+    total.load_work += s.load_work;
+    total.complementary += s.complementary;
+    total.broken += s.broken;
+  }
+  const W work = total.load_work - total.complementary;
   EnergySample e;
   e.time = time;
-  e.kinetic = to_double(kinetic);
-  e.elastic = to_double(elastic);
+  e.kinetic = to_double(total.kinetic);
+  e.elastic = to_double(total.elastic);
   e.external_work = to_double(work);
-  e.broken = to_double(broken);
-  e.balance = to_double(W(kinetic + elastic + broken - work));
+  e.broken = to_double(total.broken);
+  e.balance = to_double(W(total.kinetic + total.elastic + total.broken - work));
   return e;
 }
 
+// One process's sample of the whole plate: the energy density at st's u (into `density`, scratch
+// kept by the caller from sample to sample: a fresh megabyte per sample costs its page faults
+// every time), then every row's shares. `complementary`: the whole of C.
 template <class S>
-EnergySample sample_energies(double time, const State<S>& st, const std::vector<S>& body_force_y,
+EnergySample sample_energies(double time, const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
                              const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
-                             const Wide<S>& complementary_work = Wide<S>(0)) {
+                             const Wide<S>& complementary = Wide<S>(0)) {
   kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  return energies_of(time, st, body_force_y, law, kernel, density, complementary_work);
+  const std::vector<Wide<S>> none;
+  return energies_from_shares(time, energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, none}), complementary);
+}
+
+// sum_i W_i V (eq. 7) and sum_i b_i . u_i V of the whole plate, summed by rows as the samples sum them.
+template <class S>
+Wide<S> elastic_energy(const GridShape& g, const State<S>& st, const LawConstants<S>& law, const ForceKernel<S>& kernel,
+                       std::vector<Wide<S>>& density) {
+  kernel.energy_density(st.ux.data(), st.uy.data(), density);
+  const Wide<S> volume(law.volume);
+  Wide<S> elastic(0);
+  for (int j = 0; j < g.ny; ++j) {
+    Wide<S> row(0);
+    for (std::int64_t n = g.index(0, j), end = n + g.nx; n < end; ++n) row += density[n] * volume;
+    elastic += row;
+  }
+  return elastic;
+}
+template <class S>
+Wide<S> load_times_displacement(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y, const S& volume) {
+  const Wide<S> v(volume);
+  Wide<S> work(0);
+  for (int j = 0; j < g.ny; ++j) {
+    Wide<S> row(0);
+    for (std::int64_t n = g.index(0, j), end = n + g.nx; n < end; ++n) row += Wide<S>(body_force_y[n]) * Wide<S>(st.uy[n]) * v;
+    work += row;
+  }
+  return work;
 }
 
 }  // namespace brittle

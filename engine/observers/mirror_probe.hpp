@@ -21,21 +21,81 @@ struct MirrorSample {
   bool damage_mirrored = true;  // D(i, j) == D(i, ny-1-j) exactly for every node
 };
 
+// One row's share of the mirror measures: the largest |u|^2 of its nodes, and for a row below
+// the crack line (pairs are counted once, from below) the largest |u_y(a) + u_y(b)|, |u_x(a) -
+// u_x(b)| of its nodes' pairs and whether their damage has the same bits. Maxima and "and" are
+// exact in any order, so combining the rows' shares (by rank or by thread) changes no bit.
+template <class S> struct MirrorShare {
+  Wide<S> worst{0}, largest_squared{0};
+  char damage_mirrored = 1;
+};
+
+// Row j's share; `damage` may be empty (no damage comparison). A split run's rank reads its own
+// rows and their mirror images (Communicator::exchange_mirror_rows).
+template <class S>
+MirrorShare<S> mirror_share_of_row(const GridShape& g, int j, const State<S>& st, const std::vector<S>& damage) {
+  using W = Wide<S>;
+  // Four running maxima, by column modulo 4: one would make every node wait for the previous
+  // node's compare-and-move (x87 for double runs). Maxima are exact, so splitting them changes
+  // no bits.
+  W worst[4] = {W(0), W(0), W(0), W(0)}, largest_squared[4] = {W(0), W(0), W(0), W(0)};
+  const bool below = g.row_below_crack_line(j);
+  const int row = g.index(0, j), image = g.index(0, g.mirror_row(j));
+  MirrorShare<S> share;
+  for (int i = 0; i < g.nx; ++i) {
+    const int n = row + i;
+    const W ux(st.ux[n]), uy(st.uy[n]);
+    const W squared = ux * ux + uy * uy;
+    if (squared > largest_squared[i & 3]) largest_squared[i & 3] = squared;
+    if (!below) continue;
+    const int mirror = image + i;
+    const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
+    if (dy > worst[i & 3]) worst[i & 3] = dy;
+    if (dx > worst[i & 3]) worst[i & 3] = dx;
+    if (!damage.empty() && !(damage[n] == damage[mirror])) share.damage_mirrored = 0;
+  }
+  for (int lane = 0; lane < 4; ++lane) {
+    if (largest_squared[lane] > share.largest_squared) share.largest_squared = largest_squared[lane];
+    if (worst[lane] > share.worst) share.worst = worst[lane];
+  }
+  return share;
+}
+
+template <class S>
+std::vector<MirrorShare<S>> mirror_shares(const GridShape& g, int first, int end, const State<S>& st,
+                                          const std::vector<S>& damage, int threads = 0) {
+  return row_shares<MirrorShare<S>>(g.ny, first, end, g.nx, [&](int j) { return mirror_share_of_row(g, j, st, damage); }, threads);
+}
+
+template <class S> MirrorShare<S> combined(const std::vector<MirrorShare<S>>& rows) {
+  MirrorShare<S> all;
+  for (const MirrorShare<S>& s : rows) {
+    if (s.largest_squared > all.largest_squared) all.largest_squared = s.largest_squared;
+    if (s.worst > all.worst) all.worst = s.worst;
+    all.damage_mirrored &= s.damage_mirrored;
+  }
+  return all;
+}
+
+// The whole-field measure: the worst pair over the largest |u|. The largest |u| is the square
+// root of the largest |u|^2: a correctly rounded square root is monotonic, so max sqrt(q_n) and
+// sqrt(max q_n) are the same bits, and one square root replaces one per node.
+template <class S> double whole_field_divergence(const MirrorShare<S>& all) {
+  using W = Wide<S>;
+  const W largest = sqrt(all.largest_squared);
+  return largest == W(0) ? 0.0 : to_double(W(all.worst / largest));
+}
+
 // Whether the damage field is mirror-symmetric about the crack line, bit for bit. Damage is a
 // ratio of bond counts, so mirror nodes with the same intact bonds have the same bits: any
-// difference means a bond broke on one side and not on the other. (Chunks in parallel: an
-// "and" does not depend on the order.)
+// difference means a bond broke on one side and not on the other.
 template <class S> bool damage_is_mirrored(const GridShape& g, const std::vector<S>& damage, int threads = 0) {
-  const auto chunks = chunk_partials<char>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
-    char mirrored = 1;
-    g.for_each_node(begin, end, [&](int n, int i, int j) {
-      if (g.row_below_crack_line(j) && !(damage[n] == damage[g.index(i, g.mirror_row(j))])) mirrored = 0;
-    });
-    return mirrored;
-  }, threads);
-  for (char mirrored : chunks)
-    if (!mirrored) return false;
-  return true;
+  State<S> at_rest;
+  at_rest.resize(g.nodes());
+  return combined(mirror_shares(g, 0, g.ny, at_rest, damage, threads)).damage_mirrored != 0;
+}
+template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st, int threads = 0) {
+  return whole_field_divergence(combined(mirror_shares(g, 0, g.ny, st, std::vector<S>(), threads)));
 }
 
 template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
@@ -45,58 +105,24 @@ template <class S> double mirror_pair_divergence(const S& uy_a, const S& uy_b) {
   return to_double(W(abs(a + b) / abs(a)));
 }
 
-// Maxima over chunks of nodes, in parallel, then over the chunks: a maximum is exact whatever
-// the order, so the bits do not depend on the chunks or the threads. The largest |u| is the
-// square root of the largest |u|^2: a correctly rounded square root is monotonic, so
-// max sqrt(q_n) and sqrt(max q_n) are the same bits, and one square root replaces one per node.
-template <class S> double whole_field_divergence(const GridShape& g, const State<S>& st, int threads = 0) {
-  using W = Wide<S>;
-  struct Maxima {
-    W worst{0}, largest_squared{0};
-  };
-  const auto chunks = chunk_partials<Maxima>(g.nodes(), [&](std::int64_t begin, std::int64_t end) {
-    // Four running maxima, by column modulo 4: one would make every node wait for the
-    // previous node's compare-and-move (x87 for double runs). Maxima are exact, so splitting
-    // them changes no bits.
-    Maxima lanes[4];
-    g.for_each_node(begin, end, [&](int n, int i, int j) {
-      Maxima& m = lanes[i & 3];
-      const W ux(st.ux[n]), uy(st.uy[n]);
-      const W squared = ux * ux + uy * uy;
-      if (squared > m.largest_squared) m.largest_squared = squared;
-      if (!g.row_below_crack_line(j)) return;  // pairs are counted once, from below the crack line
-      const int mirror = g.index(i, g.mirror_row(j));
-      const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
-      if (dy > m.worst) m.worst = dy;
-      if (dx > m.worst) m.worst = dx;
-    });
-    Maxima m = lanes[0];
-    for (const Maxima& lane : lanes) {
-      if (lane.largest_squared > m.largest_squared) m.largest_squared = lane.largest_squared;
-      if (lane.worst > m.worst) m.worst = lane.worst;
-    }
-    return m;
-  }, threads);
-  W worst(0), largest_squared(0);
-  for (const Maxima& m : chunks) {
-    if (m.largest_squared > largest_squared) largest_squared = m.largest_squared;
-    if (m.worst > worst) worst = m.worst;
-  }
-  const W largest = sqrt(largest_squared);
-  return largest == W(0) ? 0.0 : to_double(W(worst / largest));
+// The sample from every row's shares and the probe's two values.
+template <class S> MirrorSample mirror_sample_of(double time, const S& uy_a, const S& uy_b, const std::vector<MirrorShare<S>>& rows) {
+  const MirrorShare<S> all = combined(rows);
+  MirrorSample out;
+  out.damage_mirrored = all.damage_mirrored != 0;
+  out.time = time;
+  out.uy_a = to_double(uy_a);
+  out.uy_b = to_double(uy_b);
+  out.divergence = mirror_pair_divergence(uy_a, uy_b);
+  out.whole_field = whole_field_divergence(all);
+  return out;
 }
 
+// One process's sample of the whole plate.
 template <class S>
 MirrorSample sample_mirror(double time, int a, int b, const GridShape& g, const State<S>& st, const std::vector<S>& damage,
                            int threads = 0) {
-  MirrorSample out;
-  out.damage_mirrored = damage_is_mirrored(g, damage, threads);
-  out.time = time;
-  out.uy_a = to_double(st.uy[a]);
-  out.uy_b = to_double(st.uy[b]);
-  out.divergence = mirror_pair_divergence(st.uy[a], st.uy[b]);
-  out.whole_field = whole_field_divergence(g, st, threads);
-  return out;
+  return mirror_sample_of(time, st.uy[a], st.uy[b], mirror_shares(g, 0, g.ny, st, damage, threads));
 }
 
 }  // namespace brittle

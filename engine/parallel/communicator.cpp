@@ -27,7 +27,10 @@ class Solo final : public Communicator {
   void exchange_halo(const std::vector<NodeArray>&, int, const RowStarts&, int) override {}
   void gather_rows(const std::vector<NodeArray>&, int, const RowStarts&) override {}
   void move_rows(const std::vector<NodeArray>&, int, const RowStarts&, const RowStarts&) override {}
+  void exchange_mirror_rows(const std::vector<NodeArray>&, int, const RowStarts&) override {}
   std::vector<double> gather_all(double value) override { return {value}; }
+  std::string gather_bytes(const std::string& bytes) override { return bytes; }
+  std::int64_t sum(std::int64_t value) override { return value; }
   bool any(bool flag) override { return flag; }
   int lowest(int value) override { return value; }
   void broadcast(std::string&, int) override {}

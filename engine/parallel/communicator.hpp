@@ -4,6 +4,7 @@
 // outcome of work that only rank 0 does. The engine never sees MPI: it hands this interface
 // the arrays and the rows, and the interface knows nothing of what the bytes mean.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -38,8 +39,17 @@ class Communicator {
   // Rows change owners, from the split `from` to the split `to`: every rank receives, from its
   // old owner, each row it owns in `to` and did not own in `from`, for every array.
   virtual void move_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& from, const RowStarts& to) = 0;
+  // Every rank receives, from their owners, the mirror images of its own rows about the crack
+  // line (row j's image is row `rows` - 1 - j, rows = starts.back()), for every array: what the
+  // mirror measures compare, half a plate moved in all, never a plate to one rank.
+  virtual void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) = 0;
   // Every rank's `value`, by rank, on every rank.
   virtual std::vector<double> gather_all(double value) = 0;
+  // Rank 0 receives every rank's `bytes`, concatenated in rank order (the others receive
+  // nothing): results that are small or sparse, such as the damaged nodes of a crack sample.
+  virtual std::string gather_bytes(const std::string& bytes) = 0;
+  // The sum of every rank's `value`, on every rank: an integer sum, exact in any order.
+  virtual std::int64_t sum(std::int64_t value) = 0;
   // True on every rank if `flag` is true on any; the smallest `value` of any rank.
   virtual bool any(bool flag) = 0;
   virtual int lowest(int value) = 0;

@@ -47,6 +47,34 @@ class Ranks final : public Communicator {
     copy_rows(arrays, nx, moving);
   }
 
+  void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) override {
+    const int ny = starts.back();
+    auto images = [&](int r, int q, auto&& each) {  // rows of q's that are images of r's
+      each(std::max(ny - starts[r + 1], starts[q]), std::min(ny - starts[r], starts[q + 1]));
+    };
+    copy_rows(arrays, nx, images);
+  }
+
+  std::string gather_bytes(const std::string& bytes) override {
+    const int mine = checked_count(bytes.size());
+    std::vector<int> counts(rank_ == 0 ? size_ : 0), offsets(counts.size());
+    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    std::string all;
+    if (rank_ == 0) {
+      std::size_t total = 0;
+      for (int r = 0; r < size_; ++r) offsets[r] = checked_count(total), total += std::size_t(counts[r]);
+      all.resize(total);
+    }
+    MPI_Gatherv(bytes.data(), mine, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0, comm_);
+    return all;
+  }
+
+  std::int64_t sum(std::int64_t value) override {
+    long long mine = value, all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    return all;
+  }
+
   std::vector<double> gather_all(double value) override {
     std::vector<double> all(std::size_t(size_), 0.0);
     MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);

@@ -6,8 +6,10 @@
 // across them. What an evaluation reads of the partners is u and (damage-dependent model)
 // s_crit; both are copied from their owners into the halo rows, `radius` rows either side,
 // before every evaluation. Every array is plate-sized on every rank (the simple layout:
-// README, "Running under MPI", says what it costs); synchronize() fills in the other ranks' rows
-// on rank 0, which alone checks, samples and writes.
+// README, "Running under MPI", says what it costs). The checks and samples are computed by rows,
+// each rank its own, and combined on rank 0 in row order (row_shares_to_root); synchronize()
+// fills in the other ranks' rows on rank 0 only for what needs the plate: snapshots,
+// checkpoints and the outputs at the end.
 // Included only by run/engine_impl.hpp.
 #include "core/errors.hpp"
 #include "discretization/stencil.hpp"
@@ -65,13 +67,45 @@ template <class S, class Acc> void Engine<S, Acc>::synchronize(Gather what) {
   if (!comm_) return;
   const Arrays which = what == Gather::Everything ? Arrays::Everything : Arrays::Samples;
   timed(communication_.gather_seconds, [&] { comm_->gather_rows(node_arrays(which), grid_.shape.nx, rows_); });
+  ++communication_.plate_gathers;
 }
 
-template <class S, class Acc> void Engine<S, Acc>::energy_density(std::vector<Wide<S>>& out) const {
+template <class S, class Acc> void Engine<S, Acc>::energy_density(std::vector<Wide<S>>& out, bool on_root) const {
   kernel_->energy_density(state_.ux.data(), state_.uy.data(), out);  // a split run: this rank's rows
-  if (!comm_) return;
+  if (!comm_ || !on_root) return;
   timed(communication_.gather_seconds,
         [&] { comm_->gather_rows({{out.data(), sizeof(Wide<S>)}}, grid_.shape.nx, rows_); });
+}
+
+template <class S, class Acc> typename Engine<S, Acc>::RowRange Engine<S, Acc>::own_rows() const {
+  if (!comm_) return {0, grid_.shape.ny};
+  return {rows_[comm_->rank()], rows_[comm_->rank() + 1]};
+}
+
+template <class S, class Acc> void Engine<S, Acc>::exchange_mirror_rows(std::vector<S>& field) {
+  if (!comm_) return;
+  field.resize(std::size_t(grid_.shape.nodes()));
+  time_samples([&] {
+    comm_->exchange_mirror_rows({{state_.ux.data(), sizeof(S)}, {state_.uy.data(), sizeof(S)}, {field.data(), sizeof(S)}},
+                                grid_.shape.nx, rows_);
+  });
+}
+
+template <class S, class Acc> std::string Engine<S, Acc>::bytes_to_root(const std::string& bytes) const {
+  if (!comm_) return bytes;
+  std::string all;
+  time_samples([&] { all = comm_->gather_bytes(bytes); });
+  return all;
+}
+
+template <class S, class Acc> std::int64_t Engine<S, Acc>::broken_bonds() const {
+  if (!comm_) return kernel_->broken_bonds();
+  const std::int64_t nx = grid_.shape.nx;
+  const RowRange own = own_rows();
+  const std::int64_t mine = kernel_->broken_bond_ends_of_nodes(own.first * nx, own.end * nx);
+  std::int64_t all = 0;
+  time_samples([&] { all = comm_->sum(mine); });
+  return all / 2;
 }
 
 template <class S, class Acc> void Engine<S, Acc>::exchange_halo() {

@@ -11,8 +11,10 @@
 #include "run/static_preload.hpp"
 #include "scene/scene.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace brittle {
@@ -48,6 +50,7 @@ template <class S, class Acc> class Engine {
   // plus the pulse's, summed node by node as the load rises (per node: what a checkpoint keeps).
   Wide<S> complementary_work() const;
   const std::vector<Wide<S>>& complementary_work_per_node() const { return complementary_work_per_node_; }
+  const Wide<S>& initial_complementary_work() const { return initial_complementary_work_; }  // the preload's share
   const LawConstants<S>& law() const { return law_; }
   ForceKernel<S>& kernel() { return *kernel_; }
   const ForceKernel<S>& kernel() const { return *kernel_; }
@@ -76,14 +79,36 @@ template <class S, class Acc> class Engine {
   enum class Gather { Samples, Everything };
   void synchronize(Gather what);
   // The energy density W_i at the current u (ForceKernel::energy_density); on a split run every
-  // rank computes its own rows and rank 0 receives the others' (called by every rank).
-  void energy_density(std::vector<Wide<S>>& out) const;
+  // rank computes its own rows, and rank 0 receives the others' if `on_root` (for a snapshot).
+  void energy_density(std::vector<Wide<S>>& out, bool on_root) const;
   Communicator* communicator() const { return comm_; }
+  // The rows this process evaluates, [first, end): all of them unless the run is split.
+  struct RowRange {
+    int first, end;
+  };
+  RowRange own_rows() const;
+  // What the checks and samples of a split run exchange instead of the plate (nothing on one
+  // process). Before a mirror sample: u and `field` of the mirror images of this rank's rows,
+  // from their owners (Communicator::exchange_mirror_rows). Per-row results (one element per grid
+  // row, this rank's rows filled: core/parallel.hpp's row_shares): rank 0 receives the other
+  // ranks' rows, a few bytes each, and combines them in row order, so their bits do not depend
+  // on the split. Sparse results: rank 0 receives every rank's bytes, in rank order.
+  void exchange_mirror_rows(std::vector<S>& field);
+  template <class Share> void row_shares_to_root(std::vector<Share>& shares) const {
+    // Shares travel as bytes, as every per-node array does: the ranks run the same binary.
+    if (comm_) time_samples([&] { comm_->gather_rows({{shares.data(), sizeof(Share)}}, 1, rows_); });
+  }
+  std::string bytes_to_root(const std::string& bytes) const;
+  // Bonds broken so far, each counted once. On a split run, every rank's own rows (a collective:
+  // every rank calls it).
+  std::int64_t broken_bonds() const;
   // This rank's wall time in the halo exchanges and in the gathers to rank 0 (this session),
   // and how often the ranks' rows moved toward the faster ranks (rebalance_ranks).
   struct Communication {
     double halo_seconds = 0, gather_seconds = 0;
+    double sample_seconds = 0;  // the checks' and samples' exchanges (above), without the gathers
     std::int64_t row_moves = 0;
+    std::int64_t plate_gathers = 0;  // synchronize(): rank 0 received the plate (snapshots, checkpoints, the end)
   };
   const RowStarts& rank_rows() const { return rows_; }
   const Communication& communication() const { return communication_; }
@@ -110,6 +135,11 @@ template <class S, class Acc> class Engine {
   int steps_since_balance_ = 0;
   bool shuffle_rank_rows_ = false;  // BRITTLE_TEST_SHUFFLE_RANK_ROWS (distribute)
   void distributed_step();
+  template <class F> void time_samples(F&& exchange) const {
+    const auto start = std::chrono::steady_clock::now();
+    exchange();
+    communication_.sample_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   void rebalance_ranks(double seconds);
   void exchange_halo();  // this rank's halo rows from their owners (u; s_crit if damage-dependent)
   enum class Arrays { Halo, Samples, Everything };

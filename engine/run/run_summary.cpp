@@ -46,8 +46,9 @@ json summary_to_json(const RunSummary& s) {
   put(j, "loop_seconds", s.loop_seconds);
   put(j, "wall_seconds", s.wall_seconds);
   if (const auto& c = s.communication) {
-    j["communication_seconds"] = {{"halo", c->halo_seconds}, {"gather", c->gather_seconds}};
+    j["communication_seconds"] = {{"halo", c->halo_seconds}, {"gather", c->gather_seconds}, {"samples", c->sample_seconds}};
     j["rank_rows"] = {{"moves", c->row_moves}, {"last_starts", c->rank_rows}};
+    j["plate_gathers"] = c->plate_gathers;
   }
   put(j, "ns_per_bond_update", s.ns_per_bond_update);
   put(j, "state_sha256", s.state_sha256);
@@ -87,7 +88,8 @@ RunSummary summary_from_json(const json& j) {
   if (j.contains("communication_seconds") && j.contains("rank_rows")) {
     const json &seconds = j.at("communication_seconds"), &rows = j.at("rank_rows");
     s.communication = RunSummary::Communication{seconds.at("halo").get<double>(), seconds.at("gather").get<double>(),
-                                                rows.at("moves").get<std::int64_t>(), rows.at("last_starts").get<std::vector<int>>()};
+                                                seconds.value("samples", 0.0), rows.at("moves").get<std::int64_t>(), j.value("plate_gathers", std::int64_t(0)),
+                                                rows.at("last_starts").get<std::vector<int>>()};
   }
   take(j, "ns_per_bond_update", s.ns_per_bond_update);
   take(j, "state_sha256", s.state_sha256);

@@ -30,7 +30,9 @@ struct RunSummary {
   // and how the ranks' rows moved (how often, the last split's first rows).
   struct Communication {
     double halo_seconds = 0, gather_seconds = 0;
+    double sample_seconds = 0;  // the checks' and samples' exchanges (mirror rows, per-row results), without the gathers
     std::int64_t row_moves = 0;
+    std::int64_t plate_gathers = 0;  // how often rank 0 received the plate (snapshots, checkpoints, the end)
     std::vector<int> rank_rows;
   };
   std::optional<Communication> communication;

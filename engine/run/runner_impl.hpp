@@ -24,46 +24,50 @@
 
 namespace brittle {
 
-template <class S> bool state_is_finite(const State<S>& st, int threads) {
-  const auto chunks = chunk_partials<char>(st.nodes(), [&](std::int64_t begin, std::int64_t end) {
+// One row's share of the stability check: whether its u and v are finite, and its sums of
+// |v|^2 and b . u (the kinetic energy and the work of the loads, without their constant factors).
+template <class S> struct StabilityShare {
+  Wide<S> kinetic{0}, work{0};
+  char finite = 1;
+};
+
+template <class S>
+std::vector<StabilityShare<S>> stability_shares(const GridShape& g, int first, int end, const State<S>& st,
+                                                const std::vector<S>& body_force_y, int threads) {
+  using W = Wide<S>;
+  return row_shares<StabilityShare<S>>(g.ny, first, end, g.nx, [&](int j) {
+    StabilityShare<S> s;
+    const std::int64_t begin = g.index(0, j), stop = begin + g.nx;
     for (const auto* field : {&st.ux, &st.uy, &st.vx, &st.vy})
-      for (std::int64_t n = begin; n < end; ++n)
-        if (!(abs((*field)[n]) <= std::numeric_limits<S>::max())) return char(0);
-    return char(1);
+      for (std::int64_t n = begin; n < stop; ++n)
+        if (!(abs((*field)[n]) <= std::numeric_limits<S>::max())) s.finite = 0;
+    for (std::int64_t n = begin; n < stop; ++n) {
+      s.kinetic += W(st.vx[n]) * W(st.vx[n]) + W(st.vy[n]) * W(st.vy[n]);
+      s.work += W(body_force_y[n]) * W(st.uy[n]);
+    }
+    return s;
   }, threads);
-  for (char finite : chunks)
-    if (!finite) return false;
-  return true;
 }
 
 // Energy can only come from the loads: kinetic + elastic + broken-bond energy = work of the
 // loads, all terms >= 0, so the kinetic energy never exceeds that work (Velocity-Verlet's
 // bounded truncation error aside: (h^2/8) sum m |a|^2, at most the potential energy below the
 // stability bound). A kinetic energy ten times the work means the integration is unstable,
-// even while every value is still finite. Summed in fixed chunks (chunk_partials), so the
-// decision is the same for any thread count.
-template <class S> bool energy_is_bounded(const State<S>& st, const std::vector<S>& body_force_y, const S& density,
-                                          const S& volume, int threads) {
+// even while every value is still finite. Summed by rows, combined in row order, so the
+// decision is the same for any thread count and any split into ranks. Empty if stable, else
+// what went wrong.
+template <class S> std::string instability_of(const std::vector<StabilityShare<S>>& rows, const S& density, const S& volume) {
   using W = Wide<S>;
-  struct Sums {
-    W kinetic{0}, work{0};
-  };
-  const auto chunks = chunk_partials<Sums>(st.nodes(), [&](std::int64_t begin, std::int64_t end) {
-    Sums s;
-    for (std::int64_t n = begin; n < end; ++n) {
-      s.kinetic += W(st.vx[n]) * W(st.vx[n]) + W(st.vy[n]) * W(st.vy[n]);
-      s.work += W(body_force_y[n]) * W(st.uy[n]);
-    }
-    return s;
-  }, threads);
   W kinetic(0), work(0);
-  for (const Sums& s : chunks) {
+  for (const StabilityShare<S>& s : rows) {
+    if (!s.finite) return "the state became non-finite";
     kinetic += s.kinetic;
     work += s.work;
   }
   kinetic *= W(0.5) * W(density);
   const W bound = W(10) * (work > W(0) ? work : W(0));
-  return !(kinetic * W(volume) > bound * W(volume) + W(1e-30));
+  if (kinetic * W(volume) > bound * W(volume) + W(1e-30)) return "the kinetic energy exceeded ten times the work of the loads";
+  return "";
 }
 
 // The latest usable checkpoint of DIR/NAME for this run (read_first_usable_checkpoint), with one
@@ -153,17 +157,22 @@ template <class S, class Acc> void resume_from(Engine<S, Acc>& engine, Recording
   rec = std::move(cp.recording);
 }
 
-// Throws RunFailure if the state at `step` is non-finite or its kinetic energy unbounded.
+// Throws RunFailure, on every rank of a split run, if the state at `step` is non-finite or its
+// kinetic energy unbounded. Every rank checks its own rows; rank 0 decides from every row's share.
 template <class S, class Acc>
-void check_stable(const Engine<S, Acc>& engine, const Derived& derived, std::int64_t step, double dt, int threads) {
-  const bool finite = state_is_finite(engine.state(), threads);
-  if (finite && energy_is_bounded(engine.state(), engine.body_force(), engine.law().density, engine.law().volume, threads))
-    return;
-  std::ostringstream msg;
-  msg << (finite ? "the kinetic energy exceeded ten times the work of the loads" : "the state became non-finite")
-      << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
-      << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
-  throw RunFailure(msg.str());
+void check_stable(const Engine<S, Acc>& engine, const Derived& derived, std::int64_t step, double dt, Communicator& processes) {
+  const GridShape& g = engine.grid().shape;
+  const auto own = engine.own_rows();
+  auto shares = stability_shares(g, own.first, own.end, engine.state(), engine.body_force(), engine.threads());
+  engine.row_shares_to_root(shares);
+  on_root(processes, [&] {
+    const std::string problem = instability_of(shares, engine.law().density, engine.law().volume);
+    if (problem.empty()) return;
+    std::ostringstream msg;
+    msg << problem << " by step " << step << " (t = " << step * dt * 1e6 << " us): the integration is unstable (time step "
+        << dt << " s, stability bound " << derived.stable_time_step << " s). No output was written.";
+    throw RunFailure(msg.str());
+  });
 }
 
 // x of the main tip at the last crack sample (NaN before there is one): the progress line's.
@@ -181,7 +190,7 @@ RunTiming run_timing(const Engine<S, Acc>& engine, int threads, int ranks, doubl
   timing.threads = team_size(threads);
   timing.ranks = ranks;
   const auto& c = engine.communication();
-  timing.communication = {c.halo_seconds, c.gather_seconds, c.row_moves, engine.rank_rows()};
+  timing.communication = {c.halo_seconds, c.gather_seconds, c.sample_seconds, c.row_moves, c.plate_gathers, engine.rank_rows()};
   return timing;
 }
 
@@ -223,6 +232,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   Progress progress(scene.name, total_steps, dt, !options.quiet && root);
   InterruptGuard interrupts;
   constexpr std::int64_t kFiniteCheckEvery = 20;  // an unstable run grows geometrically; 20 steps catch it early
+  std::int64_t broken_bonds = 0;  // for the progress line: as of the last check
   const auto loop_start = Clock::now();
   auto loop_seconds = [&]() { return earlier_loop_seconds + std::chrono::duration<double>(Clock::now() - loop_start).count(); };
   while (engine.steps_done() < total_steps) {
@@ -231,16 +241,18 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     const bool check_due = step % kFiniteCheckEvery == 0 || step == total_steps;
     const bool checkpoint_due = step < total_steps && options.checkpoint_every > 0 && step % options.checkpoint_every == 0;
     bool interrupted = InterruptGuard::requested();
-    if (engine.communicator()) {  // split over ranks: rank 0 gets the whole plate to check, sample or save
+    if (engine.communicator()) {  // split over ranks: rank 0 gets the whole plate to save it or take a snapshot
       interrupted = check_due && engine.communicator()->any(interrupted);
       const bool saving = checkpoint_due || interrupted || step == total_steps;
-      if (check_due || saving || recorder.due(step))
+      if (saving || recorder.needs_plate(step))
         engine.synchronize(saving ? Engine<S, Acc>::Gather::Everything : Engine<S, Acc>::Gather::Samples);
     }
-    if (check_due) on_root(processes, [&] { check_stable(engine, derived, step, dt, options.threads); });
+    if (check_due) {
+      check_stable(engine, derived, step, dt, processes);
+      if (scene.has_fracture()) broken_bonds = engine.broken_bonds();  // a collective on a split run: with the check
+    }
     recorder.record(step, rec);
-    // (on a split run, rank 0 counts the other ranks' rows as of the last synchronize)
-    if (progress.due(step)) progress.show(step, scene.has_fracture() ? engine.kernel().broken_bonds() : 0, leading_tip_x(rec));
+    if (progress.due(step)) progress.show(step, broken_bonds, leading_tip_x(rec));
     if (checkpoint_due) save(loop_seconds());
     if (step < total_steps && interrupted) {
       save(loop_seconds());

@@ -41,7 +41,7 @@ TYPED_TEST(EnergyConservation, TenThousandElasticSteps) {
   Engine<S, PlainSum<S>> engine(loaded.scene);
   std::vector<Wide<S>> density;
   auto energy = [&]() {
-    return sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
+    return sample_energies(0.0, engine.grid().shape, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
   };
   const double e0 = energy().balance, m0 = e0 - test::verlet_correction(engine);
   double worst_plain = 0, worst_modified = 0, max_truncation = test::verlet_correction(engine), scale = 0;

@@ -216,6 +216,48 @@ TEST(CrackTracker, CrackOnTallCellsIsTrackedUpToOneHorizonFromTheEdge) {
   EXPECT_NEAR(state.tips[0].path_length, 0.006 * std::sqrt(2.0), width + g.dy);
 }
 
+// A split run's ranks send rank 0 only their nodes at or above the threshold (damage_field_of):
+// the tracker must find the same crack in that field as in the damage itself. A fork (the test
+// above) with damage 0.5 on the band, and damage just below the threshold (0.35 = options()) and
+// at 1 and 0.35 itself on other nodes: every tip, branching point and count is the same.
+TEST(CrackTracker, TheDamagedNodesAloneGiveTheSameCrack) {
+  const GridShape g = plate();
+  const double a = 30 * kPi / 180, len = 0.012;
+  std::vector<double> damage = draw(g, {{0, 0, 0.01, 0},
+                                        {0.01, 0, 0.01 + len * std::cos(a), len * std::sin(a)},
+                                        {0.01, 0, 0.01 + len * std::cos(a), -len * std::sin(a)},
+                                        {0.004, 0, 0.004, 0.003}});  // a short offshoot: an attempt
+  const double threshold = options(g).threshold;
+  for (int n = 0; n < g.nodes(); n += 7)
+    if (damage[n] == 0) damage[n] = n % 2 ? std::nextafter(threshold, 0.0) : 0.2;  // below: not crack
+  damage[g.index(300, 30)] = 1.0;        // broken off entirely: crack, alone
+  damage[g.index(350, 40)] = threshold;  // at the threshold: crack
+  std::vector<int> damaged;
+  for (int n = 0; n < g.nodes(); ++n)
+    if (damage[n] >= threshold) damaged.push_back(n);
+  const CrackState whole = find_crack(g, damage, options(g)), sparse = find_crack(g, damage_field_of(g, damaged), options(g));
+  auto same_tips = [](const std::vector<CrackTip>& x, const std::vector<CrackTip>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k].x != y[k].x || x[k].y != y[k].y || x[k].path_length != y[k].path_length) return false;
+    return true;
+  };
+  auto same_points = [](const std::vector<CrackBranchPoint>& x, const std::vector<CrackBranchPoint>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k].x != y[k].x || x[k].y != y[k].y || x[k].angle != y[k].angle) return false;
+    return true;
+  };
+  ASSERT_EQ(whole.tips.size(), 2u);
+  EXPECT_FALSE(whole.attempts.empty());
+  EXPECT_TRUE(same_tips(whole.tips, sparse.tips));
+  EXPECT_TRUE(same_points(whole.branch_points, sparse.branch_points));
+  EXPECT_TRUE(same_tips(whole.attempts, sparse.attempts));
+  EXPECT_TRUE(same_points(whole.attempt_points, sparse.attempt_points));
+  EXPECT_EQ(whole.damaged_nodes, sparse.damaged_nodes);
+  EXPECT_EQ(whole.mirror_symmetry, sparse.mirror_symmetry);
+}
+
 TEST(CrackTracker, NoDamageNoTips) {
   const GridShape g = plate();
   const auto state = find_crack(g, std::vector<double>(g.nodes(), 0.0), options(g));

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -72,7 +73,8 @@ std::map<std::string, std::string> datasets(const std::string& path) {
 
 // The summary without what measures the machine (times) or names the split (ranks).
 json comparable(json summary) {
-  for (const char* key : {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks", "communication_seconds", "rank_rows"})
+  for (const char* key :
+       {"loop_seconds", "wall_seconds", "ns_per_bond_update", "ranks", "communication_seconds", "rank_rows", "plate_gathers"})
     summary.erase(key);
   if (summary.contains("preload")) summary["preload"].erase("solve_seconds");  // the static solve's time
   return summary;
@@ -120,6 +122,17 @@ std::vector<json> expect_same_bits(const std::string& scene, const std::string& 
 }
 
 TEST(MpiRun, Fig4aSameBitsForAnyRanks) { expect_same_bits(scene_file("fig4a"), kSmall, {2, 3, 8}); }
+
+// The checks and samples of a split run are computed by rows, each rank its own
+// (Engine::row_shares_to_root): rank 0 receives the plate only for a snapshot and for the outputs at the
+// end. Fig. 4a on 60 x 24 checks every 20 steps of 25 ns, on which its samples fall too (the
+// mirror pair and the crack every 0.5 us, the energies every 1 us): a gather at each check, 92 in
+// 1840 steps, when rank 0 computed them all. Here 2 (a snapshot at 10 us, and the end, whose
+// snapshot goes with the outputs), with the serial run's bits in every dataset.
+TEST(MpiRun, SamplesAndChecksGiveRankZeroNoPlate) {
+  for (const json& s : expect_same_bits(scene_file("fig4a"), kSmall + " --set 'outputs.snapshots=[1e-5,4.6e-5]'", {3, 8}))
+    EXPECT_EQ(s["plate_gathers"], 2);
+}
 
 // Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -6..6
 // rows, whatever the times, more than the stencil radius of 4; rebalance_ranks): each moved row's whole state (u, v, a, the bond
@@ -329,19 +342,44 @@ int spawn_group(const std::string& command, const std::string& log = "/dev/null"
   return pid;
 }
 
+// mpirun's children: the ranks (/proc lists them once they are started).
+std::vector<int> job_ranks(int mpirun_pid) {
+  std::ifstream children("/proc/" + std::to_string(mpirun_pid) + "/task/" + std::to_string(mpirun_pid) + "/children");
+  std::vector<int> ranks;
+  for (int child; children >> child;) ranks.push_back(child);
+  return ranks;
+}
+
+// Whether a process has ended (no /proc entry, or a zombie left to its reaper).
+bool ended(int pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string id, name, state;
+  return !(stat >> id >> name >> state) || state == "Z";
+}
+
+// SIGKILL to a job spawned by spawn_group, its ranks included (they may have process groups of
+// their own), and wait until every rank has ended: a rank that outlived mpirun for a moment on a
+// loaded machine could write a checkpoint after a resumed run has removed its own.
+void kill_job(int pid) {
+  const std::vector<int> ranks = job_ranks(pid);
+  kill(-pid, SIGKILL);
+  for (int rank : ranks) kill(rank, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  for (int rank : ranks)
+    while (!ended(rank) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
 // A rank killed mid-run: mpirun ends the others within seconds, with a non-zero status and no
 // output.
 TEST(MpiRun, KilledRankEndsTheJob) {
   test::TempDir dir;
   const int pid = spawn_group(mpirun(3) + " run " + scene_file("fig4a") + " --quiet --threads 1 --out " + dir.file("o"));
-  // mpirun's children are the ranks (/proc lists them once they are started).
   std::vector<int> ranks;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (ranks.size() < 3 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    std::istringstream children(test::read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
-    ranks.clear();
-    for (int child; children >> child;) ranks.push_back(child);
+    ranks = job_ranks(pid);
   }
   ASSERT_EQ(ranks.size(), 3u);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past MPI_Init, into the steps (404x162 runs for minutes)
@@ -370,8 +408,7 @@ TEST(MpiRun, CheckpointOnNRanksResumeOnM) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(out + "/fig4a.checkpoint.h5") && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    kill(-pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
+    kill_job(pid);
     ASSERT_TRUE(fs::exists(out + "/fig4a.checkpoint.h5")) << n << " ranks wrote no checkpoint";
     if (fs::exists(out + "/fig4a.summary.json")) continue;  // it finished first
     EXPECT_FALSE(fs::exists(out + "/fig4a.h5"));
@@ -381,7 +418,7 @@ TEST(MpiRun, CheckpointOnNRanksResumeOnM) {
     const json summary = test::read_json(out + "/fig4a.summary.json");
     EXPECT_EQ(summary["state_sha256"], expected.summary["state_sha256"]) << n << " -> " << m << " ranks";
     EXPECT_EQ(datasets(out + "/fig4a.h5"), expected.h5) << n << " -> " << m << " ranks";
-    EXPECT_FALSE(fs::exists(out + "/fig4a.checkpoint.h5"));
+    EXPECT_FALSE(fs::exists(out + "/fig4a.checkpoint.h5")) << n << " -> " << m << " ranks";
     ++resumed;
   }
   EXPECT_GE(resumed, 2) << "the runs finished before they could be killed";

@@ -113,7 +113,7 @@ TEST(PreloadedRun, EnergyBalanceHoldsThroughThePulse) {
   Engine<double, PlainSum<double>> e(load(doc).scene);
   std::vector<Wide<double>> density;
   auto sample = [&] {
-    return sample_energies(0.0, e.state(), e.body_force(), e.law(), e.kernel(), density, e.complementary_work());
+    return sample_energies(0.0, e.grid().shape, e.state(), e.body_force(), e.law(), e.kernel(), density, e.complementary_work());
   };
   const EnergySample start = sample();
   ASSERT_GT(start.elastic, 0);
@@ -159,8 +159,8 @@ TEST(PreloadedRun, RestoredMidPulseKeepsTheEnergyBalance) {
     b.step();
   }
   std::vector<Wide<double>> density;
-  const EnergySample ea = sample_energies(0.0, a.state(), a.body_force(), a.law(), a.kernel(), density, a.complementary_work());
-  const EnergySample eb = sample_energies(0.0, b.state(), b.body_force(), b.law(), b.kernel(), density, b.complementary_work());
+  const EnergySample ea = sample_energies(0.0, a.grid().shape, a.state(), a.body_force(), a.law(), a.kernel(), density, a.complementary_work());
+  const EnergySample eb = sample_energies(0.0, b.grid().shape, b.state(), b.body_force(), b.law(), b.kernel(), density, b.complementary_work());
   EXPECT_EQ(ea.external_work, eb.external_work);
   EXPECT_EQ(ea.balance, eb.balance);
   EXPECT_GT(a.complementary_work(), Wide<double>(0));

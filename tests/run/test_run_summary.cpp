@@ -43,7 +43,7 @@ TEST(RunSummary, TheRanksKeysRoundTrip) {
   RunSummary s;
   s.ranks = 2;
   // Made-up seconds and rows of a two-rank split of 16 rows.
-  s.communication = RunSummary::Communication{0.25, 0.5, 3, {0, 8}};
+  s.communication = RunSummary::Communication{0.25, 0.5, 0.125, 3, 2, {0, 8}};
   s.mirror_damage_first_difference = 1.5e-6;
   const json j = summary_to_json(s);
   EXPECT_EQ(j.at("communication_seconds").at("halo"), 0.25);
@@ -51,7 +51,9 @@ TEST(RunSummary, TheRanksKeysRoundTrip) {
   const RunSummary back = summary_from_json(j);
   ASSERT_TRUE(back.communication);
   EXPECT_EQ(back.communication->gather_seconds, 0.5);
+  EXPECT_EQ(back.communication->sample_seconds, 0.125);
   EXPECT_EQ(back.communication->row_moves, 3);
+  EXPECT_EQ(back.communication->plate_gathers, 2);
   EXPECT_EQ(back.communication->rank_rows, (std::vector<int>{0, 8}));
   EXPECT_EQ(back.mirror_damage_first_difference, 1.5e-6);
   EXPECT_EQ(summary_to_json(back), j);

@@ -56,7 +56,7 @@ EnergyAudit audit_energy(Engine<S, Acc>& engine, int steps, int every, double ka
   for (int k = 1; k <= steps; ++k) {
     engine.step();
     if (k % every && k != steps) continue;
-    const EnergySample e = sample_energies(0.0, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
+    const EnergySample e = sample_energies(0.0, engine.grid().shape, engine.state(), engine.body_force(), engine.law(), engine.kernel(), density);
     a.finite = a.finite && std::isfinite(e.balance) && std::isfinite(e.kinetic);
     const double correction = verlet_correction(engine);
     a.max_correction = std::max(a.max_correction, correction);
