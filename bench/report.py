@@ -427,8 +427,8 @@ def mpi_lines(mpi):
     if not mpi:
         return ["Not measured (`make bench-mpi`, or `make bench`, writes bench/results/mpi.csv; needs mpirun)."]
     grids = sorted({(int(r["nx"]), int(r["ny"])) for r in mpi})
-    lines = ["| grid | 1 x 2 loop (s) | 2 x 1 loop (s) | 2 x 1 / 1 x 2 (paired median) | target <= 1.10 | halo share | gather share | bits |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| grid | 1 x 2 loop (s) | 2 x 1 loop (s) | 2 x 1 / 1 x 2 (paired median) | target <= 1.10 | halo share | samples share | gather share | bits |",
+             "|---|---|---|---|---|---|---|---|---|"]
     fit = {}
     for nx, ny in grids:
         rows = [r for r in mpi if (int(r["nx"]), int(r["ny"])) == (nx, ny)]
@@ -441,20 +441,25 @@ def mpi_lines(mpi):
         ratio = med([float(v[(2, 1)]["loop_seconds"]) / float(v[(1, 2)]["loop_seconds"]) for v in pairs])
         halo = med([float(v[(2, 1)]["halo_seconds"]) / float(v[(2, 1)]["loop_seconds"]) for v in pairs])
         gather = med([float(v[(2, 1)]["gather_seconds"]) / float(v[(2, 1)]["loop_seconds"]) for v in pairs])
+        samples = med([float(v[(2, 1)].get("sample_seconds") or 0) / float(v[(2, 1)]["loop_seconds"]) for v in pairs])
         same = len({r["state_sha256"] for r in rows}) == 1
         lines.append(f"| {nx}x{ny} | {fmt(t12)} | {fmt(t21)} | {fmt(ratio)} | {'yes' if ratio <= 1.10 else 'no'} | "
-                     f"{100 * halo:.1f} % | {100 * gather:.1f} % | {'same' if same else 'DIFFER'} |")
+                     f"{100 * halo:.1f} % | {100 * samples:.1f} % | {100 * gather:.1f} % | {'same' if same else 'DIFFER'} |")
         steps = int(rows[0]["steps"])
         fit[(nx, ny)] = {"steps": steps, "t12": t12, "t21": t21,
                          "halo": med([float(v[(2, 1)]["halo_seconds"]) for v in pairs]) / steps,
-                         "gather": med([float(v[(2, 1)]["gather_seconds"]) for v in pairs]) / steps}
+                         "samples": med([float(v[(2, 1)].get("sample_seconds") or 0) for v in pairs]) / steps,
+                         "gather": med([float(v[(2, 1)]["gather_seconds"]) for v in pairs])}  # one gather: the end
     radius, crossing = 4, 1.67  # m = 4.01: stencil radius (rows) and rows' worth of bonds crossing a rank edge
     lines += ["", "Halo per step and rank (double, 2 ranks): u_x and u_y, 4 rows x nx nodes x 8 bytes each way: "
               + ", ".join(f"{nx}x{ny} {2 * radius * nx * 8:,} bytes in 2 messages sent and as many received"
                           for nx, ny in grids)
               + " (3 messages with the damage-dependent s_crit; a rank between two others twice that). Halo "
-              "seconds are rank 0's wall time in the exchange, waits for the other rank included; gathers: "
-              "the samples' arrays (56 bytes per node in double) of the other ranks' rows to rank 0 every 20 steps.",
+              "seconds are rank 0's wall time in the exchange, waits for the other rank included. Samples: what the "
+              "checks (every 20 steps) and samples exchange instead of the plate, each rank its own rows' mirror "
+              "images for a mirror sample (u_x, u_y and the damage, 24 bytes a node in double) and a few bytes per "
+              "row to rank 0; the gather brings rank 0 the plate only for a snapshot, a checkpoint and the outputs "
+              "at the end (here once).",
               "", "What the same bits cost: every rank but the lowest also evaluates the bonds crossing its lower edge "
               f"(their other end's rank evaluates them too), {crossing} rows' worth, i.e. (P - 1) x {crossing} / ny of "
               "all bond evaluations: " + ", ".join(f"{nx}x{ny} at 2 ranks {100 * crossing / ny:.2f} %" for nx, ny in grids)
@@ -462,8 +467,9 @@ def mpi_lines(mpi):
               "its term sent back to the other rank) would save that and add a second message per neighbour and "
               "step (the terms one by one, so that each node still adds them in its family order)."]
     # The model, from the smaller grid's pair: compute per node-step c (1 x 2: two cores), the halo per
-    # step h (constant per rank for row strips), the gather per step g (rank 0 receives the other
-    # ranks' rows: grows as (1 - 1/P) times the plate).
+    # step h (constant per rank for row strips), the samples' exchanges per own node and step s (each
+    # rank its own rows' mirror images: shrinks as 1/P), and one gather per snapshot, g per node
+    # (rank 0 receives the other ranks' rows), which is not a per-step term.
     small, large = grids[0], grids[-1]
     f0 = fit[small]
     nodes0 = small[0] * small[1]
@@ -471,6 +477,7 @@ def mpi_lines(mpi):
     # halo seconds per byte sent, from the pair: at P = 2 each rank sends one neighbour radius rows of u
     h_per_byte = f0["halo"] / (radius * small[0] * 16)
     g_per_node = f0["gather"] / (nodes0 / 2)
+    s_per_node = f0["samples"] / (nodes0 / 2)
 
     def model(nx, ny, p, three_d=False):
         nodes = nx * ny
@@ -484,15 +491,17 @@ def mpi_lines(mpi):
                 return None
             compute = c * (nodes / p + (crossing * nx if p > 1 else 0))
             halo = 0 if p == 1 else h_per_byte * neighbours * radius * nx * 16
-        gather = 0 if p == 1 else g_per_node * nodes * (1 - 1 / p)
-        return compute + halo + gather
+        samples = 0 if p == 1 else s_per_node * nodes / p
+        return compute + halo + samples
     if large != small:
         f1 = fit[large]
         pred = model(large[0], large[1], 2) * f1["steps"]
         lines += ["", f"**Model** (from the {small[0]}x{small[1]} pair): step = c N / P + c 1.67 nx (the crossing bonds an "
-                  f"upper rank evaluates too) + h (halo: radius rows of u to each neighbour, the same per rank for row strips, at the measured seconds per byte) + g N (1 - 1/P) (the gather "
-                  f"to rank 0), with c = {c * 1e9:.1f} ns per node-step, h = {f0['halo'] * 1e6:.1f} us per step at "
-                  f"nx = {small[0]} ({h_per_byte * 1e12:.0f} ps per byte, waits included), g = {g_per_node * 1e9:.2f} ns per node per step. "
+                  f"upper rank evaluates too) + h (halo: radius rows of u to each neighbour, the same per rank for row strips, at the measured seconds per byte) + s N / P (the "
+                  f"samples' exchanges), with c = {c * 1e9:.1f} ns per node-step, h = {f0['halo'] * 1e6:.1f} us per step at "
+                  f"nx = {small[0]} ({h_per_byte * 1e12:.0f} ps per byte, waits included), s = {s_per_node * 1e9:.3f} ns per node-step; "
+                  f"and g N (1 - 1/P) per snapshot, checkpoint and end, g = {g_per_node * 1e9:.1f} ns per node (one gather of the "
+                  f"outputs' arrays, measured once per run). "
                   f"Check against the other measured point, {large[0]}x{large[1]} on 2 x 1: predicted "
                   f"{fmt(pred)} s, measured {fmt(f1['t21'])} s ({100 * (pred / f1['t21'] - 1):+.0f} %)."]
     lines += ["", "| ranks P | 2D 1603x642 step (ms) | speed-up | 2D 16003x6402 step (ms) | speed-up | 3D-sized 400^3 step (ms) | speed-up |",
@@ -504,11 +513,12 @@ def mpi_lines(mpi):
             t = model(k[0], k[1], p, k[2])
             cells += ["n/a (more ranks than rows)", ""] if t is None else [f"{t * 1e3:.3g}", f"{base[k] / t:.3g}"]
         lines.append(f"| {p:,} | " + " | ".join(cells) + " |")
-    lines += ["", "Where it stops: the gather to rank 0 does not shrink with P (rank 0 receives the whole plate "
-              "every 20 steps), so the step time levels off at g N once c N / P falls below it, at P about c / g; "
-              "row strips also end at one rank per row (P = ny), and their halo does not shrink either. The "
-              "3D-sized column assumes cubic blocks (not built: the ranks split rows only), a 3D family of about 5x "
-              "the 2D one's bonds and the same gather; it is a model, not a measurement."]
+    lines += ["", "Where it stops: every per-step term but the halo shrinks with P (the checks and samples are "
+              "computed by rows on their ranks; rank 0 receives the plate only for snapshots, checkpoints and the "
+              "end), so the step time levels off at the halo h once c N / P falls below it; row strips also end "
+              "at one rank per row (P = ny). What does not shrink is memory: every rank still holds the plate "
+              "(\"Memory per rank\" below). The 3D-sized column assumes cubic blocks (not built: the ranks split "
+              "rows only) and a 3D family of about 5x the 2D one's bonds; it is a model, not a measurement."]
     return lines
 
 

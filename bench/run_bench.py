@@ -9,7 +9,7 @@
                   1-thread runs side by side (the machine's ceiling for the speed-up)
   scaling.csv     cost per step and peak memory for 203, 404, 803 and 1603-wide grids
   mpi.csv         1 rank x 2 threads against 2 ranks x 1 thread (mpirun), alternating, on 404x162
-                  and 1603x642: loop seconds, rank 0's halo and gather seconds
+                  and 1603x642: loop seconds, rank 0's halo, gather and samples' seconds
   rank_memory.csv every rank's peak resident memory on 1603x642 at 1, 2, 4 and 8 ranks and on
                   6403x2562 at 1 and 2, beside `brittle check --ranks N`'s model
   machine.json    CPU, cores, date, compiler flags, commit
@@ -88,7 +88,7 @@ def mpi_rows(brittle, out_dir, reps, grids):
     with open(os.path.join(out_dir, "mpi.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["rep", "nx", "ny", "nodes", "ranks", "threads", "steps", "loop_seconds", "halo_seconds",
-                    "gather_seconds", "state_sha256", "load_before"])
+                    "gather_seconds", "sample_seconds", "state_sha256", "load_before"])
         for rep in range(reps):
             for nx, ny in grids:
                 for ranks, threads in ((1, 2), (2, 1)) if rep % 2 == 0 else ((2, 1), (1, 2)):
@@ -99,7 +99,7 @@ def mpi_rows(brittle, out_dir, reps, grids):
                         s, _ = timed_run(brittle, overrides, threads, tmp, mpirun + ["-np", str(ranks)] if ranks > 1 else [])
                     c = s.get("communication_seconds", {})
                     w.writerow([rep, nx, ny, nx * ny, ranks, threads, s["steps"], s["loop_seconds"], c.get("halo", 0),
-                                c.get("gather", 0), s["state_sha256"], f"{load:.2f}"])
+                                c.get("gather", 0), c.get("samples", 0), s["state_sha256"], f"{load:.2f}"])
                     f.flush()
                     print(f"  rep {rep} {nx}x{ny} {ranks} x {threads}: {s['loop_seconds']:.2f} s loop", flush=True)
 
