@@ -249,8 +249,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     }
     if (check_due) {
       check_stable(engine, derived, step, dt, processes);
-      // A collective on a split run, so at the check, which every rank reaches; only for the progress line.
-      if (scene.has_fracture() && !options.quiet) broken_bonds = engine.broken_bonds();
+      if (scene.has_fracture()) broken_bonds = engine.broken_bonds();  // a collective on a split run: with the check
     }
     recorder.record(step, rec);
     if (progress.due(step)) progress.show(step, broken_bonds, leading_tip_x(rec));
