@@ -351,7 +351,7 @@ void register_all() {
 }
 
 // `brittle_bench_step --serve SCALAR ACCUMULATOR ORDER FRACTURE THREADS` (double plain search
-// constant 1, say) builds that step once and then, for every line "batch" on stdin, runs one
+// constant 1, say; SCALAR float, double, double-double or stochastic-double) builds that step once and then, for every line "batch" on stdin, runs one
 // batch of kPairSteps steps and prints its ns per bond update. bench/ab_builds.py drives two such
 // processes of two builds in turn, the paired batches of `paired` for builds instead of scenes.
 template <class S> Stepper serve_stepper(const std::string& acc, const Overrides& o, int threads) {
@@ -365,9 +365,20 @@ int serve(int argc, char** argv) {
     return 2;
   }
   const std::string scalar = argv[2], acc = argv[3];
-  const Overrides o = {{"numerics.order", argv[4]}, {"fracture.model", argv[5]}};
+  Overrides o = {{"numerics.order", argv[4]}, {"fracture.model", argv[5]}};
   const int threads = std::atoi(argv[6]);
-  const Stepper stepper = scalar == "float" ? serve_stepper<float>(acc, o, threads) : serve_stepper<double>(acc, o, threads);
+  Stepper stepper;
+  if (scalar == "float") stepper = serve_stepper<float>(acc, o, threads);
+  else if (scalar == "double") stepper = serve_stepper<double>(acc, o, threads);
+  else if (scalar == "double-double") stepper = serve_stepper<DoubleDouble>(acc, o, threads);
+  else if (scalar == "stochastic-double") {
+    o.push_back({"numerics.rounding", "stochastic"});
+    stepper = serve_stepper<Stochastic<double>>(acc, o, threads);
+  } else {
+    std::fprintf(stderr, "%s --serve: SCALAR is float, double, double-double or stochastic-double; got %s\n", argv[0],
+                 scalar.c_str());
+    return 2;
+  }
   batch_ns_per_bond_update(stepper);  // untimed: caches, bands
   std::string line;
   while (std::getline(std::cin, line) && line == "batch") std::printf("%.6f\n", batch_ns_per_bond_update(stepper)), std::fflush(stdout);

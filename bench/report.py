@@ -456,8 +456,8 @@ def mpi_lines(mpi):
                           for nx, ny in grids)
               + " (3 messages with the damage-dependent s_crit; a rank between two others twice that). Halo "
               "seconds are rank 0's wall time in the exchange, waits for the other rank included. Samples: what the "
-              "checks (every 20 steps) and samples exchange instead of the plate, each rank its own rows' mirror "
-              "images for a mirror sample (u_x, u_y and the damage, 24 bytes a node in double) and a few bytes per "
+              "checks (every 20 steps) and samples exchange instead of the plate, each rank the mirror images of "
+              "its own rows below the crack line for a mirror sample (u_x, u_y and the damage, 24 bytes a node in double) and a few bytes per "
               "row to rank 0; the gather brings rank 0 the plate only for a snapshot, a checkpoint and the outputs "
               "at the end (here once).",
               "", "What the same bits cost: every rank but the lowest also evaluates the bonds crossing its lower edge "
@@ -468,7 +468,7 @@ def mpi_lines(mpi):
               "step (the terms one by one, so that each node still adds them in its family order)."]
     # The model, from the smaller grid's pair: compute per node-step c (1 x 2: two cores), the halo per
     # step h (constant per rank for row strips), the samples' exchanges per own node and step s (each
-    # rank its own rows' mirror images: shrinks as 1/P), and one gather per snapshot, g per node
+    # rank the images of its own rows below the crack line: shrinks as 1/P), and one gather per snapshot, g per node
     # (rank 0 receives the other ranks' rows), which is not a per-step term.
     small, large = grids[0], grids[-1]
     f0 = fit[small]

@@ -38,7 +38,8 @@ struct GridShape {
   // Mirror image about the crack line: (i, j) -> (i, ny - 1 - j).
   int mirror_row(int j) const { return ny - 1 - j; }
   int mirror(int n) const { return index(column(n), mirror_row(row(n))); }
-  bool row_below_crack_line(int j) const { return j < ny / 2; }
+  int rows_below_crack_line() const { return ny / 2; }  // rows 0 .. ny / 2 - 1; an odd ny's middle row is its own image
+  bool row_below_crack_line(int j) const { return j < rows_below_crack_line(); }
   bool below_crack_line(int n) const { return row_below_crack_line(row(n)); }
   // visit(n, i, j) for the nodes [begin, end) in index order, row by row: one division per row
   // instead of two per node (row(n) and column(n) in a loop over nodes cost more than the rest).

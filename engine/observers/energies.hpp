@@ -66,13 +66,8 @@ std::vector<EnergyShare<S>> energy_shares(const GridShape& g, int first, int end
   return row_shares<EnergyShare<S>>(g.ny, first, end, g.nx, [&](int j) { return energy_share_of_row(g, j, f); }, threads);
 }
 
-// Every row's shares combined in row order; C starts from `complementary` (the preload's share,
-// or the whole of C when the shares leave it out).
-template <class S>
-EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>& rows, const Wide<S>& complementary = Wide<S>(0)) {
-  using W = Wide<S>;
-  EnergyShare<S> total;
-  total.complementary = complementary;
+// Every row's shares added in row order onto `total`.
+template <class S> EnergyShare<S> sum_in_row_order(const std::vector<EnergyShare<S>>& rows, EnergyShare<S> total = {}) {
   for (const EnergyShare<S>& s : rows) {
     total.kinetic += s.kinetic;
     total.elastic += s.elastic;
@@ -80,6 +75,17 @@ EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>
     total.complementary += s.complementary;
     total.broken += s.broken;
   }
+  return total;
+}
+
+// Every row's shares combined in row order; C starts from `complementary` (the preload's share,
+// or the whole of C when the shares leave it out).
+template <class S>
+EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>& rows, const Wide<S>& complementary = Wide<S>(0)) {
+  using W = Wide<S>;
+  EnergyShare<S> start;
+  start.complementary = complementary;
+  const EnergyShare<S> total = sum_in_row_order(rows, start);
   const W work = total.load_work - total.complementary;
   EnergySample e;
   e.time = time;
@@ -91,42 +97,26 @@ EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>
   return e;
 }
 
-// One process's sample of the whole plate: the energy density at st's u (into `density`, scratch
+// One process's sums over the whole plate at st's u: the energy density (into `density`, scratch
 // kept by the caller from sample to sample: a fresh megabyte per sample costs its page faults
-// every time), then every row's shares. `complementary`: the whole of C.
+// every time), then every row's shares in row order. `complementary_per_node`: as EnergyFields'.
+template <class S>
+EnergyShare<S> plate_energy_sums(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
+                                 const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
+                                 const std::vector<Wide<S>>& complementary_per_node = {}) {
+  kernel.energy_density(st.ux.data(), st.uy.data(), density);
+  return sum_in_row_order(energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node}));
+}
+
+// One process's sample of the whole plate; C is `initial_complementary` plus the per-node shares.
 template <class S>
 EnergySample sample_energies(double time, const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
                              const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
-                             const Wide<S>& complementary = Wide<S>(0)) {
+                             const Wide<S>& initial_complementary = Wide<S>(0),
+                             const std::vector<Wide<S>>& complementary_per_node = {}) {
   kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  const std::vector<Wide<S>> none;
-  return energies_from_shares(time, energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, none}), complementary);
-}
-
-// sum_i W_i V (eq. 7) and sum_i b_i . u_i V of the whole plate, summed by rows as the samples sum them.
-template <class S>
-Wide<S> elastic_energy(const GridShape& g, const State<S>& st, const LawConstants<S>& law, const ForceKernel<S>& kernel,
-                       std::vector<Wide<S>>& density) {
-  kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  const Wide<S> volume(law.volume);
-  Wide<S> elastic(0);
-  for (int j = 0; j < g.ny; ++j) {
-    Wide<S> row(0);
-    for (std::int64_t n = g.index(0, j), end = n + g.nx; n < end; ++n) row += density[n] * volume;
-    elastic += row;
-  }
-  return elastic;
-}
-template <class S>
-Wide<S> load_times_displacement(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y, const S& volume) {
-  const Wide<S> v(volume);
-  Wide<S> work(0);
-  for (int j = 0; j < g.ny; ++j) {
-    Wide<S> row(0);
-    for (std::int64_t n = g.index(0, j), end = n + g.nx; n < end; ++n) row += Wide<S>(body_force_y[n]) * Wide<S>(st.uy[n]) * v;
-    work += row;
-  }
-  return work;
+  return energies_from_shares(
+      time, energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node}), initial_complementary);
 }
 
 }  // namespace brittle

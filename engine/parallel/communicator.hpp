@@ -39,10 +39,11 @@ class Communicator {
   // Rows change owners, from the split `from` to the split `to`: every rank receives, from its
   // old owner, each row it owns in `to` and did not own in `from`, for every array.
   virtual void move_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& from, const RowStarts& to) = 0;
-  // Every rank receives, from their owners, the mirror images of its own rows about the crack
-  // line (row j's image is row `rows` - 1 - j, rows = starts.back()), for every array: what the
-  // mirror measures compare, half a plate moved in all, never a plate to one rank.
-  virtual void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) = 0;
+  // Every rank receives, from their owners, the mirror images of its own rows below row `below`
+  // (row j's image is row `rows` - 1 - j, rows = starts.back()), for every array: what the mirror
+  // measures compare (the pairs of the rows below the crack line), a quarter of a plate moved in
+  // all, never a plate to one rank.
+  virtual void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int below) = 0;
   // Every rank's `value`, by rank, on every rank.
   virtual std::vector<double> gather_all(double value) = 0;
   // Rank 0 receives every rank's `bytes`, concatenated in rank order (the others receive

@@ -47,10 +47,10 @@ class Ranks final : public Communicator {
     copy_rows(arrays, nx, moving);
   }
 
-  void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) override {
+  void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int below) override {
     const int ny = starts.back();
-    auto images = [&](int r, int q, auto&& each) {  // rows of q's that are images of r's
-      each(std::max(ny - starts[r + 1], starts[q]), std::min(ny - starts[r], starts[q + 1]));
+    auto images = [&](int r, int q, auto&& each) {  // rows of q's that are images of r's rows below `below`
+      each(std::max(ny - std::min(starts[r + 1], below), starts[q]), std::min(ny - starts[r], starts[q + 1]));
     };
     copy_rows(arrays, nx, images);
   }

@@ -87,7 +87,7 @@ template <class S, class Acc> void Engine<S, Acc>::exchange_mirror_rows(std::vec
   field.resize(std::size_t(grid_.shape.nodes()));
   time_samples([&] {
     comm_->exchange_mirror_rows({{state_.ux.data(), sizeof(S)}, {state_.uy.data(), sizeof(S)}, {field.data(), sizeof(S)}},
-                                grid_.shape.nx, rows_);
+                                grid_.shape.nx, rows_, grid_.shape.rows_below_crack_line());
   });
 }
 

@@ -45,12 +45,12 @@ template <class S, class Acc> class Engine {
   const State<S>& state() const { return state_; }
   State<S>& mutable_state() { return state_; }  // for tests that perturb the state
   const std::vector<S>& body_force() const { return body_force_y_; }
-  // The integral of u . db V since the start (observers/energies.hpp): 0 for a sudden load; for a
-  // preloaded run, the quasi-static preload's share (so that its work is the energy it stored)
-  // plus the pulse's, summed node by node as the load rises (per node: what a checkpoint keeps).
-  Wide<S> complementary_work() const;
-  const std::vector<Wide<S>>& complementary_work_per_node() const { return complementary_work_per_node_; }
+  // C, the integral of u . db V since the start (observers/energies.hpp): 0 for a sudden load; for
+  // a preloaded run, the quasi-static preload's share (so that its work is the energy it stored)
+  // plus the pulse's, kept node by node as the load rises (what a checkpoint keeps) and summed by
+  // rows with the other energies.
   const Wide<S>& initial_complementary_work() const { return initial_complementary_work_; }  // the preload's share
+  const std::vector<Wide<S>>& complementary_work_per_node() const { return complementary_work_per_node_; }
   const LawConstants<S>& law() const { return law_; }
   ForceKernel<S>& kernel() { return *kernel_; }
   const ForceKernel<S>& kernel() const { return *kernel_; }
@@ -88,8 +88,8 @@ template <class S, class Acc> class Engine {
   };
   RowRange own_rows() const;
   // What the checks and samples of a split run exchange instead of the plate (nothing on one
-  // process). Before a mirror sample: u and `field` of the mirror images of this rank's rows,
-  // from their owners (Communicator::exchange_mirror_rows). Per-row results (one element per grid
+  // process). Before a mirror sample: u and `field` of the mirror images of this rank's rows
+  // below the crack line (the mirror measures count each pair from below), from their owners (Communicator::exchange_mirror_rows). Per-row results (one element per grid
   // row, this rank's rows filled: core/parallel.hpp's row_shares): rank 0 receives the other
   // ranks' rows, a few bytes each, and combines them in row order, so their bits do not depend
   // on the split. Sparse results: rank 0 receives every rank's bytes, in rank order.

@@ -69,8 +69,8 @@ Engine<S, Acc>::Engine(const Scene& scene, int threads)
     // The preload was applied quasi-statically to a conservative body, so its work is the energy
     // it stored: C = b . u V - elastic, and the balance starts at zero.
     std::vector<Wide<S>> density;
-    initial_complementary_work_ = load_times_displacement(grid_.shape, state_, body_force_y_, law_.volume) -
-                                  elastic_energy(grid_.shape, state_, law_, *kernel_, density);
+    const EnergyShare<S> sums = plate_energy_sums(grid_.shape, state_, body_force_y_, law_, *kernel_, density);
+    initial_complementary_work_ = sums.load_work - sums.elastic;
     complementary_work_per_node_.assign(size_t(n_nodes), Wide<S>(0));
   }
   evaluate_accelerations();  // a(0) = F(u(0)) / rho (sudden: u = 0, so b / rho)
@@ -138,18 +138,6 @@ void Engine<S, Acc>::advance_load(const std::vector<S>& uy_before, std::int64_t 
     if (body_force_y_[n] != by_before[n])
       complementary_work_per_node_[n] +=
           W(0.5) * (W(uy_before[n]) + W(state_.uy[n])) * (W(body_force_y_[n]) - W(by_before[n])) * W(law_.volume);
-}
-
-template <class S, class Acc> Wide<S> Engine<S, Acc>::complementary_work() const {
-  Wide<S> c = initial_complementary_work_;  // then by rows, as the energy samples sum it (observers/energies.hpp)
-  if (complementary_work_per_node_.empty()) return c;
-  const GridShape& g = grid_.shape;
-  for (int j = 0; j < g.ny; ++j) {
-    Wide<S> row(0);
-    for (std::int64_t n = g.index(0, j), end = n + g.nx; n < end; ++n) row += complementary_work_per_node_[n];
-    c += row;
-  }
-  return c;
 }
 
 }  // namespace brittle

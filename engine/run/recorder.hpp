@@ -73,7 +73,11 @@ template <class S, class Acc> class Recorder {
     }
     // The mirror probe, the crack tracker and a snapshot often fall on the same step (all
     // every 0.5 us by default): the damage of this rank's rows is computed once for all of them.
-    if (mirror || crack || snapshot) engine_.kernel().damage_of_nodes(damage_, first_node, end_node, false);
+    // A snapshot's damage on a split run's rank 0 is the plate's, from the bonds synchronize()
+    // gave it, which holds its own rows' too.
+    const bool damage_in_snapshot = snapshot && scene_.wants_field(Field::Damage);
+    if (damage_in_snapshot && root && engine_.communicator()) engine_.kernel().damage(damage_);
+    else if (mirror || crack || damage_in_snapshot) engine_.kernel().damage_of_nodes(damage_, first_node, end_node, false);
     if (mirror) {
       engine_.exchange_mirror_rows(damage_);
       auto shares = mirror_shares(g, own.first, own.end, st, damage_, engine_.threads());
@@ -104,10 +108,7 @@ template <class S, class Acc> class Recorder {
       }
       if (root) rec.series.crack.push_back({t, find_crack(g, damage_field_of(g, damaged), crack_options_)});
     }
-    if (snapshot && root) {
-      if (engine_.communicator()) engine_.kernel().damage(damage_);  // the plate, which synchronize() gave rank 0
-      rec.snapshots.push_back(snapshot_of(t, step));
-    }
+    if (snapshot && root) rec.snapshots.push_back(snapshot_of(t, step));
   }
 
   // What the crack tracker reads of nodes [first, end): the damage, but without the pre-cut bonds

@@ -233,6 +233,9 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   InterruptGuard interrupts;
   constexpr std::int64_t kFiniteCheckEvery = 20;  // an unstable run grows geometrically; 20 steps catch it early
   std::int64_t broken_bonds = 0;  // for the progress line: as of the last check
+  // The count is a collective on a split run, so whether to count is decided once, the same on
+  // every rank: whether rank 0 shows the line (the other ranks of a study run quiet).
+  const bool count_broken_bonds = scene.has_fracture() && processes.any(root && !options.quiet);
   const auto loop_start = Clock::now();
   auto loop_seconds = [&]() { return earlier_loop_seconds + std::chrono::duration<double>(Clock::now() - loop_start).count(); };
   while (engine.steps_done() < total_steps) {
@@ -249,7 +252,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     }
     if (check_due) {
       check_stable(engine, derived, step, dt, processes);
-      if (scene.has_fracture()) broken_bonds = engine.broken_bonds();  // a collective on a split run: with the check
+      if (count_broken_bonds) broken_bonds = engine.broken_bonds();  // at the check, which every rank reaches
     }
     recorder.record(step, rec);
     if (progress.due(step)) progress.show(step, broken_bonds, leading_tip_x(rec));

@@ -113,11 +113,12 @@ TEST(PreloadedRun, EnergyBalanceHoldsThroughThePulse) {
   Engine<double, PlainSum<double>> e(load(doc).scene);
   std::vector<Wide<double>> density;
   auto sample = [&] {
-    return sample_energies(0.0, e.grid().shape, e.state(), e.body_force(), e.law(), e.kernel(), density, e.complementary_work());
+    return sample_energies(0.0, e.grid().shape, e.state(), e.body_force(), e.law(), e.kernel(), density,
+                           e.initial_complementary_work(), e.complementary_work_per_node());
   };
   const EnergySample start = sample();
   ASSERT_GT(start.elastic, 0);
-  const double naive_start = start.balance - double(e.complementary_work());  // C left out
+  const double naive_start = start.balance - double(e.initial_complementary_work());  // C left out (at rest, all of it is the preload's)
   EXPECT_LE(std::abs(start.balance), 16 * std::numeric_limits<double>::epsilon() * start.elastic);
   const int steps = 400;  // 10 us: the pulse has risen and its wave crossed the plate
   const double m0 = start.balance - test::verlet_correction(e);
@@ -159,11 +160,15 @@ TEST(PreloadedRun, RestoredMidPulseKeepsTheEnergyBalance) {
     b.step();
   }
   std::vector<Wide<double>> density;
-  const EnergySample ea = sample_energies(0.0, a.grid().shape, a.state(), a.body_force(), a.law(), a.kernel(), density, a.complementary_work());
-  const EnergySample eb = sample_energies(0.0, b.grid().shape, b.state(), b.body_force(), b.law(), b.kernel(), density, b.complementary_work());
+  auto sample = [&](const Engine<double, PlainSum<double>>& e) {
+    return sample_energies(0.0, e.grid().shape, e.state(), e.body_force(), e.law(), e.kernel(), density,
+                           e.initial_complementary_work(), e.complementary_work_per_node());
+  };
+  const EnergySample ea = sample(a), eb = sample(b);
   EXPECT_EQ(ea.external_work, eb.external_work);
   EXPECT_EQ(ea.balance, eb.balance);
-  EXPECT_GT(a.complementary_work(), Wide<double>(0));
+  const auto& pulse = a.complementary_work_per_node();  // the pulse's shares, which b took from a
+  EXPECT_TRUE(std::any_of(pulse.begin(), pulse.end(), [](const Wide<double>& c) { return c > Wide<double>(0); }));
 }
 
 // A sudden scene that names a preload or a rise time asks for something it would not get.
