@@ -31,7 +31,7 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
-    const RoundingSite<S> site = node_rounding_site<S>(kind, n);
+    [[maybe_unused]] const RoundingSite<S> site = node_rounding_site<S>(kind, n);
     const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
     vx[n] = wx;
     vy[n] = wy;
@@ -53,7 +53,7 @@ void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0
   const S* __restrict ay = s.ay.data();
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
-    const RoundingSite<S> site = node_rounding_site<S>(kind, n);
+    [[maybe_unused]] const RoundingSite<S> site = node_rounding_site<S>(kind, n);
     vx[n] += h * ax[n];
     vy[n] += h * ay[n];
   }

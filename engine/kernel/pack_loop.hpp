@@ -218,7 +218,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     // Stochastic rounding (core/stochastic_rounding.hpp): each lane's node's sums are a site,
     // the reference kernel's; nothing for other scalars.
-    const RoundingSite<S, W> node_site = node_rounding_site<S, W>(node_kind_, std::int64_t(j) * geo_.nx + np.i0);
+    [[maybe_unused]] const RoundingSite<S, W> node_site = node_rounding_site<S, W>(node_kind_, std::int64_t(j) * geo_.nx + np.i0);
     Sum sx, sy;
     M broke = P::none();  // lanes of the current run whose bonds broke (record_run_breaks)
     for (const TermRun& run : runs) {
@@ -351,7 +351,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   template <class F> BRITTLE_ALWAYS_INLINE auto in_bond_site(const NodePack<S>& np, int j, const Term& t, F&& f) const {
     if constexpr (is_stochastic<S>) {
       const std::int64_t n = std::int64_t(j) * geo_.nx + np.i0, m = std::int64_t(t.partner_row) * geo_.nx + np.i0 + t.column;
-      const RoundingSite<S, W> site = bond_rounding_site<S, W>(bond_kind_, n, m);
+      [[maybe_unused]] const RoundingSite<S, W> site = bond_rounding_site<S, W>(bond_kind_, n, m);
       return f();
     } else {
       return f();

@@ -263,7 +263,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
         // Stochastic rounding (core/stochastic_rounding.hpp): a node's sums and its a = F / rho
         // are one site, each bond's evaluation another, named by its two ends, so that both ends
         // evaluate it with the same draws on negated operands and get negated terms.
-        const RoundingSite<S> node_site = node_rounding_site<S>(node_kind, n);
+        [[maybe_unused]] const RoundingSite<S> node_site = node_rounding_site<S>(node_kind, n);
         Acc fx, fy;
         for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
           if constexpr (Effect::breaks) {
@@ -272,7 +272,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
           const std::int32_t m = family_.partner[e];
           S tx, ty;
           {
-            const RoundingSite<S> bond_site = bond_rounding_site<S>(bond_kind, n, m);
+            [[maybe_unused]] const RoundingSite<S> bond_site = bond_rounding_site<S>(bond_kind, n, m);
             const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
             if constexpr (Effect::breaks) {
               S critical = Effect::template critical<ScalarLanes<S>>(

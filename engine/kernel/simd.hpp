@@ -88,7 +88,9 @@ template <> struct Pack<double> {
   static V load(const double* p) { return _mm512_loadu_pd(p); }
   // Eight |xi| from their 16-bit steps and the row's base bit pattern (stencil_geometry.hpp).
   static V from_steps(const std::int16_t* steps, std::int64_t base) {
-    const __m512i step = _mm512_cvtepi16_epi64(_mm_loadu_si128(reinterpret_cast<const __m128i*>(steps)));
+    // The zero-masked form with every lane on is VPMOVSXWQ itself; the plain intrinsic trips GCC
+    // 12's -Wmaybe-uninitialized on its internal _mm512_undefined_epi32() (as square_root below).
+    const __m512i step = _mm512_maskz_cvtepi16_epi64(__mmask8(0xFF), _mm_loadu_si128(reinterpret_cast<const __m128i*>(steps)));
     return _mm512_castsi512_pd(_mm512_add_epi64(step, _mm512_set1_epi64(base)));
   }
   static V load_lanes(const double* p, int lo, int hi) {
@@ -159,7 +161,7 @@ template <> struct Pack<float> {
   static V broadcast(float x) { return _mm512_set1_ps(x); }
   static V load(const float* p) { return _mm512_loadu_ps(p); }
   static V from_steps(const std::int16_t* steps, std::int64_t base) {  // see Pack<double>
-    const __m512i step = _mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(steps)));
+    const __m512i step = _mm512_maskz_cvtepi16_epi32(__mmask16(0xFFFF), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(steps)));
     return _mm512_castsi512_ps(_mm512_add_epi32(step, _mm512_set1_epi32(std::int32_t(base))));
   }
   static V load_lanes(const float* p, int lo, int hi) {

@@ -34,7 +34,9 @@ TEST(ElementSpacing, CornersMeasureOneEdgeEdgesTwoInteriorFour) {
   for (int j = 0; j < s.ny; ++j)
     for (int i = 0; i < s.nx; ++i) {
       const bool corner = (i == 0 || i == s.nx - 1) && (j == 0 || j == s.ny - 1);
-      if (!corner) EXPECT_NEAR(h[s.index(i, j)], dx, tol) << i << ", " << j;
+      if (!corner) {
+        EXPECT_NEAR(h[s.index(i, j)], dx, tol) << i << ", " << j;
+      }
     }
   // Not mirror-symmetric: the lower-left corner's mirror image is the upper-left one.
   EXPECT_NE(h[s.index(0, 0)], h[s.mirror(s.index(0, 0))]);

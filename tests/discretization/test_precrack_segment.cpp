@@ -74,7 +74,9 @@ TEST(PrecrackSegment, SymmetricFrameIsMirroredAndWithExactCoordinatesTheLattice)
       EXPECT_GT(c.cut_lattice, 1000);
       EXPECT_EQ(c.mirror_mismatch, 0) << "vertex " << vertex << ", decimals " << decimals;
       EXPECT_EQ(c.differ_away_from_ends, 0) << "vertex " << vertex << ", decimals " << decimals;
-      if (decimals == 0) EXPECT_EQ(c.differ, 0) << "vertex " << vertex;
+      if (decimals == 0) {
+        EXPECT_EQ(c.differ, 0) << "vertex " << vertex;
+      }
       std::printf("symmetric, vertex %d, decimals %d: %d of %d lattice-cut entries differ\n", int(vertex), decimals, c.differ,
                   c.cut_lattice);
     }

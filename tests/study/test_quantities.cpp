@@ -137,8 +137,12 @@ TEST(Quantities, EveryRowCarriesItsMeasuringFunctions) {
     EXPECT_GT(q.display_scale, 0) << q.name;
     // A row measures on the whole run, at a snapshot, or both; one only at a snapshot needs a time.
     EXPECT_TRUE(q.measure || q.at_snapshot) << q.name;
-    if (!q.measure) EXPECT_EQ(q.time, TimeUse::Required) << q.name;
-    if (q.at_snapshot) EXPECT_NE(q.time, TimeUse::None) << q.name;
+    if (!q.measure) {
+      EXPECT_EQ(q.time, TimeUse::Required) << q.name;
+    }
+    if (q.at_snapshot) {
+      EXPECT_NE(q.time, TimeUse::None) << q.name;
+    }
     EXPECT_EQ(find_quantity(q.name), &q) << q.name << " is listed twice";
   }
 }

@@ -23,13 +23,17 @@ void expect_valid(const std::vector<PlannedRun>& plan, const std::vector<double>
     EXPECT_TRUE(std::is_sorted(p.ranks.begin(), p.ranks.end()));
     EXPECT_EQ(std::adjacent_find(p.ranks.begin(), p.ranks.end()), p.ranks.end()) << "a rank twice in run " << p.run;
     for (int r : p.ranks) EXPECT_TRUE(r >= 0 && r < ranks);
-    if (i > 0) EXPECT_LE(plan[i - 1].start, p.start) << "not in order of start";
+    if (i > 0) {
+      EXPECT_LE(plan[i - 1].start, p.start) << "not in order of start";
+    }
     // No rank in two runs whose planned intervals overlap.
     for (size_t j = 0; j < i; ++j) {
       const PlannedRun& q = plan[j];
       const double q_end = q.start + costs[q.run] / double(q.ranks.size());
       for (int r : p.ranks)
-        if (std::binary_search(q.ranks.begin(), q.ranks.end(), r)) EXPECT_LE(q_end, p.start) << "rank " << r;
+        if (std::binary_search(q.ranks.begin(), q.ranks.end(), r)) {
+          EXPECT_LE(q_end, p.start) << "rank " << r;
+        }
     }
   }
   for (size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 1) << "run " << k;
