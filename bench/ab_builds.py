@@ -27,7 +27,8 @@ def main():
     ap.add_argument("bench_a")
     ap.add_argument("bench_b")
     ap.add_argument("--config", default="double plain search constant 1",
-                    help="SCALAR ACCUMULATOR ORDER FRACTURE THREADS (float|double, plain|kahan, search|mirrored, constant|none)")
+                    help="SCALAR ACCUMULATOR ORDER FRACTURE THREADS (float|double|double-double|stochastic-double, "
+                         "plain|kahan, search|mirrored, constant|none)")
     ap.add_argument("--pairs", type=int, default=160)
     ap.add_argument("--spawns", type=int, default=8, help="fresh pairs of processes, each for pairs / spawns pairs")
     ap.add_argument("--cpus", default="0",
