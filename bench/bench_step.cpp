@@ -351,7 +351,8 @@ void register_all() {
 }
 
 // `brittle_bench_step --serve SCALAR ACCUMULATOR ORDER FRACTURE THREADS` (double plain search
-// constant 1, say; SCALAR float, double, double-double or stochastic-double) builds that step once and then, for every line "batch" on stdin, runs one
+// constant 1, say; SCALAR float, double, double-double or stochastic-double) builds that step
+// once and then, for every line "batch" on stdin, runs one
 // batch of kPairSteps steps and prints its ns per bond update. bench/ab_builds.py drives two such
 // processes of two builds in turn, the paired batches of `paired` for builds instead of scenes.
 template <class S> Stepper serve_stepper(const std::string& acc, const Overrides& o, int threads) {

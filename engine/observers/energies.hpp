@@ -97,15 +97,16 @@ EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>
   return e;
 }
 
-// One process's sums over the whole plate at st's u: the energy density (into `density`, scratch
+// One process's shares of every row at st's u: the energy density first (into `density`, scratch
 // kept by the caller from sample to sample: a fresh megabyte per sample costs its page faults
-// every time), then every row's shares in row order. `complementary_per_node`: as EnergyFields'.
+// every time). `complementary_per_node`: as EnergyFields'.
 template <class S>
-EnergyShare<S> plate_energy_sums(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
-                                 const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
-                                 const std::vector<Wide<S>>& complementary_per_node = {}) {
+std::vector<EnergyShare<S>> plate_energy_shares(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
+                                                const LawConstants<S>& law, const ForceKernel<S>& kernel,
+                                                std::vector<Wide<S>>& density,
+                                                const std::vector<Wide<S>>& complementary_per_node = {}) {
   kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  return sum_in_row_order(energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node}));
+  return energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node});
 }
 
 // One process's sample of the whole plate; C is `initial_complementary` plus the per-node shares.
@@ -114,9 +115,8 @@ EnergySample sample_energies(double time, const GridShape& g, const State<S>& st
                              const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
                              const Wide<S>& initial_complementary = Wide<S>(0),
                              const std::vector<Wide<S>>& complementary_per_node = {}) {
-  kernel.energy_density(st.ux.data(), st.uy.data(), density);
-  return energies_from_shares(
-      time, energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node}), initial_complementary);
+  return energies_from_shares(time, plate_energy_shares(g, st, body_force_y, law, kernel, density, complementary_per_node),
+                              initial_complementary);
 }
 
 }  // namespace brittle

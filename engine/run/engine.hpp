@@ -89,7 +89,8 @@ template <class S, class Acc> class Engine {
   RowRange own_rows() const;
   // What the checks and samples of a split run exchange instead of the plate (nothing on one
   // process). Before a mirror sample: u and `field` of the mirror images of this rank's rows
-  // below the crack line (the mirror measures count each pair from below), from their owners (Communicator::exchange_mirror_rows). Per-row results (one element per grid
+  // below the crack line (the mirror measures count each pair from below), from their owners
+  // (Communicator::exchange_mirror_rows). Per-row results (one element per grid
   // row, this rank's rows filled: core/parallel.hpp's row_shares): rank 0 receives the other
   // ranks' rows, a few bytes each, and combines them in row order, so their bits do not depend
   // on the split. Sparse results: rank 0 receives every rank's bytes, in rank order.

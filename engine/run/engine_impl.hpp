@@ -69,7 +69,7 @@ Engine<S, Acc>::Engine(const Scene& scene, int threads)
     // The preload was applied quasi-statically to a conservative body, so its work is the energy
     // it stored: C = b . u V - elastic, and the balance starts at zero.
     std::vector<Wide<S>> density;
-    const EnergyShare<S> sums = plate_energy_sums(grid_.shape, state_, body_force_y_, law_, *kernel_, density);
+    const EnergyShare<S> sums = sum_in_row_order(plate_energy_shares(grid_.shape, state_, body_force_y_, law_, *kernel_, density));
     initial_complementary_work_ = sums.load_work - sums.elastic;
     complementary_work_per_node_.assign(size_t(n_nodes), Wide<S>(0));
   }

@@ -13,14 +13,8 @@
 #include "core/scalar.hpp"
 #include "discretization/family.hpp"
 #include "model/bond_law.hpp"
+#include "statics/eigen.hpp"
 #include "statics/plate_gauge.hpp"
-
-// GCC 12 warns inside its own AVX-512 intrinsics as Eigen's vector code inlines them (an
-// uninitialized `__Y` in _mm512_undefined_*, GCC bug 105593, fixed in GCC 13): not this code's.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <Eigen/Sparse>
-#pragma GCC diagnostic pop
 
 #include <cstdint>
 #include <vector>

@@ -9,16 +9,10 @@
 #include "core/scalar.hpp"
 #include "discretization/edge_traction.hpp"
 #include "discretization/family.hpp"
+#include "statics/eigen.hpp"
 #include "statics/pmb_equilibrium.hpp"
 #include "statics/static_settings.hpp"
 
-// GCC 12 warns inside its own AVX-512 intrinsics as Eigen's vector code inlines them (an
-// uninitialized `__Y` in _mm512_undefined_*, GCC bug 105593, fixed in GCC 13): not this code's.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
-#pragma GCC diagnostic pop
 #include <boost/multiprecision/eigen.hpp>
 
 #include <algorithm>
