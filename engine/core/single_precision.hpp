@@ -41,9 +41,9 @@ struct SingleConstants {
 // x rounded to the nearest binary32 and widened back (exact for every S: a float fits in each).
 template <class S> S stored_as_float(const S& x) { return S(static_cast<float>(to_double(x))); }
 
-// Nodes [first, end) (end < 0: all): u stored as float, as a `real` displacement array would hold it.
+// Nodes [first, end) (end < 0: all that s holds): u stored as float, as a `real` displacement array would hold it.
 template <class S> void store_displacements_as_float(State<S>& s, std::int64_t first = 0, std::int64_t end = -1) {
-  const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
+  const std::int64_t n_nodes = end < 0 ? s.end_node() : end;
   for (std::int64_t n = first; n < n_nodes; ++n) {
     s.ux[n] = stored_as_float(s.ux[n]);
     s.uy[n] = stored_as_float(s.uy[n]);

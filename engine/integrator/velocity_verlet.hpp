@@ -14,13 +14,14 @@ namespace brittle {
 // v += dt/2 a, then u += dt v. Raw restrict pointers and the step sizes in locals: through
 // the vectors the compiler must assume a store to vx may change ax or half_dt, and runs the
 // loop one scalar at a time, reloading everything (8 % of a step). Each element's operations
-// are the same either way, so the bits are too. Nodes [first, end) only (end < 0: all), for a
-// process that owns part of the plate (run/engine.hpp). `clock`: each node's operations are
+// are the same either way, so the bits are too. Nodes [first, end) only (end < 0: all that s
+// holds), for a process that owns part of the plate (run/engine.hpp); the pointers are to
+// s's first node, so node n is element n - o. `clock`: each node's operations are
 // one site of stochastic rounding (core/stochastic_rounding.hpp); nothing for other scalars.
 template <class S>
 void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1,
                 const RoundingClock& clock = {}) {
-  const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
+  const std::int64_t n_nodes = end < 0 ? s.end_node() : end, o = s.first_node();
   const S h = half_dt, d = dt;
   const RoundingKind kind(clock, RoundingSiteKind::KickDrift);
   S* __restrict ux = s.ux.data();
@@ -32,11 +33,12 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
     [[maybe_unused]] const RoundingSite<S> site = node_rounding_site<S>(kind, n);
-    const S wx = vx[n] + h * ax[n], wy = vy[n] + h * ay[n];
-    vx[n] = wx;
-    vy[n] = wy;
-    ux[n] += d * wx;
-    uy[n] += d * wy;
+    const std::int64_t k = n - o;
+    const S wx = vx[k] + h * ax[k], wy = vy[k] + h * ay[k];
+    vx[k] = wx;
+    vy[k] = wy;
+    ux[k] += d * wx;
+    uy[k] += d * wy;
   }
 }
 
@@ -44,7 +46,7 @@ void kick_drift(State<S>& s, const S& half_dt, const S& dt, int threads = 0, std
 template <class S>
 void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0, std::int64_t end = -1,
           const RoundingClock& clock = {}) {
-  const std::int64_t n_nodes = end < 0 ? s.nodes() : end;
+  const std::int64_t n_nodes = end < 0 ? s.end_node() : end, o = s.first_node();
   const S h = half_dt;
   const RoundingKind kind(clock, RoundingSiteKind::Kick);
   S* __restrict vx = s.vx.data();
@@ -54,8 +56,8 @@ void kick(State<S>& s, const S& half_dt, int threads = 0, std::int64_t first = 0
 #pragma omp parallel for simd schedule(static) if (n_nodes - first >= kParallelMinNodes) num_threads(team_size(threads))
   for (std::int64_t n = first; n < n_nodes; ++n) {
     [[maybe_unused]] const RoundingSite<S> site = node_rounding_site<S>(kind, n);
-    vx[n] += h * ax[n];
-    vy[n] += h * ay[n];
+    vx[n - o] += h * ax[n - o];
+    vy[n - o] += h * ay[n - o];
   }
 }
 

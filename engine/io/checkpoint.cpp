@@ -124,15 +124,15 @@ void write_checkpoint(const CheckpointPaths& paths, const CheckpointIdentity& id
     f.write<std::int64_t>("/meta/step", {cp.step}, {1});
     f.write<double>("/meta/loop_seconds", {cp.loop_seconds}, {1});
     const hsize_t n = hsize_t(cp.state.nodes());
-    f.write("/state/ux", cp.state.ux, {n});
-    f.write("/state/uy", cp.state.uy, {n});
-    f.write("/state/vx", cp.state.vx, {n});
-    f.write("/state/vy", cp.state.vy, {n});
-    f.write("/state/ax", cp.state.ax, {n});
-    f.write("/state/ay", cp.state.ay, {n});
+    f.write("/state/ux", cp.state.ux.values(), {n});
+    f.write("/state/uy", cp.state.uy.values(), {n});
+    f.write("/state/vx", cp.state.vx.values(), {n});
+    f.write("/state/vy", cp.state.vy.values(), {n});
+    f.write("/state/ax", cp.state.ax.values(), {n});
+    f.write("/state/ay", cp.state.ay.values(), {n});
     f.write("/bonds/bits", cp.bond_bits, {hsize_t(cp.bond_bits.size())});
     f.write("/bonds/broken_energy", cp.broken_energy, {n});
-    if (!cp.complementary_work.empty()) f.write("/state/complementary_work", cp.complementary_work, {n});
+    if (!cp.complementary_work.empty()) f.write("/state/complementary_work", cp.complementary_work.values(), {n});
     f.write<std::int64_t>("/snapshots/count", {std::int64_t(cp.recording.snapshots.size())}, {1});
     for (size_t k = 0; k < cp.recording.snapshots.size(); ++k) {
       const auto& snap = cp.recording.snapshots[k];

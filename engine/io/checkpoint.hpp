@@ -29,7 +29,7 @@ template <class S> struct Checkpoint {
   std::int64_t step = 0;
   double loop_seconds = 0;              // stepping time spent before this checkpoint
   State<S> state;
-  std::vector<Wide<S>> complementary_work;  // per node, preloaded runs only (run/engine.hpp)
+  NodeField<Wide<S>> complementary_work;  // per node, preloaded runs only (run/engine.hpp)
   std::vector<std::uint8_t> bond_bits;  // canonical, as ForceKernel::append_bond_state writes it
   std::vector<S> broken_energy;         // per node
   Recording<S> recording;

@@ -26,7 +26,7 @@ template <class S> class EnergyDensity {
  public:
   void operator()(const StencilGeometry<S>& geo, const BondState<S>& bonds, const RowPlanner<S>& planner,
                   const Schedule& schedule, const S& c_volume, StretchForm form, int threads, const S* ux, const S* uy,
-                  std::vector<Wide<S>>& out) {
+                  std::int64_t u_first, std::vector<Wide<S>>& out) {
     using Wd = Wide<S>;
     const int K = geo.slots, nx = geo.nx, pitch = geo.pitch;
     out.resize(bonds.nodes());  // every element is written below
@@ -65,9 +65,9 @@ template <class S> class EnergyDensity {
         return P::select(P::test_mask(bits, rt.bit), e, P::zero());
       };
       for (int j = j0; j < j1; ++j) {
-        planner.plan_row(plan, sc, j, j0, ux, uy, bonds.critical());
+        planner.plan_row(plan, sc, j, j0, ux, uy, u_first, bonds.critical());
         for (int block = 0; block < geo.blocks; ++block) {
-          const NodePack<S> np = load_nodes(geo, bonds, j, block, ux, uy, false);
+          const NodePack<S> np = load_nodes(geo, bonds, j, block, ux, uy, u_first, false);
           for (int p = 0; p < K; ++p) {
             const RowTerm<S>& rt = plan.terms[p];
             if (rt.kind == TermKind::OwnCompute || rt.kind == TermKind::OwnLoad)

@@ -53,7 +53,8 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   std::int64_t bond_entries() const override { return bonds_.entries(); }
   std::int64_t broken_bonds() const override { return bonds_.broken_bonds(); }
   void energy_density(const S* ux, const S* uy, std::vector<Wide<S>>& out) const override {
-    energy_density_(geo_, bonds_, planner_, schedule_, law_.c_volume, law_.numerics.stretch, threads_, ux, uy, out);
+    energy_density_(geo_, bonds_, planner_, schedule_, law_.c_volume, law_.numerics.stretch, threads_, ux, uy,
+                    this->state_first_node(), out);
   }
   Wide<S> broken_bond_energy() const override { return bonds_.broken_bond_energy(); }
   Wide<S> broken_bond_energy_of_nodes(std::int64_t begin, std::int64_t end) const override {
@@ -132,11 +133,14 @@ template <class S, class Acc> class FastKernel final : public ForceKernel<S> {
   template <class Effect, bool BreakFirst, StretchForm F>
   void run_band(ThreadScratch<S>& sc, int j0, int j1, const S* ux, const S* uy, const S* by, S* ax, S* ay) {
     PackLoop<S, Acc, F> loop(geo_, bonds_, planner_, schedule_, law_, clock_);
-    const typename PackLoop<S, Acc, F>::Constants k = loop.constants();
-    if (sc.plans_j0 != j0 || sc.plans_j1 != j1 || sc.plans_ux != ux || sc.plans_uy != uy || sc.plans_ring != sc.ring.data()) {
+    const std::int64_t u_first = this->state_first_node();
+    const typename PackLoop<S, Acc, F>::Constants k = loop.constants(u_first);
+    if (sc.plans_j0 != j0 || sc.plans_j1 != j1 || sc.plans_ux != ux || sc.plans_uy != uy || sc.plans_u_first != u_first ||
+        sc.plans_ring != sc.ring.data()) {
       sc.plans.resize(j1 - j0);
-      for (int j = j0; j < j1; ++j) planner_.plan_row(sc.plans[j - j0], sc, j, j0, ux, uy, bonds_.critical());
-      sc.plans_j0 = j0, sc.plans_j1 = j1, sc.plans_ux = ux, sc.plans_uy = uy, sc.plans_ring = sc.ring.data();
+      for (int j = j0; j < j1; ++j) planner_.plan_row(sc.plans[j - j0], sc, j, j0, ux, uy, u_first, bonds_.critical());
+      sc.plans_j0 = j0, sc.plans_j1 = j1, sc.plans_ux = ux, sc.plans_uy = uy, sc.plans_u_first = u_first;
+      sc.plans_ring = sc.ring.data();
     }
     const int tile = schedule_.tile_blocks();
     for (int b0 = 0; b0 < geo_.blocks; b0 += tile) {

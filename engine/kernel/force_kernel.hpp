@@ -70,9 +70,19 @@ template <class S> class ForceKernel {
   };
   virtual std::vector<NodeBytes> bond_arrays(bool /*partners_read*/) { return {}; }
 
+  // The arrays of u, b and a that accelerations() and energy_density() are handed hold the nodes
+  // from `node` on (a split run's rank holds its rows and their halo: core/node_field.hpp), so
+  // node n is element n - node; 0 (the default) for arrays of the whole plate. Their other
+  // arrays (damage, energy density, the bond state) are the plate's.
+  void set_state_first_node(std::int64_t node) { state_first_node_ = node; }
+  std::int64_t state_first_node() const { return state_first_node_; }
+
   // The seed and time index of the next evaluation's stochastic rounding
   // (core/stochastic_rounding.hpp); kernels of round-to-nearest scalars ignore it.
   virtual void set_rounding_clock(const RoundingClock& /*clock*/) {}
+
+ private:
+  std::int64_t state_first_node_ = 0;
 };
 
 }  // namespace brittle

@@ -47,15 +47,15 @@ template <class S> struct NodePack {
 
 template <class S>
 BRITTLE_ALWAYS_INLINE NodePack<S> load_nodes(const StencilGeometry<S>& geo, const BondState<S>& bonds, int j, int block,
-                                             const S* ux, const S* uy, bool need_critical) {
+                                             const S* ux, const S* uy, std::int64_t u_first, bool need_critical) {
   using P = simd::Pack<S>;
   NodePack<S> np;
   const int nx = geo.nx;
   np.i0 = block * P::width;
   np.count = std::min(P::width, nx - np.i0);
   const std::int64_t n0 = std::int64_t(j) * nx + np.i0;
-  np.ux = P::load_lanes(ux + n0, 0, np.count);
-  np.uy = P::load_lanes(uy + n0, 0, np.count);
+  np.ux = P::load_lanes(ux + (n0 - u_first), 0, np.count);
+  np.uy = P::load_lanes(uy + (n0 - u_first), 0, np.count);
   np.x = P::load(geo.x() + np.i0);
   np.critical = need_critical ? P::load_lanes(bonds.critical() + n0, 0, np.count) : P::zero();
   for (int w = 0; w < bonds.words(); ++w) {
@@ -123,6 +123,7 @@ BRITTLE_ALWAYS_INLINE Stretch<S, F> stretch(const StencilGeometry<S>& geo, const
 // per bond).
 template <class S> struct PackConstants {
   typename simd::Pack<S>::V c_volume, s0, density;
+  std::int64_t u_first = 0;  // the first node of the arrays of u, b and a
 };
 
 template <class S, class Acc, StretchForm Form = StretchForm::Difference> class PackLoop {
@@ -154,8 +155,9 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
       : geo_(geo), bonds_(bonds), planner_(planner), schedule_(schedule), law_(law),
         bond_kind_(clock, RoundingSiteKind::Bond), node_kind_(clock, RoundingSiteKind::NodeSum) {}
 
-  Constants constants() const {
-    return {P::broadcast(law_.c_volume), P::broadcast(law_.s0), P::broadcast(law_.density)};
+  // `u_first`: the first node the arrays of u, b and a hold (ForceKernel::set_state_first_node).
+  Constants constants(std::int64_t u_first) const {
+    return {P::broadcast(law_.c_volume), P::broadcast(law_.s0), P::broadcast(law_.density), u_first};
   }
 
   // The reference's entry: force term, and whether the bond breaks in this evaluation.
@@ -196,7 +198,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   template <class Effect, bool BreakFirst, bool Interior>
   BRITTLE_ALWAYS_INLINE void same_row_ahead(ThreadScratch<S>& sc, const RowPlan<S>& plan, int j, int j1, int block,
                                             const S* ux, const S* uy, const Constants& k) {
-    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
+    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, k.u_first, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a local: geo_.pitch would be reloaded after each store
     // The same-row slots are all in bond word 0 (RowPlanner::plan_row), which stays in a register.
     M broke = P::none();
@@ -214,7 +216,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
   BRITTLE_ALWAYS_INLINE void sum_pack(ThreadScratch<S>& sc, const RowPlan<S>& plan, const std::vector<TermRun>& runs, int j,
                                       int j1, int block, const S* ux, const S* uy, const S* by, S* ax, S* ay,
                                       const Constants& k) {
-    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, Effect::reads_node_critical);
+    const NodePack<S> np = load_nodes(geo_, bonds_, j, block, ux, uy, k.u_first, Effect::reads_node_critical);
     const std::ptrdiff_t y_offset = geo_.pitch;  // a ring row holds the x terms, then the y terms
     // Stochastic rounding (core/stochastic_rounding.hpp): each lane's node's sums are a site,
     // the reference kernel's; nothing for other scalars.
@@ -282,7 +284,7 @@ template <class S, class Acc, StretchForm Form = StretchForm::Difference> class 
           break;
       }
     }
-    const std::int64_t n0 = std::int64_t(j) * geo_.nx + np.i0;
+    const std::int64_t n0 = std::int64_t(j) * geo_.nx + np.i0 - k.u_first;  // in the window of u, b and a
     P::store_lanes(ax + n0, sx.value() / k.density, np.count);
     P::store_lanes(ay + n0, (sy.value() + P::load_lanes(by + n0, 0, np.count)) / k.density, np.count);
   }

@@ -102,14 +102,14 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     // A split kernel: its own rows (the engine gathers the others').
     out.assign(intact_count_.size(), Wide<S>(0));
     const bool stable = law_.numerics.stretch == StretchForm::Stable, float_stretch = stretch_in_float();
-    const std::int64_t first = first_node_, end = end_node_;
+    const std::int64_t first = first_node_, end = end_node_, o = this->state_first_node();
 #pragma omp parallel for schedule(static) if (end - first >= kParallelMinNodes) num_threads(team_size(threads_))
     for (std::int64_t n = first; n < end; ++n) {
       Wide<S> w(0);
       for (std::int64_t e = family_.first[n]; e < family_.first[n + 1]; ++e) {
         if (!intact_[intact_at(n, e)]) continue;
-        const S s = stable ? entry<StretchForm::Stable>(e, n, ux, uy, float_stretch).bond.value()
-                           : entry<StretchForm::Difference>(e, n, ux, uy, float_stretch).bond.value();
+        const S s = stable ? entry<StretchForm::Stable>(e, n, ux, uy, o, float_stretch).bond.value()
+                           : entry<StretchForm::Difference>(e, n, ux, uy, o, float_stretch).bond.value();
         w += Wide<S>(doubled_bond_energy(c_volume_of(e), s, family_.xi_length[e]) / S(2));
       }
       out[n] = w / Wide<S>(2);
@@ -218,12 +218,13 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
     S rx, ry, length;
     BondStretch<ScalarLanes<S>, F> bond;
   };
-  // `float_stretch`: numerics.single_precision_part = stretch, read once by the caller's loop.
+  // `float_stretch`: numerics.single_precision_part = stretch, read once by the caller's loop;
+  // ux and uy hold the nodes from `o` on (ForceKernel::set_state_first_node).
   template <StretchForm F>
-  Entry<F> entry(std::int64_t e, std::int64_t n, const S* ux, const S* uy, bool float_stretch) const {
+  Entry<F> entry(std::int64_t e, std::int64_t n, const S* ux, const S* uy, std::int64_t o, bool float_stretch) const {
     const std::int32_t m = family_.partner[e];
-    const S ex = ux[m] - ux[n];
-    const S ey = uy[m] - uy[n];
+    const S ex = ux[m - o] - ux[n - o];
+    const S ey = uy[m - o] - uy[n - o];
     Entry<F> b;
     b.rx = family_.xi_x[e] + ex;
     b.ry = family_.xi_y[e] + ey;
@@ -246,7 +247,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
 
   template <class Effect, StretchForm F>
   void loop(const S* ux, const S* uy, const S* by, S* ax, S* ay) {
-    const std::int64_t first = first_node_, end = end_node_;
+    const std::int64_t first = first_node_, end = end_node_, o = this->state_first_node();
     const S density = law_.density, s0 = law_.s0;
     const bool break_before_force = law_.fracture.break_before_force;
     // In-loop damage (the authors' code's convention 6): node n's s_crit is refreshed as soon as its loop ends, so later
@@ -273,7 +274,7 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
           S tx, ty;
           {
             [[maybe_unused]] const RoundingSite<S> bond_site = bond_rounding_site<S>(bond_kind, n, m);
-            const Entry<F> b = entry<F>(e, n, ux, uy, float_stretch);
+            const Entry<F> b = entry<F>(e, n, ux, uy, o, float_stretch);
             if constexpr (Effect::breaks) {
               S critical = Effect::template critical<ScalarLanes<S>>(
                   s0, [&] { return std::pair{node_critical_[n], node_critical_[m]}; }, conventions_.pair);
@@ -301,8 +302,8 @@ template <class S, class Acc> class ReferenceKernel final : public ForceKernel<S
           fy.add(ty);
           if (float_sums) store_sum_as_float(fx), store_sum_as_float(fy);
         }
-        ax[n] = fx.value() / density;
-        ay[n] = (fy.value() + by[n]) / density;
+        ax[n - o] = fx.value() / density;
+        ay[n - o] = (fy.value() + by[n - o]) / density;
       }
       if constexpr (Effect::breaks) intact_count_[n] -= broke;
       if (in_loop) node_critical_[n] = law_.damage_dependent(node_damage(int(n)));

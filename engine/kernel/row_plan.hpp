@@ -75,6 +75,7 @@ template <class S> struct ThreadScratch {
   int plans_j0 = -1, plans_j1 = -1;
   const S* plans_ux = nullptr;
   const S* plans_uy = nullptr;
+  std::int64_t plans_u_first = -1;
   const S* plans_ring = nullptr;
 };
 
@@ -101,8 +102,10 @@ template <class S> class RowPlanner {
   int position(int j, int slot) const { return position_[order_of_row(j)][slot]; }
   std::size_t ring_size() const { return std::size_t(ring_rows_) * 2 * geo_.pitch; }
 
-  // Row j's plan: band [j0, j1) is this thread's; `critical` the nodes' s_crit or nullptr.
-  void plan_row(RowPlan<S>& plan, ThreadScratch<S>& sc, int j, int j0, const S* ux, const S* uy, const S* critical) const {
+  // Row j's plan: band [j0, j1) is this thread's; ux and uy hold the nodes from `u_first` on
+  // (ForceKernel::set_state_first_node); `critical` the nodes' s_crit (the plate's) or nullptr.
+  void plan_row(RowPlan<S>& plan, ThreadScratch<S>& sc, int j, int j0, const S* ux, const S* uy, std::int64_t u_first,
+                const S* critical) const {
     const int K = geo_.slots, F = geo_.half, nx = geo_.nx, ny = geo_.ny;
     const auto& order = order_[order_of_row(j)];
     plan.terms.resize(K);
@@ -122,8 +125,8 @@ template <class S> class RowPlanner {
       t.word = unsigned(t.f) / 32;
       t.bit = 1u << (unsigned(t.f) % 32);
       const std::int64_t partner0 = std::int64_t(t.partner_row) * nx + t.column;  // partner of column 0
-      t.ux = ux + partner0;
-      t.uy = uy + partner0;
+      t.ux = ux + (partner0 - u_first);
+      t.uy = uy + (partner0 - u_first);
       t.x = geo_.x() + t.column;
       t.critical = critical ? critical + partner0 : nullptr;
       t.xi_y = geo_.xi_y(j, t.partner_row - j);

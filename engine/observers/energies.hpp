@@ -37,11 +37,11 @@ template <class S> struct EnergyShare {
 // that C does not follow node by node.
 template <class S> struct EnergyFields {
   const State<S>& st;
-  const std::vector<S>& body_force_y;
+  const NodeField<S>& body_force_y;
   const LawConstants<S>& law;
   const ForceKernel<S>& kernel;
-  const std::vector<Wide<S>>& density;
-  const std::vector<Wide<S>>& complementary_per_node;
+  const std::vector<Wide<S>>& density;  // the plate's
+  const NodeField<Wide<S>>& complementary_per_node;
 };
 
 template <class S> EnergyShare<S> energy_share_of_row(const GridShape& g, int j, const EnergyFields<S>& f) {
@@ -101,20 +101,20 @@ EnergySample energies_from_shares(double time, const std::vector<EnergyShare<S>>
 // kept by the caller from sample to sample: a fresh megabyte per sample costs its page faults
 // every time). `complementary_per_node`: as EnergyFields'.
 template <class S>
-std::vector<EnergyShare<S>> plate_energy_shares(const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
+std::vector<EnergyShare<S>> plate_energy_shares(const GridShape& g, const State<S>& st, const NodeField<S>& body_force_y,
                                                 const LawConstants<S>& law, const ForceKernel<S>& kernel,
                                                 std::vector<Wide<S>>& density,
-                                                const std::vector<Wide<S>>& complementary_per_node = {}) {
+                                                const NodeField<Wide<S>>& complementary_per_node = {}) {
   kernel.energy_density(st.ux.data(), st.uy.data(), density);
   return energy_shares<S>(g, 0, g.ny, {st, body_force_y, law, kernel, density, complementary_per_node});
 }
 
 // One process's sample of the whole plate; C is `initial_complementary` plus the per-node shares.
 template <class S>
-EnergySample sample_energies(double time, const GridShape& g, const State<S>& st, const std::vector<S>& body_force_y,
+EnergySample sample_energies(double time, const GridShape& g, const State<S>& st, const NodeField<S>& body_force_y,
                              const LawConstants<S>& law, const ForceKernel<S>& kernel, std::vector<Wide<S>>& density,
                              const Wide<S>& initial_complementary = Wide<S>(0),
-                             const std::vector<Wide<S>>& complementary_per_node = {}) {
+                             const NodeField<Wide<S>>& complementary_per_node = {}) {
   return energies_from_shares(time, plate_energy_shares(g, st, body_force_y, law, kernel, density, complementary_per_node),
                               initial_complementary);
 }

@@ -30,10 +30,18 @@ template <class S> struct MirrorShare {
   char damage_mirrored = 1;
 };
 
+// Where the u of a row's mirror images is read: the state's own arrays on one process; on a
+// split run's rank, the images of its rows below the crack line (Engine::exchange_mirror_rows).
+template <class S> struct MirrorImages {
+  const NodeField<S>& ux;
+  const NodeField<S>& uy;
+};
+
 // Row j's share; `damage` may be empty (no damage comparison). A split run's rank reads its own
 // rows and their mirror images (Communicator::exchange_mirror_rows).
 template <class S>
-MirrorShare<S> mirror_share_of_row(const GridShape& g, int j, const State<S>& st, const std::vector<S>& damage) {
+MirrorShare<S> mirror_share_of_row(const GridShape& g, int j, const State<S>& st, const std::vector<S>& damage,
+                                   const MirrorImages<S>& images) {
   using W = Wide<S>;
   // Four running maxima, by column modulo 4: one would make every node wait for the previous
   // node's compare-and-move (x87 for double runs). Maxima are exact, so splitting them changes
@@ -49,7 +57,7 @@ MirrorShare<S> mirror_share_of_row(const GridShape& g, int j, const State<S>& st
     if (squared > largest_squared[i & 3]) largest_squared[i & 3] = squared;
     if (!below) continue;
     const int mirror = image + i;
-    const W dy = abs(uy + W(st.uy[mirror])), dx = abs(ux - W(st.ux[mirror]));
+    const W dy = abs(uy + W(images.uy[mirror])), dx = abs(ux - W(images.ux[mirror]));
     if (dy > worst[i & 3]) worst[i & 3] = dy;
     if (dx > worst[i & 3]) worst[i & 3] = dx;
     if (!damage.empty() && !(damage[n] == damage[mirror])) share.damage_mirrored = 0;
@@ -63,8 +71,14 @@ MirrorShare<S> mirror_share_of_row(const GridShape& g, int j, const State<S>& st
 
 template <class S>
 std::vector<MirrorShare<S>> mirror_shares(const GridShape& g, int first, int end, const State<S>& st,
+                                          const std::vector<S>& damage, const MirrorImages<S>& images, int threads = 0) {
+  return row_shares<MirrorShare<S>>(
+      g.ny, first, end, g.nx, [&](int j) { return mirror_share_of_row(g, j, st, damage, images); }, threads);
+}
+template <class S>
+std::vector<MirrorShare<S>> mirror_shares(const GridShape& g, int first, int end, const State<S>& st,
                                           const std::vector<S>& damage, int threads = 0) {
-  return row_shares<MirrorShare<S>>(g.ny, first, end, g.nx, [&](int j) { return mirror_share_of_row(g, j, st, damage); }, threads);
+  return mirror_shares(g, first, end, st, damage, MirrorImages<S>{st.ux, st.uy}, threads);
 }
 
 template <class S> MirrorShare<S> combined(const std::vector<MirrorShare<S>>& rows) {

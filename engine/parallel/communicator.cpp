@@ -27,7 +27,7 @@ class Solo final : public Communicator {
   void exchange_halo(const std::vector<NodeArray>&, int, const RowStarts&, int) override {}
   void gather_rows(const std::vector<NodeArray>&, int, const RowStarts&) override {}
   void move_rows(const std::vector<NodeArray>&, int, const RowStarts&, const RowStarts&) override {}
-  void exchange_mirror_rows(const std::vector<NodeArray>&, int, const RowStarts&, int) override {}
+  void exchange_mirror_rows(const std::vector<NodeArray>&, const std::vector<NodeArray>&, int, const RowStarts&, int) override {}
   std::vector<double> gather_all(double value) override { return {value}; }
   std::string gather_bytes(const std::string& bytes) override { return bytes; }
   std::int64_t sum(std::int64_t value) override { return value; }

@@ -12,10 +12,13 @@
 
 namespace brittle {
 
-// A per-node array, nodes in row-major order (rows of nx nodes), `bytes` bytes per node.
+// A per-node array, nodes in row-major order (rows of nx nodes), `bytes` bytes per node, that
+// holds the rows from `first_row` on (a rank's window of the plate: core/node_field.hpp): row
+// j starts at byte (j - first_row) nx bytes. Every row a call reads or writes lies in it.
 struct NodeArray {
   void* data;
   std::size_t bytes;
+  int first_row = 0;
 };
 
 // Rows [starts[r], starts[r + 1]) belong to rank r.
@@ -34,7 +37,8 @@ class Communicator {
   // (clipped to the grid), for every array.
   virtual void exchange_halo(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int width) = 0;
   // Rank 0 receives every other rank's rows of every array (the whole plate on rank 0, which
-  // alone checks, samples and writes; the others keep their own rows and halos).
+  // alone writes the files; the others keep their own rows and halos). Rank 0's arrays hold
+  // the plate (first_row 0).
   virtual void gather_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts) = 0;
   // Rows change owners, from the split `from` to the split `to`: every rank receives, from its
   // old owner, each row it owns in `to` and did not own in `from`, for every array.
@@ -42,8 +46,10 @@ class Communicator {
   // Every rank receives, from their owners, the mirror images of its own rows below row `below`
   // (row j's image is row `rows` - 1 - j, rows = starts.back()), for every array: what the mirror
   // measures compare (the pairs of the rows below the crack line), a quarter of a plate moved in
-  // all, never a plate to one rank.
-  virtual void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int below) = 0;
+  // all, never a plate to one rank. The owners send from `own`; the images arrive in `images`
+  // (arrays of the same kinds, in the same order), but for those the rank owns itself.
+  virtual void exchange_mirror_rows(const std::vector<NodeArray>& own, const std::vector<NodeArray>& images, int nx,
+                                    const RowStarts& starts, int below) = 0;
   // Every rank's `value`, by rank, on every rank.
   virtual std::vector<double> gather_all(double value) = 0;
   // Rank 0 receives every rank's `bytes`, concatenated in rank order (the others receive

@@ -47,12 +47,13 @@ class Ranks final : public Communicator {
     copy_rows(arrays, nx, moving);
   }
 
-  void exchange_mirror_rows(const std::vector<NodeArray>& arrays, int nx, const RowStarts& starts, int below) override {
+  void exchange_mirror_rows(const std::vector<NodeArray>& own, const std::vector<NodeArray>& images_of, int nx,
+                            const RowStarts& starts, int below) override {
     const int ny = starts.back();
     auto images = [&](int r, int q, auto&& each) {  // rows of q's that are images of r's rows below `below`
       each(std::max(ny - std::min(starts[r + 1], below), starts[q]), std::min(ny - starts[r], starts[q + 1]));
     };
-    copy_rows(arrays, nx, images);
+    copy_rows(own, images_of, nx, images);
   }
 
   std::string gather_bytes(const std::string& bytes) override {
@@ -89,9 +90,10 @@ class Ranks final : public Communicator {
         offsets[r] = checked_count(std::size_t(starts[r]) * nx * a.bytes);
       }
       if (rank_ == 0) {
+        if (a.first_row != 0) throw std::logic_error("gather_rows: rank 0's arrays must hold the plate");
         MPI_Gatherv(MPI_IN_PLACE, 0, MPI_BYTE, a.data, counts.data(), offsets.data(), MPI_BYTE, 0, comm_);
       } else {
-        char* mine = static_cast<char*>(a.data) + std::size_t(offsets[rank_]);
+        char* mine = static_cast<char*>(a.data) + std::size_t(starts[rank_] - a.first_row) * nx * a.bytes;
         MPI_Gatherv(mine, counts[rank_], MPI_BYTE, nullptr, nullptr, nullptr, MPI_BYTE, 0, comm_);
       }
     }
@@ -134,17 +136,23 @@ class Ranks final : public Communicator {
 
  private:
   // Copies rows between ranks, all at once: `rows(r, q, each)` calls each(lo, hi) for the rows
-  // [lo, hi) of rank q's that rank r receives (an empty range when hi <= lo).
+  // [lo, hi) of rank q's that rank r receives (an empty range when hi <= lo), sent from
+  // `from` and received into `to` (the same arrays but for the mirror images).
   template <class Rows> void copy_rows(const std::vector<NodeArray>& arrays, int nx, Rows&& rows) {
+    copy_rows(arrays, arrays, nx, rows);
+  }
+  template <class Rows>
+  void copy_rows(const std::vector<NodeArray>& from, const std::vector<NodeArray>& to, int nx, Rows&& rows) {
     std::vector<MPI_Request> requests;
     for (int q = 0; q < size_; ++q) {
       if (q == rank_) continue;
-      for (std::size_t k = 0; k < arrays.size(); ++k) {
+      for (std::size_t k = 0; k < from.size(); ++k) {
         auto post = [&, k](bool send, int peer) {
           return [&, k, send, peer](int lo, int hi) {
             if (lo >= hi) return;
-            char* at = static_cast<char*>(arrays[k].data) + std::size_t(lo) * nx * arrays[k].bytes;
-            const int count = checked_count(std::size_t(hi - lo) * nx * arrays[k].bytes);
+            const NodeArray& a = send ? from[k] : to[k];
+            char* at = static_cast<char*>(a.data) + std::size_t(lo - a.first_row) * nx * a.bytes;
+            const int count = checked_count(std::size_t(hi - lo) * nx * a.bytes);
             requests.emplace_back();
             if (send) MPI_Isend(at, count, MPI_BYTE, peer, int(k), comm_, &requests.back());
             else MPI_Irecv(at, count, MPI_BYTE, peer, int(k), comm_, &requests.back());

@@ -5,8 +5,10 @@
 // terms in its family order, so no bit depends on the number of ranks and nothing is reduced
 // across them. What an evaluation reads of the partners is u and (damage-dependent model)
 // s_crit; both are copied from their owners into the halo rows, `radius` rows either side,
-// before every evaluation. Every array is plate-sized on every rank (the simple layout:
-// README, "Running under MPI", says what it costs). The checks and samples are computed by rows,
+// before every evaluation. The engine's per-node arrays (u, v, a, the body force and C) hold
+// only a rank's rows and its halo rows on every rank but rank 0, which holds the plate for the
+// files it writes; the kernels' bond state and the recorder's fields are still plate-sized on
+// every rank (README, "Running under MPI", says what it costs). The checks and samples are computed by rows,
 // each rank its own, and combined on rank 0 in row order (row_shares_to_root); synchronize()
 // fills in the other ranks' rows on rank 0 only for what needs the plate: snapshots,
 // checkpoints and the outputs at the end.
@@ -29,8 +31,7 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
     throw InputError("mpirun -np", "at most one rank per row: " + std::to_string(g.ny) + " for this grid; got " +
                                        std::to_string(comm.size()));
   rows_ = balanced_row_starts(g.ny, comm.size(), rows_crossing_an_edge(search_order_stencil(scene_.grid.horizon_factor)));
-  const int first = rows_[comm.rank()], end = rows_[comm.rank() + 1];
-  if (!kernel_->set_rows(first, end))
+  if (!kernel_->set_rows(0, g.ny))  // the rows are the kernel's at the end of the constructor (split_kernel)
     throw InputError("conventions.damage_update",
                      "in_loop refreshes each node's s_crit as the node loop passes it, a chain through every node in "
                      "index order that cannot be split into ranks: lagged, or mpirun -np 1 for this scene");
@@ -38,18 +39,44 @@ template <class S, class Acc> void Engine<S, Acc>::distribute(Communicator& comm
   shuffle_rank_rows_ = std::getenv("BRITTLE_TEST_SHUFFLE_RANK_ROWS") != nullptr;
 }
 
+template <class S, class Acc> void Engine<S, Acc>::split_kernel() {
+  const RowRange own = own_rows();
+  hold_rows(own.first, own.end);
+  kernel_->set_rows(own.first, own.end);
+}
+
+template <class S, class Acc> typename Engine<S, Acc>::NodeRange Engine<S, Acc>::held_nodes(RowRange rows) const {
+  const GridShape& g = grid_.shape;
+  const int radius = stencil_radius(scene_.grid.horizon_factor);
+  if (comm_->rank() == 0) return {0, g.nodes()};  // it writes the files, from the plate a gather gives it
+  return {std::int64_t(std::max(0, rows.first - radius)) * g.nx, std::int64_t(std::min(g.ny, rows.end + radius)) * g.nx};
+}
+
+template <class S, class Acc> void Engine<S, Acc>::hold_rows(int first, int end) {
+  const auto [from, to] = held_nodes({first, end});
+  state_.rewindow(from, to);
+  body_force_y_.rewindow(from, to);
+  if (!complementary_work_per_node_.empty()) complementary_work_per_node_.rewindow(from, to);
+  kernel_->set_state_first_node(from);
+  communication_.largest_state_nodes = std::max(communication_.largest_state_nodes, state_.nodes());
+}
+
 // The halo: what the partners' evaluations read (u, and s_crit for the damage-dependent model).
 // The samples: all but the accelerations. Everything: all a rank's rows hold.
 template <class S, class Acc> std::vector<NodeArray> Engine<S, Acc>::node_arrays(Arrays which) {
   const bool halo = which == Arrays::Halo;
   std::vector<NodeArray> out;
+  const int nx = grid_.shape.nx;
+  auto held = [nx](auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    return NodeArray{field.data(), sizeof(T), int(field.first_node() / nx)};
+  };
   for (auto* f : {&state_.ux, &state_.uy, &state_.vx, &state_.vy, &state_.ax, &state_.ay}) {
     const bool read_by_partners = f == &state_.ux || f == &state_.uy, acceleration = f == &state_.ax || f == &state_.ay;
-    if (halo ? read_by_partners : which == Arrays::Everything || !acceleration) out.push_back({f->data(), sizeof(S)});
+    if (halo ? read_by_partners : which == Arrays::Everything || !acceleration) out.push_back(held(*f));
   }
-  for (const auto& a : kernel_->bond_arrays(halo)) out.push_back({a.data, a.bytes});
-  if (!halo && !complementary_work_per_node_.empty())
-    out.push_back({complementary_work_per_node_.data(), sizeof(Wide<S>)});
+  for (const auto& a : kernel_->bond_arrays(halo)) out.push_back({a.data, a.bytes});  // the plate's
+  if (!halo && !complementary_work_per_node_.empty()) out.push_back(held(complementary_work_per_node_));
   return out;
 }
 
@@ -82,13 +109,26 @@ template <class S, class Acc> typename Engine<S, Acc>::RowRange Engine<S, Acc>::
   return {rows_[comm_->rank()], rows_[comm_->rank() + 1]};
 }
 
-template <class S, class Acc> void Engine<S, Acc>::exchange_mirror_rows(std::vector<S>& field) {
-  if (!comm_) return;
-  field.resize(std::size_t(grid_.shape.nodes()));
+template <class S, class Acc> MirrorImages<S> Engine<S, Acc>::exchange_mirror_rows(std::vector<S>& field) {
+  if (!comm_) return {state_.ux, state_.uy};
+  const GridShape& g = grid_.shape;
+  field.resize(std::size_t(g.nodes()));
+  // The images of own rows [first, min(end, below)): rows [ny - min(end, below), ny - first).
+  const RowRange own = own_rows();
+  const int below = g.rows_below_crack_line(), last = std::min(own.end, below);
+  const int image_first = own.first < last ? g.ny - last : 0, image_end = own.first < last ? g.ny - own.first : 0;
+  mirror_ux_.rewindow(std::int64_t(image_first) * g.nx, std::int64_t(image_end) * g.nx);
+  mirror_uy_.rewindow(std::int64_t(image_first) * g.nx, std::int64_t(image_end) * g.nx);
+  // The images this rank owns itself (the rows at the crack line when its rows straddle it).
+  for (std::int64_t n = std::int64_t(std::max(image_first, own.first)) * g.nx; n < std::int64_t(std::min(image_end, own.end)) * g.nx; ++n)
+    mirror_ux_[n] = state_.ux[n], mirror_uy_[n] = state_.uy[n];
   time_samples([&] {
-    comm_->exchange_mirror_rows({{state_.ux.data(), sizeof(S)}, {state_.uy.data(), sizeof(S)}, {field.data(), sizeof(S)}},
-                                grid_.shape.nx, rows_, grid_.shape.rows_below_crack_line());
+    auto held = [&](NodeField<S>& f) { return NodeArray{f.data(), sizeof(S), int(f.first_node() / g.nx)}; };
+    const NodeArray damage{field.data(), sizeof(S), 0};
+    comm_->exchange_mirror_rows({held(state_.ux), held(state_.uy), damage}, {held(mirror_ux_), held(mirror_uy_), damage}, g.nx,
+                                rows_, below);
   });
+  return {mirror_ux_, mirror_uy_};
 }
 
 template <class S, class Acc> std::string Engine<S, Acc>::bytes_to_root(const std::string& bytes) const {
@@ -117,7 +157,7 @@ template <class S, class Acc> void Engine<S, Acc>::distributed_step() {
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
   const bool velocity_verlet = scene_.numerics.integrator == Integrator::VelocityVerlet;
   double seconds = 0;  // this rank's work, without the waits in the halo exchange
-  std::vector<S> uy_before;
+  NodeField<S> uy_before;
   timed(seconds, [&] {
     if (load_changes) uy_before = state_.uy;
     if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, first, end, rounding_clock(step_));
@@ -157,9 +197,14 @@ template <class S, class Acc> void Engine<S, Acc>::rebalance_ranks(double second
     if (!move_edges_toward_faster(next, comm_->gather_all(rank_seconds_), kMaxRowsPerMove)) return;
   }
   if (next == rows_) return;
+  // The rows a rank receives must lie in what it holds: it holds its old and new rows' windows
+  // while they move, then the new one's.
+  const int r = comm_->rank();
+  hold_rows(std::min(rows_[r], next[r]), std::max(rows_[r + 1], next[r + 1]));
   comm_->move_rows(node_arrays(Arrays::Everything), grid_.shape.nx, rows_, next);
   rows_ = std::move(next);
-  kernel_->set_rows(rows_[comm_->rank()], rows_[comm_->rank() + 1]);
+  hold_rows(rows_[r], rows_[r + 1]);
+  kernel_->set_rows(rows_[r], rows_[r + 1]);
   exchange_halo();  // the new halo rows too: the samples taken before the next step (the energy density) read them
   ++communication_.row_moves;
 }

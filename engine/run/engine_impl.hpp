@@ -41,14 +41,20 @@ std::unique_ptr<ForceKernel<S>> make_kernel(const Scene& scene, const Grid<S>& g
                                             int threads);
 
 template <class S, class Acc>
-Engine<S, Acc>::Engine(const Scene& scene, int threads)
+Engine<S, Acc>::Engine(const Scene& scene, int threads, Communicator* processes)
     : scene_(scene), grid_(make_grid<S>(scene.grid)), law_(law_constants<S>(scene, grid_)), threads_(threads) {
   perturb_coordinates(scene_, grid_);  // before the kernel takes its bond vectors from the grid
   store_coordinates(grid_, scene.grid.coordinate_decimals,
                     scene.numerics.single_precision_part == SinglePrecisionPart::Coordinates);
   kernel_ = make_kernel<S, Acc>(scene_, grid_, law_, threads_);
   const std::int64_t n_nodes = grid_.shape.nodes();
-  state_.resize(n_nodes);
+  if (processes) distribute(*processes);  // the rows, before any per-node array is allocated
+  // A split run's rank allocates only the rows it holds; but the static preload and C's start
+  // are computed over the plate, whose rows it drops at the end of this constructor.
+  const bool plate_first = !comm_ || scene.loading.mode == LoadingMode::Preloaded;
+  const NodeRange held = plate_first ? NodeRange{0, n_nodes} : held_nodes(own_rows());
+  state_.resize(held.first, held.end);
+  kernel_->set_state_first_node(held.first);
   perturb_velocity(scene_, grid_.shape, state_.vx, state_.vy);
   set_body_force(S(scene.loading.traction));
   dt_ = S(scene.numerics.time_step);
@@ -71,15 +77,20 @@ Engine<S, Acc>::Engine(const Scene& scene, int threads)
     std::vector<Wide<S>> density;
     const EnergyShare<S> sums = sum_in_row_order(plate_energy_shares(grid_.shape, state_, body_force_y_, law_, *kernel_, density));
     initial_complementary_work_ = sums.load_work - sums.elastic;
-    complementary_work_per_node_.assign(size_t(n_nodes), Wide<S>(0));
+    complementary_work_per_node_.assign(n_nodes, Wide<S>(0));
   }
-  evaluate_accelerations();  // a(0) = F(u(0)) / rho (sudden: u = 0, so b / rho)
+  if (comm_) split_kernel();  // after the preload's energies, which are the plate's
+  // a(0) = F(u(0)) / rho (sudden: u = 0, so b / rho); a split run's rank its own rows (the halo's
+  // u is every rank's u(0)).
+  evaluate_accelerations();
 }
 
 template <class S, class Acc> void Engine<S, Acc>::set_body_force(const S& traction) {
   const S sigma = scene_.numerics.single_constants.traction ? stored_as_float(traction) : traction;
-  body_force_y_ = edge_traction_body_force(grid_.shape, sigma, loaded_row_thickness(grid_));
-  perturb_traction(scene_, grid_.shape, body_force_y_);
+  std::vector<S> plate = edge_traction_body_force(grid_.shape, sigma, loaded_row_thickness(grid_));
+  perturb_traction(scene_, grid_.shape, plate);
+  body_force_y_ = std::move(plate);
+  body_force_y_.rewindow(state_.first_node(), state_.end_node());  // a split run's window (distribute)
   applied_traction_ = traction;
 }
 
@@ -101,13 +112,16 @@ template <class S, class Acc> void Engine<S, Acc>::evaluate_accelerations(std::i
 }
 
 template <class S, class Acc>
-void Engine<S, Acc>::restore(State<S> state, std::int64_t step, std::vector<Wide<S>> complementary_work) {
-  if (state.nodes() != state_.nodes()) throw std::invalid_argument("state has the wrong number of nodes");
-  if (complementary_work.size() != complementary_work_per_node_.size())
+void Engine<S, Acc>::restore(State<S> state, std::int64_t step, NodeField<Wide<S>> complementary_work) {
+  const std::int64_t nodes = grid_.shape.nodes();
+  if (state.nodes() != nodes) throw std::invalid_argument("state has the wrong number of nodes");
+  if (complementary_work.size() != (preloaded_ ? nodes : 0))
     throw std::invalid_argument("complementary work has the wrong number of nodes");
   state_ = std::move(state);
   step_ = step;
   complementary_work_per_node_ = std::move(complementary_work);
+  if (comm_) hold_rows(own_rows().first, own_rows().end);
+  kernel_->set_state_first_node(state_.first_node());
   if (preloaded_) set_preloaded_body_force(step_);
 }
 
@@ -115,7 +129,7 @@ template <class S, class Acc> void Engine<S, Acc>::step() {
   if (comm_) return distributed_step();
   const std::int64_t nodes = grid_.shape.nodes();
   const bool load_changes = preloaded_ && preloaded_traction(step_ + 1) != applied_traction_;
-  const std::vector<S> uy_before = load_changes ? state_.uy : std::vector<S>();
+  const NodeField<S> uy_before = load_changes ? state_.uy : NodeField<S>();
   const bool velocity_verlet = scene_.numerics.integrator == Integrator::VelocityVerlet;
   if (velocity_verlet) kick_drift(state_, half_dt_, dt_, threads_, 0, -1, rounding_clock(step_));
   else position_verlet_kick_drift(state_, step_, dt_, threads_, 0, -1, rounding_clock(step_));
@@ -130,8 +144,8 @@ template <class S, class Acc> void Engine<S, Acc>::step() {
 // with the kicks' 1/2 (b_n + b_n+1) (u_n+1 - u_n), b . u V - C stays the discrete work. Kept per
 // node, so that each rank adds its own rows' shares and the total is summed in node order.
 template <class S, class Acc>
-void Engine<S, Acc>::advance_load(const std::vector<S>& uy_before, std::int64_t first, std::int64_t end) {
-  const std::vector<S> by_before = body_force_y_;
+void Engine<S, Acc>::advance_load(const NodeField<S>& uy_before, std::int64_t first, std::int64_t end) {
+  const NodeField<S> by_before = body_force_y_;
   set_preloaded_body_force(step_ + 1);
   using W = Wide<S>;
   for (std::int64_t n = first; n < end; ++n)

@@ -24,6 +24,7 @@
 //
 // The pre-crack is not affected: it is decided on grid indices (precrack.hpp), never on the
 // perturbed coordinates, and bond families are stencil offsets, also indices.
+#include "core/node_field.hpp"
 #include "discretization/grid.hpp"
 #include "scene/scene.hpp"
 
@@ -104,7 +105,7 @@ template <class S> void perturb_traction(const Scene& scene, const GridShape& g,
   }
 }
 
-template <class S> void perturb_velocity(const Scene& scene, const GridShape& g, std::vector<S>& vx, std::vector<S>& vy) {
+template <class S> void perturb_velocity(const Scene& scene, const GridShape& g, NodeField<S>& vx, NodeField<S>& vy) {
   if (scene.perturbation.kind != PerturbationKind::Velocity) return;
   const std::vector<double> p = perturbation_pattern(component_keys(g, g.ny / 2));
   const double size = scene.perturbation.epsilon * perturbation_velocity_scale(scene);
@@ -112,6 +113,7 @@ template <class S> void perturb_velocity(const Scene& scene, const GridShape& g,
   for (int j = g.ny / 2; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i, k += 2) {
       const int n = g.index(i, j);
+      if (!vx.holds(n)) continue;  // a split run's rank: another rank's node
       vx[n] = S(size * p[k]);
       vy[n] = S(size * p[k + 1]);
     }

@@ -79,8 +79,8 @@ template <class S, class Acc> class Recorder {
     if (damage_in_snapshot && root && engine_.communicator()) engine_.kernel().damage(damage_);
     else if (mirror || crack || damage_in_snapshot) engine_.kernel().damage_of_nodes(damage_, first_node, end_node, false);
     if (mirror) {
-      engine_.exchange_mirror_rows(damage_);
-      auto shares = mirror_shares(g, own.first, own.end, st, damage_, engine_.threads());
+      const MirrorImages<S> images = engine_.exchange_mirror_rows(damage_);
+      auto shares = mirror_shares(g, own.first, own.end, st, damage_, images, engine_.threads());
       struct Probe {
         S uy_a, uy_b;
       };
@@ -136,8 +136,8 @@ template <class S, class Acc> class Recorder {
         snap.fields.push_back({kTrackedDamageField, crack_damage_, plane});
       }
     }
-    if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux, st.uy), vectors});
-    if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx, st.vy), vectors});
+    if (scene_.wants_field(Field::Displacement)) snap.fields.push_back({"displacement", interleave(st.ux.values(), st.uy.values()), vectors});
+    if (scene_.wants_field(Field::Velocity)) snap.fields.push_back({"velocity", interleave(st.vx.values(), st.vy.values()), vectors});
     if (scene_.wants_field(Field::EnergyDensity)) {  // record() computed it
       std::vector<S> narrow(density_.size());
       for (size_t n = 0; n < density_.size(); ++n) narrow[n] = S(density_[n]);

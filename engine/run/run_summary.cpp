@@ -48,6 +48,10 @@ json summary_to_json(const RunSummary& s) {
   if (const auto& c = s.communication) {
     j["communication_seconds"] = {{"halo", c->halo_seconds}, {"gather", c->gather_seconds}, {"samples", c->sample_seconds}};
     j["rank_rows"] = {{"moves", c->row_moves}, {"last_starts", c->rank_rows}};
+    if (!c->state_nodes.empty()) {
+      j["rank_rows"]["state_nodes"] = c->state_nodes;
+      j["rank_rows"]["largest_state_nodes"] = c->largest_state_nodes;
+    }
     j["plate_gathers"] = c->plate_gathers;
   }
   put(j, "ns_per_bond_update", s.ns_per_bond_update);
@@ -89,7 +93,9 @@ RunSummary summary_from_json(const json& j) {
     const json &seconds = j.at("communication_seconds"), &rows = j.at("rank_rows");
     s.communication = RunSummary::Communication{seconds.at("halo").get<double>(), seconds.at("gather").get<double>(),
                                                 seconds.value("samples", 0.0), rows.at("moves").get<std::int64_t>(), j.value("plate_gathers", std::int64_t(0)),
-                                                rows.at("last_starts").get<std::vector<int>>()};
+                                                rows.at("last_starts").get<std::vector<int>>(),
+                                                rows.value("state_nodes", std::vector<std::int64_t>()),
+                                                rows.value("largest_state_nodes", std::vector<std::int64_t>())};
   }
   take(j, "ns_per_bond_update", s.ns_per_bond_update);
   take(j, "state_sha256", s.state_sha256);

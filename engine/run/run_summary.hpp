@@ -34,6 +34,9 @@ struct RunSummary {
     std::int64_t row_moves = 0;
     std::int64_t plate_gathers = 0;  // how often rank 0 received the plate (snapshots, checkpoints, the end)
     std::vector<int> rank_rows;
+    // Per rank: the nodes its engine arrays (u, v, a, the body force, C) held at the end, and
+    // at most during the run (rank 0 holds the plate; the others their rows and halo rows).
+    std::vector<std::int64_t> state_nodes, largest_state_nodes;
   };
   std::optional<Communication> communication;
 

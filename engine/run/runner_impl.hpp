@@ -33,7 +33,7 @@ template <class S> struct StabilityShare {
 
 template <class S>
 std::vector<StabilityShare<S>> stability_shares(const GridShape& g, int first, int end, const State<S>& st,
-                                                const std::vector<S>& body_force_y, int threads) {
+                                                const NodeField<S>& body_force_y, int threads) {
   using W = Wide<S>;
   return row_shares<StabilityShare<S>>(g.ny, first, end, g.nx, [&](int j) {
     StabilityShare<S> s;
@@ -190,7 +190,14 @@ RunTiming run_timing(const Engine<S, Acc>& engine, int threads, int ranks, doubl
   timing.threads = team_size(threads);
   timing.ranks = ranks;
   const auto& c = engine.communication();
-  timing.communication = {c.halo_seconds, c.gather_seconds, c.sample_seconds, c.row_moves, c.plate_gathers, engine.rank_rows()};
+  timing.communication = {c.halo_seconds, c.gather_seconds, c.sample_seconds, c.row_moves, c.plate_gathers, engine.rank_rows(),
+                          {}, {}};
+  if (Communicator* comm = engine.communicator()) {  // a collective: every rank of a split run comes here
+    for (const double n : comm->gather_all(double(engine.state().nodes())))
+      timing.communication.state_nodes.push_back(std::int64_t(n));  // exact: below 2^53
+    for (const double n : comm->gather_all(double(c.largest_state_nodes)))
+      timing.communication.largest_state_nodes.push_back(std::int64_t(n));
+  }
   return timing;
 }
 
@@ -206,7 +213,7 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
   const bool root = processes.rank() == 0;
   check_memory_fits(scene, derived, processes);  // before any file is written
   on_root(processes, [&] { prepare_out_dir<S>(scene, derived, options, paths, dir_and_name); });  // rank 0 alone writes
-  Engine<S, Acc> engine(scene, options.threads);
+  Engine<S, Acc> engine(scene, options.threads, &processes);
   Recorder<S, Acc> recorder(scene, derived, engine);
   Recording<S> rec;
   const CheckpointIdentity id{loaded.resolved, scalar_name<S>(), current_build_identity()};
@@ -218,9 +225,9 @@ template <class S, class Acc> nlohmann::json run_typed(const LoadedScene& loaded
     earlier_loop_seconds = cp.loop_seconds;
     resume_from(engine, rec, std::move(cp));
   } else {
+    if (engine.communicator() && recorder.needs_plate(0)) engine.synchronize(Engine<S, Acc>::Gather::Samples);
     recorder.record(0, rec);
   }
-  engine.distribute(processes);  // after the restore: every rank starts from the whole plate
   auto save = [&](double loop_seconds) {
     on_root(processes, [&] {
       const Checkpoint<S> cp = checkpoint_of(engine, rec, loop_seconds);

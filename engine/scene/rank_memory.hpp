@@ -1,8 +1,10 @@
 #pragma once
-// How much memory each process of a run takes, in the layout of today (README, "Running under
-// MPI"): every rank holds the whole plate's state, and rank 0 also keeps the snapshots until the
-// end and builds NAME.h5 in memory before writing it once. So more ranks do not lower any rank's
-// memory; `brittle check --ranks N` prints these figures.
+// How much memory each process of a run takes (README, "Running under MPI"), counted as if every
+// rank held the whole plate's state: the engine's own per-node arrays (u, v, a, the body force,
+// C) hold only a rank's rows and halo on ranks other than 0, which this does not count yet, so it
+// over-estimates those ranks; the kernels' and the recorder's arrays are the plate's on every
+// rank. Rank 0 also keeps the snapshots until the end and builds NAME.h5 in memory before
+// writing it once. `brittle check --ranks N` prints these figures.
 #include "scene/derived.hpp"
 #include "scene/scene.hpp"
 

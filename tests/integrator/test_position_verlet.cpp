@@ -47,7 +47,7 @@ TEST(PositionVerlet, TwoStepsByHand) {
                                                                {"perturbation.epsilon", "1e-3"}});
   DoubleEngine e(l.scene, 1);
   const double dt = e.time_step();
-  const std::vector<double> vx0 = e.state().vx, vy0 = e.state().vy;
+  const std::vector<double> vx0 = e.state().vx.values(), vy0 = e.state().vy.values();
   e.step();
   int moved = 0;
   for (size_t n = 0; n < vx0.size(); ++n) {
@@ -57,7 +57,7 @@ TEST(PositionVerlet, TwoStepsByHand) {
     moved += vy0[n] != 0;
   }
   EXPECT_GT(moved, 50);
-  const std::vector<double> ux1 = e.state().ux, uy1 = e.state().uy;
+  const std::vector<double> ux1 = e.state().ux.values(), uy1 = e.state().uy.values();
   std::vector<double> ax1, ay1;
   direct_accelerations(e, ux1, uy1, ax1, ay1);
   e.step();
@@ -88,10 +88,10 @@ TEST(PositionVerlet, ConservesTheDiscreteEnergyOfTheStormerScheme) {
                                                                {"time.end", "5e-5"}});
   DoubleEngine e(l.scene, 1);
   const double dt = e.time_step(), rho = e.law().density, V = e.law().volume;
-  const std::vector<double>& b = e.body_force();
+  const std::vector<double>& b = e.body_force().values();
   const int steps = 2000;
   double worst = 0, scale = 0;
-  std::vector<double> ux = e.state().ux, uy = e.state().uy;  // u(n)
+  std::vector<double> ux = e.state().ux.values(), uy = e.state().uy.values();  // u(n)
   for (int k = 1; k <= steps; ++k) {
     e.step();
     const State<double>& st = e.state();  // u(n+1), a(n+1)
@@ -106,7 +106,7 @@ TEST(PositionVerlet, ConservesTheDiscreteEnergyOfTheStormerScheme) {
     }
     worst = std::max(worst, double(std::abs(h)));
     scale = std::max(scale, double(std::abs(work)));
-    ux = st.ux, uy = st.uy;
+    ux = st.ux.values(), uy = st.uy.values();
   }
   const double strain = 12e6 / 65e9;  // sigma / E of small_scene
   const double bound = 10 * strain * scale + 10 * 2.2e-16 * std::sqrt(double(steps)) * scale;

@@ -42,10 +42,10 @@ TEST(StateHash, EverySignificantBitCounts) {
   // bit of the first node's ux: the two ends of the hashed bytes of a value, at the two ends of
   // the hashed fields.
   State<S> changed = run.engine.state();
-  reinterpret_cast<unsigned char*>(&changed.vy.back())[9] ^= 0x01;
+  reinterpret_cast<unsigned char*>(&changed.vy[changed.nodes() - 1])[9] ^= 0x01;
   EXPECT_NE(run.hash(changed), before);
   changed = run.engine.state();
-  reinterpret_cast<unsigned char*>(&changed.ux.front())[0] ^= 0x01;
+  reinterpret_cast<unsigned char*>(&changed.ux[0])[0] ^= 0x01;
   EXPECT_NE(run.hash(changed), before);
 }
 

@@ -28,8 +28,8 @@ struct Outcome {
   std::int64_t entries = 0, broken = 0;
 };
 
-template <class S> void append_all(std::vector<std::uint8_t>& out, const std::vector<S>& values) {
-  for (const S& x : values) append_value_bytes(out, x);
+template <class Values> void append_all(std::vector<std::uint8_t>& out, const Values& values) {
+  for (const auto& x : values) append_value_bytes(out, x);
 }
 
 template <class S, class Acc> Outcome outcome_of(Engine<S, Acc>& engine) {
@@ -272,7 +272,7 @@ TEST(FastKernel, StableStretchChangesOnlyTheRounding) {
   for (int k = 0; k < steps; ++k) difference.step(), stable.step();
   double largest = 0, largest_change = 0;
   bool same_bits = true;
-  for (size_t n = 0; n < difference.state().uy.size(); ++n) {
+  for (std::int64_t n = 0; n < difference.state().uy.size(); ++n) {
     largest = std::max(largest, std::abs(difference.state().uy[n]));
     largest_change = std::max(largest_change, std::abs(difference.state().uy[n] - stable.state().uy[n]));
     same_bits = same_bits && difference.state().uy[n] == stable.state().uy[n];
@@ -601,7 +601,7 @@ TEST(FastKernel, RestoresTheReferenceBondState) {
   fast.kernel().append_bond_state(after_fast);
   EXPECT_EQ(first_difference(after_fast, after_ref), -1);
   std::vector<std::uint8_t> u_ref, u_fast;
-  append_all(u_ref, reference.state().ux), append_all(u_fast, fast.state().ux);
+  append_all(u_ref, reference.state().ux.values()), append_all(u_fast, fast.state().ux.values());
   EXPECT_EQ(first_difference(u_fast, u_ref), -1);
 
   // Clear one intact bond's bit at one end only: node 0's first set bit.

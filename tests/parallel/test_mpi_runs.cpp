@@ -2,6 +2,7 @@
 // every summary number, every dataset of NAME.h5), errors once with the same status, no
 // output from a failed run, and checkpoints that move between rank counts. The runs are
 // small (60x24, 1840 steps) and oversubscribed (N up to 8 on this 2-core machine).
+#include "discretization/stencil.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -132,6 +133,39 @@ TEST(MpiRun, Fig4aSameBitsForAnyRanks) { expect_same_bits(scene_file("fig4a"), k
 TEST(MpiRun, SamplesAndChecksGiveRankZeroNoPlate) {
   for (const json& s : expect_same_bits(scene_file("fig4a"), kSmall + " --set 'outputs.snapshots=[1e-5,4.6e-5]'", {3, 8}))
     EXPECT_EQ(s["plate_gathers"], 2);
+}
+
+// The engine's per-node arrays (u, v, a, the body force; C too when preloaded) on a split run
+// (Engine::hold_rows): rank 0 holds the plate, from which it writes the files; every other rank
+// its own rows and the rows within the stencil's radius of them (what its evaluations read), so
+// that what it holds follows its rows, not the plate. 8 ranks on 60 x 24 own about 3 rows each
+// and hold at most 3 + 2 x 4 of the 24 while the rows follow the ranks' speeds; the summary's
+// rank_rows says what each held at the end and at most. The preloaded pulse with rows moved at
+// every step moves C too.
+TEST(MpiRun, RanksButTheFirstHoldTheirRowsAndTheirHaloOnly) {
+  const int nx = 60, ny = 24, radius = stencil_radius(4.01);  // kSmall; fig4a's horizon factor
+  ASSERT_EQ(radius, 4);  // the rows a node's family reaches (discretization/stencil.hpp)
+  auto expect_windows = [&](const json& s, bool rows_stay_near_a_third) {
+    const auto starts = s["rank_rows"]["last_starts"].get<std::vector<int>>();
+    const auto held = s["rank_rows"]["state_nodes"].get<std::vector<std::int64_t>>();
+    const auto largest = s["rank_rows"]["largest_state_nodes"].get<std::vector<std::int64_t>>();
+    ASSERT_EQ(held.size() + 1, starts.size());
+    EXPECT_EQ(held[0], nx * ny);
+    for (std::size_t r = 1; r < held.size(); ++r) {
+      const int first = std::max(0, starts[r] - radius), end = std::min(ny, starts[r + 1] + radius);
+      EXPECT_EQ(held[r], std::int64_t(end - first) * nx) << "rank " << r << " of " << held.size();
+      EXPECT_GE(largest[r], held[r]);
+      if (rows_stay_near_a_third) {
+        EXPECT_LT(largest[r], nx * ny) << "rank " << r << " of " << held.size();
+      }
+    }
+  };
+  for (const json& s : expect_same_bits(scene_file("fig4a"), kSmall, {8})) expect_windows(s, true);
+  // PreloadedRisingPulseSameBitsAndEnergies' run, its edges moved by up to 6 rows at every step.
+  const std::string preloaded = kSmall + " --set loading.mode=preloaded --set loading.preload_fraction=0.8 "
+                                         "--set loading.rise_time=1e-6 --set time.end=4e-6 --set outputs.snapshots=[4e-6]";
+  for (const json& s : expect_same_bits(scene_file("fig9a"), preloaded, {3}, "-x BRITTLE_TEST_SHUFFLE_RANK_ROWS=1"))
+    expect_windows(s, false);
 }
 
 // Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -6..6

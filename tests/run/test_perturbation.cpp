@@ -140,7 +140,7 @@ TEST(Perturbation, TractionChangesTheTopRowByEpsilonOfItself) {
   const double b = plain.body_force()[g.index(0, g.ny - 1)];
   ASSERT_GT(b, 0);
   const auto [change, rest] =
-      relative_change(pulled.body_force(), plain.body_force(), b, [&](int n) { return g.row(n) == g.ny - 1; });
+      relative_change(pulled.body_force().values(), plain.body_force().values(), b, [&](int n) { return g.row(n) == g.ny - 1; });
   // One rounding of b + b epsilon p: half an ulp of b, relative to b.
   const double tolerance = std::numeric_limits<double>::epsilon();
   EXPECT_NEAR(change, kEpsilon, tolerance);
@@ -159,8 +159,8 @@ TEST(Perturbation, VelocityStartsTheUpperHalfAtEpsilonVref) {
   const double v_ref = s.loading.traction / std::sqrt(s.material.density * s.material.youngs_modulus);
   const std::vector<double> zero(g.nodes(), 0.0);
   auto upper = [&](int n) { return !g.below_crack_line(n); };
-  const auto [vx, x_rest] = relative_change(engine.state().vx, zero, v_ref, upper);
-  const auto [vy, y_rest] = relative_change(engine.state().vy, zero, v_ref, upper);
+  const auto [vx, x_rest] = relative_change(engine.state().vx.values(), zero, v_ref, upper);
+  const auto [vy, y_rest] = relative_change(engine.state().vy.values(), zero, v_ref, upper);
   // epsilon v_ref p is one product in double, stored as it is: a relative error of one rounding.
   EXPECT_NEAR(std::max(vx, vy), kEpsilon, 2 * kEpsilon * std::numeric_limits<double>::epsilon());
   EXPECT_TRUE(x_rest && y_rest) << "the lower half starts at rest";

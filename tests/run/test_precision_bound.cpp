@@ -15,7 +15,7 @@ template <class S> std::vector<float128> displacement_after(const LoadedScene& l
   for (int k = 0; k < steps; ++k) engine.step();
   const auto& st = engine.state();
   std::vector<float128> u;
-  for (size_t n = 0; n < st.ux.size(); ++n) {
+  for (std::int64_t n = 0; n < st.ux.size(); ++n) {
     u.push_back(to_float128(st.ux[n]));  // exact but for double-double (rounded to 113 bits)
     u.push_back(to_float128(st.uy[n]));
   }

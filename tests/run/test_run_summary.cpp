@@ -42,8 +42,9 @@ TEST(RunSummary, ARunsSummaryReadAndWrittenAgainIsTheSameFile) {
 TEST(RunSummary, TheRanksKeysRoundTrip) {
   RunSummary s;
   s.ranks = 2;
-  // Made-up seconds and rows of a two-rank split of 16 rows.
-  s.communication = RunSummary::Communication{0.25, 0.5, 0.125, 3, 2, {0, 8}};
+  // Made-up seconds and rows of a two-rank split of 16 rows of 10 nodes; the nodes each rank's
+  // state held: the plate, and rows 8 to 16 with a halo of 4 (at most 2 more rows, as rows moved).
+  s.communication = RunSummary::Communication{0.25, 0.5, 0.125, 3, 2, {0, 8}, {160, 120}, {160, 140}};
   s.mirror_damage_first_difference = 1.5e-6;
   const json j = summary_to_json(s);
   EXPECT_EQ(j.at("communication_seconds").at("halo"), 0.25);
@@ -55,6 +56,8 @@ TEST(RunSummary, TheRanksKeysRoundTrip) {
   EXPECT_EQ(back.communication->row_moves, 3);
   EXPECT_EQ(back.communication->plate_gathers, 2);
   EXPECT_EQ(back.communication->rank_rows, (std::vector<int>{0, 8}));
+  EXPECT_EQ(back.communication->state_nodes, (std::vector<std::int64_t>{160, 120}));
+  EXPECT_EQ(back.communication->largest_state_nodes, (std::vector<std::int64_t>{160, 140}));
   EXPECT_EQ(back.mirror_damage_first_difference, 1.5e-6);
   EXPECT_EQ(summary_to_json(back), j);
 }

@@ -53,14 +53,14 @@ TEST(SinglePrecisionEngine, DisplacementsAreStoredInFloatAfterEveryDrift) {
   exact.step();
   single.step();
   int nonzero = 0;
-  for (size_t n = 0; n < exact.state().uy.size(); ++n) {
+  for (std::int64_t n = 0; n < exact.state().uy.size(); ++n) {
     ASSERT_EQ(single.state().uy[n], f(exact.state().uy[n]));
     nonzero += exact.state().uy[n] != 0;
   }
   EXPECT_GT(nonzero, 0);
   for (int k = 0; k < 20; ++k) exact.step(), single.step();
   int differ = 0;
-  for (size_t n = 0; n < exact.state().uy.size(); ++n) {
+  for (std::int64_t n = 0; n < exact.state().uy.size(); ++n) {
     ASSERT_EQ(single.state().uy[n], f(single.state().uy[n]));
     ASSERT_EQ(single.state().ux[n], f(single.state().ux[n]));
     differ += single.state().uy[n] != exact.state().uy[n];

@@ -217,7 +217,7 @@ TEST(StaticSolve, DynamicRelaxationReachesTheSameField) {
     }
   }
   // Rigid motion (tx, ty, theta, linearised) that puts the dynamic field in the gauge.
-  std::vector<double> ux = engine.state().ux, uy = engine.state().uy;
+  std::vector<double> ux = engine.state().ux.values(), uy = engine.state().uy.values();
   const int tr = g.index(g.nx - 1, g.ny - 1), br = g.index(g.nx - 1, 0);
   const double theta = (ux[tr] - ux[br]) / (p.grid.y[tr] - p.grid.y[br]);  // u_x of a rotation: -theta y
   const double tx = -(ux[tr] - theta * p.grid.y[tr]);
