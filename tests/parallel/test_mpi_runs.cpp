@@ -168,6 +168,18 @@ TEST(MpiRun, RanksButTheFirstHoldTheirRowsAndTheirHaloOnly) {
     expect_windows(s, false);
 }
 
+// What writes per-node arrays outside the kernels and the Velocity-Verlet steps, on windows of
+// their ranks' rows (Engine::hold_rows): the velocity perturbation (written only where a rank
+// holds the node), the traction perturbation (the body force, narrowed to the window), the
+// leapfrog integrator and u stored as float. 4 us (160 steps) on 3 ranks.
+TEST(MpiRun, PerturbationsLeapfrogAndFloatDisplacementsSameBits) {
+  const std::string sets = kSmall + " --set time.end=4e-6 --set outputs.snapshots=[4e-6] ";
+  for (const char* variant : {"--set perturbation.kind=velocity --set perturbation.epsilon=1e-3",
+                              "--set perturbation.kind=traction --set perturbation.epsilon=1e-3",
+                              "--set numerics.integrator=position_verlet", "--set numerics.single_precision_part=displacements"})
+    expect_same_bits(scene_file("fig4a"), sets + variant, {3});
+}
+
 // Rows that change ranks at every step (BRITTLE_TEST_SHUFFLE_RANK_ROWS moves each edge by -6..6
 // rows, whatever the times, more than the stencil radius of 4; rebalance_ranks): each moved row's whole state (u, v, a, the bond
 // bits of both ends, broken energies, s_crit) goes to its new owner, so the bits are the serial
